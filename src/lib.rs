@@ -1,0 +1,10 @@
+//! geardyn: nonlinear dynamics of the gear transmission of an automated mechanical
+//! transmission (two gear pairs on two shafts), after the paper in `docs/model.md`.
+//!
+//! The physics is a library with no UI: [`model`] (equations), [`solver`] (integrators),
+//! [`analysis`] (pure functions over trajectories and systems), [`simulation`] (a run: cancel,
+//! progress, chunks), [`scenario`] (preset files) and [`worker`] (a background thread). The
+//! command line ([`cli`]) and the window ([`ui`]) are thin clients.
+
+pub mod model;
+pub mod solver;

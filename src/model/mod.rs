@@ -1,0 +1,197 @@
+//! The gear models of MODEL.md: parameters, derived quantities, the equations of motion and
+//! their linearisation.
+//!
+//! [`Params`] (SI) → [`Coefficients`] (dimensionless, MODEL.md §3) → [`Model`] (one of four
+//! [`GearTrain`] shapes). Generic code runs on a concrete train through [`with_model!`].
+
+pub mod coupling;
+pub mod derived;
+pub mod modal;
+pub mod observables;
+pub mod params;
+pub mod train;
+
+pub use derived::{Coefficients, Geometry, MeshCoefficients, ModelKind};
+pub use observables::{Observable, Quantity, UnitSystem};
+pub use params::{CouplingForm, Params, Supports};
+pub use train::{GearTrain, Mesh, MeshForcing, backlash};
+
+/// A gear model of any of the four shapes, ready to integrate.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Model {
+    /// Uncoupled pair, elastic supports: y1p, y1g, z1.
+    Single(GearTrain<6, 1>),
+    /// Uncoupled pair, rigid supports: z1 (the classic one-degree-of-freedom gear pair).
+    SingleRigid(GearTrain<2, 1>),
+    /// Coupled AMT, elastic supports: y1p, y1g, z1, z2.
+    Coupled(GearTrain<8, 2>),
+    /// Coupled AMT, rigid supports: z1, z2.
+    CoupledRigid(GearTrain<4, 2>),
+}
+
+/// Runs `$body` with `$sys` bound to the concrete [`GearTrain`] inside a [`Model`].
+#[macro_export]
+macro_rules! with_model {
+    ($model:expr, $sys:ident => $body:expr) => {
+        match $model {
+            $crate::model::Model::Single($sys) => $body,
+            $crate::model::Model::SingleRigid($sys) => $body,
+            $crate::model::Model::Coupled($sys) => $body,
+            $crate::model::Model::CoupledRigid($sys) => $body,
+        }
+    };
+}
+
+fn mesh(c: &MeshCoefficients) -> Mesh {
+    Mesh {
+        frequency: c.frequency,
+        stiffness: c.stiffness,
+        stiffness_harmonics: c
+            .stiffness_harmonics
+            .iter()
+            .map(|eps| eps * c.stiffness)
+            .collect(),
+        error_harmonics: c.error_harmonics.clone(),
+        damping: 2.0 * c.damping_ratio,
+        backlash: c.backlash,
+    }
+}
+
+/// Inverse of a 2×2 matrix.
+fn invert2(m: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    [
+        [m[1][1] / det, -m[0][1] / det],
+        [-m[1][0] / det, m[0][0] / det],
+    ]
+}
+
+/// Acceleration maps of the torsional coordinates (z1, z2): `z'' = load − B F`.
+struct Torsion {
+    force_map: [[f64; 2]; 2],
+    load: [f64; 2],
+}
+
+impl Torsion {
+    /// Lagrange form: M_z z'' = [F̃ − F1, −F2] (MODEL.md §4).
+    fn lagrange(mz: [[f64; 2]; 2], fm: f64) -> Self {
+        let inv = invert2(mz);
+        Self {
+            force_map: inv,
+            load: [inv[0][0] * fm, inv[1][0] * fm],
+        }
+    }
+
+    /// Paper form: z1'' = a_p − a_g, z2'' = −F2/m_c − β a_g with a_p = (F̃ − F1)/m_a,
+    /// a_g = (F1 − F̃)/m_b (MODEL.md §4, eq. 11 as printed).
+    fn paper(c: &Coefficients) -> Self {
+        let relative = 1.0 / c.ma + 1.0 / c.mb;
+        Self {
+            force_map: [[relative, 0.0], [c.beta / c.mb, 1.0 / c.mc]],
+            load: [relative * c.fm, c.beta * c.fm / c.mb],
+        }
+    }
+}
+
+/// Builds the model of MODEL.md §4 selected by `c.model`, with its static-equilibrium start.
+#[must_use]
+pub fn build(c: &Coefficients) -> Model {
+    let elastic = c.model.supports == Supports::Elastic;
+    let excitation_period = c.mesh_period() * f64::from(c.common_period_meshes);
+    let mesh1 = mesh(&c.meshes[0]);
+    // Static equilibrium (MODEL.md §4): F1 = F̃ at mean stiffness, δ2 = 0, at rest.
+    let (y1p, y1g) = if elastic {
+        (-c.fm / c.ks, c.fm / c.ks)
+    } else {
+        (0.0, 0.0)
+    };
+    let z1 = c.fm / mesh1.stiffness + mesh1.backlash - (y1p - y1g);
+    let z2 = -c.alpha * (y1p - y1g);
+    let support = [c.ks / c.m1, c.ks / c.m2, 0.0, 0.0];
+    if !c.model.coupled {
+        return if elastic {
+            Model::Single(GearTrain {
+                coordinates: &["y1p", "y1g", "z1"],
+                support,
+                force_map: [[1.0 / c.m1], [-1.0 / c.m2], [1.0], [0.0]],
+                gap_map: [[1.0, -1.0, 1.0, 0.0]],
+                load: [0.0, 0.0, c.fm, 0.0],
+                meshes: [mesh1],
+                excitation_period,
+                equilibrium: [y1p, y1g, z1, 0.0, 0.0, 0.0],
+            })
+        } else {
+            Model::SingleRigid(GearTrain {
+                coordinates: &["z1"],
+                support: [0.0; 4],
+                force_map: [[1.0], [0.0], [0.0], [0.0]],
+                gap_map: [[1.0, 0.0, 0.0, 0.0]],
+                load: [c.fm, 0.0, 0.0, 0.0],
+                meshes: [mesh1],
+                excitation_period,
+                equilibrium: [z1, 0.0],
+            })
+        };
+    }
+    let mesh2 = mesh(&c.meshes[1]);
+    let (torsion, shafts_feel_idle_mesh) = match (c.model.form, c.mz) {
+        (CouplingForm::Lagrange, Some(mz)) => (Torsion::lagrange(mz, c.fm), 1.0),
+        _ => (Torsion::paper(c), 0.0),
+    };
+    let [[b11, b12], [b21, b22]] = torsion.force_map;
+    if elastic {
+        let back = shafts_feel_idle_mesh * c.alpha;
+        Model::Coupled(GearTrain {
+            coordinates: &["y1p", "y1g", "z1", "z2"],
+            support,
+            force_map: [
+                [1.0 / c.m1, back / c.m1],
+                [-1.0 / c.m2, -back / c.m2],
+                [b11, b12],
+                [b21, b22],
+            ],
+            gap_map: [[1.0, -1.0, 1.0, 0.0], [c.alpha, -c.alpha, 0.0, 1.0]],
+            load: [0.0, 0.0, torsion.load[0], torsion.load[1]],
+            meshes: [mesh1, mesh2],
+            excitation_period,
+            equilibrium: [y1p, y1g, z1, z2, 0.0, 0.0, 0.0, 0.0],
+        })
+    } else {
+        Model::CoupledRigid(GearTrain {
+            coordinates: &["z1", "z2"],
+            support: [0.0; 4],
+            force_map: [[b11, b12], [b21, b22], [0.0, 0.0], [0.0, 0.0]],
+            gap_map: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]],
+            load: [torsion.load[0], torsion.load[1], 0.0, 0.0],
+            meshes: [mesh1, mesh2],
+            excitation_period,
+            equilibrium: [z1, z2, 0.0, 0.0],
+        })
+    }
+}
+
+impl Model {
+    /// Coordinate names.
+    #[must_use]
+    pub fn coordinates(&self) -> &'static [&'static str] {
+        with_model!(self, sys => sys.coordinates)
+    }
+
+    /// Number of meshes (1 or 2).
+    #[must_use]
+    pub fn mesh_count(&self) -> usize {
+        with_model!(self, sys => sys.meshes.len())
+    }
+
+    /// Static-equilibrium state (MODEL.md §4, initial state).
+    #[must_use]
+    pub fn equilibrium(&self) -> Vec<f64> {
+        with_model!(self, sys => sys.equilibrium.to_vec())
+    }
+
+    /// Period of the complete excitation, τ.
+    #[must_use]
+    pub fn excitation_period(&self) -> f64 {
+        with_model!(self, sys => sys.excitation_period)
+    }
+}

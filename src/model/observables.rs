@@ -1,0 +1,191 @@
+//! What can be plotted and exported: every coordinate and velocity, the mesh deflections δ_i
+//! (the dynamic transmission error) and their rates, the mesh forces F_i and the dynamic factor
+//! F1/F̃, in dimensionless units (MODEL.md §3) or physical ones (µm, m/s, N, s, Hz).
+
+use super::{GearTrain, Model};
+
+/// A physical kind of quantity, which fixes its unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dimension {
+    /// Length, in b_c or µm.
+    Length,
+    /// Velocity, in b_c per unit τ or m/s.
+    Velocity,
+    /// Force, in k_m b_c or N.
+    Force,
+    /// A pure ratio.
+    Ratio,
+}
+
+/// What an observable measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// Coordinate `q_j` (y1p, y1g, z1, z2).
+    Coordinate(usize),
+    /// Velocity `q_j'`.
+    Velocity(usize),
+    /// Mesh deflection δ_i (dynamic transmission error).
+    Deflection(usize),
+    /// Its rate δ_i'.
+    DeflectionRate(usize),
+    /// Mesh force F_i.
+    MeshForce(usize),
+    /// Dynamic factor F1/F̃.
+    DynamicFactor,
+}
+
+impl Quantity {
+    /// The dimension of this quantity.
+    #[must_use]
+    pub fn dimension(self) -> Dimension {
+        match self {
+            Self::Coordinate(_) | Self::Deflection(_) => Dimension::Length,
+            Self::Velocity(_) | Self::DeflectionRate(_) => Dimension::Velocity,
+            Self::MeshForce(_) => Dimension::Force,
+            Self::DynamicFactor => Dimension::Ratio,
+        }
+    }
+
+    /// The time derivative of this quantity, if it is also an observable.
+    #[must_use]
+    pub fn derivative(self) -> Option<Self> {
+        match self {
+            Self::Coordinate(j) => Some(Self::Velocity(j)),
+            Self::Deflection(i) => Some(Self::DeflectionRate(i)),
+            _ => None,
+        }
+    }
+}
+
+/// Dimensionless or physical units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum UnitSystem {
+    /// MODEL.md §3: τ, b_c, k_m b_c.
+    #[default]
+    Dimensionless,
+    /// s, µm, m/s, N, Hz.
+    Physical,
+}
+
+/// Conversion factors from the dimensionless system to SI-based display units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// b_c, m.
+    pub reference_length: f64,
+    /// ω_n, rad/s.
+    pub omega_n: f64,
+    /// k_m b_c, N.
+    pub force: f64,
+}
+
+impl Scales {
+    /// Factor and unit label of `dimension` in `units`.
+    #[must_use]
+    pub fn unit(&self, dimension: Dimension, units: UnitSystem) -> (f64, &'static str) {
+        match (units, dimension) {
+            (UnitSystem::Dimensionless, Dimension::Length | Dimension::Velocity) => (1.0, "b_c"),
+            (UnitSystem::Dimensionless, Dimension::Force) => (1.0, "k_m b_c"),
+            (_, Dimension::Ratio) => (1.0, "-"),
+            (UnitSystem::Physical, Dimension::Length) => (self.reference_length * 1e6, "um"),
+            (UnitSystem::Physical, Dimension::Velocity) => {
+                (self.reference_length * self.omega_n, "m/s")
+            }
+            (UnitSystem::Physical, Dimension::Force) => (self.force, "N"),
+        }
+    }
+
+    /// Factor and unit label of time.
+    #[must_use]
+    pub fn time(&self, units: UnitSystem) -> (f64, &'static str) {
+        match units {
+            UnitSystem::Dimensionless => (1.0, "tau"),
+            UnitSystem::Physical => (1.0 / self.omega_n, "s"),
+        }
+    }
+}
+
+/// One observable of a model: what it measures and its key (e.g. `y1g`, `delta1`, `F2`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Observable {
+    /// What it measures.
+    pub quantity: Quantity,
+    /// Key used in files, on the command line and in the UI.
+    pub key: String,
+}
+
+impl Observable {
+    /// Column header with its unit, e.g. `y1g [b_c]`.
+    #[must_use]
+    pub fn header(&self, scales: &Scales, units: UnitSystem) -> String {
+        format!(
+            "{} [{}]",
+            self.key,
+            scales.unit(self.quantity.dimension(), units).1
+        )
+    }
+}
+
+impl Model {
+    /// Every observable of this model, in a fixed order: coordinates, velocities, then per
+    /// mesh δ, δ', F, then the dynamic factor.
+    #[must_use]
+    pub fn observables(&self) -> Vec<Observable> {
+        let names = self.coordinates();
+        let mut list: Vec<Observable> = Vec::new();
+        let mut push = |quantity, key: String| list.push(Observable { quantity, key });
+        for (j, name) in names.iter().enumerate() {
+            push(Quantity::Coordinate(j), (*name).to_string());
+        }
+        for (j, name) in names.iter().enumerate() {
+            push(Quantity::Velocity(j), format!("{name}_dot"));
+        }
+        for i in 0..self.mesh_count() {
+            push(Quantity::Deflection(i), format!("delta{}", i + 1));
+            push(Quantity::DeflectionRate(i), format!("delta{}_dot", i + 1));
+            push(Quantity::MeshForce(i), format!("F{}", i + 1));
+        }
+        push(Quantity::DynamicFactor, "dynamic_factor".to_string());
+        list
+    }
+
+    /// The observable called `key`, if this model has it.
+    #[must_use]
+    pub fn observable(&self, key: &str) -> Option<Observable> {
+        self.observables().into_iter().find(|o| o.key == key)
+    }
+
+    /// Number of observables (the length of [`Model::observables`]).
+    #[must_use]
+    pub fn observable_count(&self) -> usize {
+        2 * self.coordinates().len() + 3 * self.mesh_count() + 1
+    }
+}
+
+impl<const N: usize, const NM: usize> GearTrain<N, NM> {
+    /// Writes every observable (dimensionless, in [`Model::observables`] order) at time `tau`
+    /// and state `y` into `out`, which must hold `N + 3·NM + 1` values.
+    pub fn observe(&self, tau: f64, y: &[f64; N], out: &mut [f64]) {
+        out[..N].copy_from_slice(y);
+        let forcing = self.mesh_forcing(tau);
+        for i in 0..NM {
+            let mesh = self.mesh_state(i, y, &forcing[i]);
+            out[N + 3 * i..N + 3 * i + 3].copy_from_slice(&[
+                mesh.deflection,
+                mesh.rate,
+                mesh.force,
+            ]);
+        }
+        out[N + 3 * NM] = out[N + 2] / self.static_mesh_force();
+    }
+
+    /// F̃, the force on mesh 1 in the static equilibrium.
+    #[must_use]
+    pub fn static_mesh_force(&self) -> f64 {
+        let mean = super::MeshForcing {
+            stiffness: self.meshes[0].stiffness,
+            ..Default::default()
+        };
+        self.mesh_state(0, &self.equilibrium, &mean).force
+    }
+}

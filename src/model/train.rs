@@ -1,0 +1,232 @@
+//! The one system behind every gear model: a linear structure with nonlinear mesh forces.
+//!
+//! All models of MODEL.md §4 (uncoupled, coupled Lagrange, coupled paper form; elastic or rigid
+//! supports) have the form, with coordinates `q` (y1p, y1g, z1, z2 or a subset), meshes `i`:
+//!
+//! ```text
+//! q'' = c − diag(s)·q − B·F,        F_i = k_i(τ) f_b(δ_i) + 2ζ_i δ_i',
+//! δ   = G·q − e(τ),                 δ'  = G·q' − e'(τ),
+//! ```
+//!
+//! where `s` are the support stiffnesses over mass, `B` maps mesh forces to accelerations (M⁻¹Gᵀ
+//! for the Lagrange forms, one-way for the paper's eq. 11), `G` maps coordinates to mesh
+//! deflections and `c` is the static load F̃ over mass. [`super::build`] fills these from MODEL.md;
+//! this file only evaluates them. The state is `[q, q']`, `N = 2·dim q`, with `NM` meshes.
+
+use crate::solver::{Linearized, OdeSystem, PeriodicForcing};
+
+/// Largest number of coordinates of any model (y1p, y1g, z1, z2).
+pub const MAX_COORDINATES: usize = 4;
+
+/// Backlash function f_b(x) = x − b for x > b, 0 for |x| ≤ b, x + b for x < −b (paper eq. 4).
+#[inline(always)]
+#[must_use]
+pub fn backlash(x: f64, b: f64) -> f64 {
+    if x > b {
+        x - b
+    } else if x < -b {
+        x + b
+    } else {
+        0.0
+    }
+}
+
+/// Slope of [`backlash`]: 1 in contact, 0 inside the gap.
+#[inline(always)]
+#[must_use]
+pub fn backlash_slope(x: f64, b: f64) -> f64 {
+    if x.abs() > b { 1.0 } else { 0.0 }
+}
+
+/// One mesh's time-varying excitation at an instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MeshForcing {
+    /// Stiffness k_i(τ).
+    pub stiffness: f64,
+    /// Transmission error e_i(τ).
+    pub error: f64,
+    /// Its rate e_i'(τ).
+    pub error_rate: f64,
+}
+
+/// One mesh: excitation and contact law (MODEL.md §4).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    /// Mesh frequency Ω_i.
+    pub frequency: f64,
+    /// Mean stiffness κ_i.
+    pub stiffness: f64,
+    /// Absolute stiffness amplitudes κ_i ε_h of harmonics h = 1, 2, …
+    pub stiffness_harmonics: Vec<f64>,
+    /// Error amplitudes ẽ_h of harmonics h = 1, 2, …
+    pub error_harmonics: Vec<f64>,
+    /// Damping coefficient 2ζ_i.
+    pub damping: f64,
+    /// Half backlash b̃_i.
+    pub backlash: f64,
+}
+
+impl Mesh {
+    /// k_i(τ) = κ + Σ κε_h cos(hΩτ), e_i(τ) = Σ ẽ_h sin(hΩτ) and e_i'(τ).
+    #[must_use]
+    pub fn forcing(&self, tau: f64) -> MeshForcing {
+        let mut out = MeshForcing {
+            stiffness: self.stiffness,
+            ..MeshForcing::default()
+        };
+        let harmonics = self
+            .stiffness_harmonics
+            .len()
+            .max(self.error_harmonics.len());
+        for h in 1..=harmonics {
+            let frequency = h as f64 * self.frequency;
+            let (sin, cos) = (frequency * tau).sin_cos();
+            let k = self.stiffness_harmonics.get(h - 1).copied().unwrap_or(0.0);
+            let e = self.error_harmonics.get(h - 1).copied().unwrap_or(0.0);
+            out.stiffness += k * cos;
+            out.error += e * sin;
+            out.error_rate += e * frequency * cos;
+        }
+        out
+    }
+
+    /// Mesh force F = k f_b(δ) + 2ζ δ'.
+    #[inline(always)]
+    #[must_use]
+    pub fn force(&self, stiffness: f64, deflection: f64, rate: f64) -> f64 {
+        stiffness * backlash(deflection, self.backlash) + self.damping * rate
+    }
+}
+
+/// A gear model with `N/2` coordinates and `NM` meshes (see the module documentation).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GearTrain<const N: usize, const NM: usize> {
+    /// Names of the coordinates, e.g. `["y1p", "y1g", "z1", "z2"]`.
+    pub coordinates: &'static [&'static str],
+    /// Support stiffness over mass, per coordinate (`s`).
+    pub support: [f64; MAX_COORDINATES],
+    /// Mesh-force map `B`: `q''_j −= B[j][i] F_i`.
+    pub force_map: [[f64; NM]; MAX_COORDINATES],
+    /// Deflection map `G`: `δ_i = Σ_j G[i][j] q_j − e_i`.
+    pub gap_map: [[f64; MAX_COORDINATES]; NM],
+    /// Static load over mass, per coordinate (`c`).
+    pub load: [f64; MAX_COORDINATES],
+    /// The meshes.
+    pub meshes: [Mesh; NM],
+    /// Period of the whole excitation, τ (pair 1's mesh period times the common multiple).
+    pub excitation_period: f64,
+    /// Static-equilibrium state (MODEL.md §4, initial state).
+    pub equilibrium: [f64; N],
+}
+
+/// Mesh deflections and rates of a state (given the excitation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshState {
+    /// δ_i.
+    pub deflection: f64,
+    /// δ_i'.
+    pub rate: f64,
+    /// F_i.
+    pub force: f64,
+}
+
+impl<const N: usize, const NM: usize> GearTrain<N, NM> {
+    const COORDINATES: usize = N / 2;
+
+    /// δ_i, δ_i' and F_i of mesh `i` for state `y` under `forcing`.
+    #[inline(always)]
+    #[must_use]
+    pub fn mesh_state(&self, i: usize, y: &[f64; N], forcing: &MeshForcing) -> MeshState {
+        let n = Self::COORDINATES;
+        let mut deflection = -forcing.error;
+        let mut rate = -forcing.error_rate;
+        for j in 0..n {
+            deflection += self.gap_map[i][j] * y[j];
+            rate += self.gap_map[i][j] * y[n + j];
+        }
+        MeshState {
+            deflection,
+            rate,
+            force: self.meshes[i].force(forcing.stiffness, deflection, rate),
+        }
+    }
+
+    /// The excitation of every mesh at `tau`.
+    #[must_use]
+    pub fn mesh_forcing(&self, tau: f64) -> [MeshForcing; NM] {
+        std::array::from_fn(|i| self.meshes[i].forcing(tau))
+    }
+
+    /// `dy = [q', c − s q − B F]` given the mesh forces.
+    #[inline(always)]
+    fn accelerations(&self, y: &[f64; N], forces: &[f64; NM], load: bool, dy: &mut [f64; N]) {
+        let n = Self::COORDINATES;
+        for j in 0..n {
+            dy[j] = y[n + j];
+            let mut a = if load { self.load[j] } else { 0.0 } - self.support[j] * y[j];
+            for i in 0..NM {
+                a -= self.force_map[j][i] * forces[i];
+            }
+            dy[n + j] = a;
+        }
+    }
+}
+
+impl<const N: usize, const NM: usize> OdeSystem<N> for GearTrain<N, NM> {
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        self.rhs_forced(y, &self.mesh_forcing(t), dy);
+    }
+
+    fn event_count(&self) -> usize {
+        2 * NM
+    }
+
+    /// Switching functions δ_i − b_i and δ_i + b_i: zero where a tooth pair enters or leaves
+    /// contact on the drive or the back side.
+    fn events(&self, t: f64, y: &[f64; N], out: &mut [f64]) {
+        let forcing = self.mesh_forcing(t);
+        for i in 0..NM {
+            let deflection = self.mesh_state(i, y, &forcing[i]).deflection;
+            out[2 * i] = deflection - self.meshes[i].backlash;
+            out[2 * i + 1] = deflection + self.meshes[i].backlash;
+        }
+    }
+}
+
+impl<const N: usize, const NM: usize> PeriodicForcing<N> for GearTrain<N, NM> {
+    type Forcing = [MeshForcing; NM];
+
+    fn forcing_period(&self) -> f64 {
+        self.excitation_period
+    }
+
+    fn forcing(&self, t: f64) -> Self::Forcing {
+        self.mesh_forcing(t)
+    }
+
+    #[inline(always)]
+    fn rhs_forced(&self, y: &[f64; N], forcing: &Self::Forcing, dy: &mut [f64; N]) {
+        let forces: [f64; NM] = std::array::from_fn(|i| self.mesh_state(i, y, &forcing[i]).force);
+        self.accelerations(y, &forces, true, dy);
+    }
+}
+
+impl<const N: usize, const NM: usize> Linearized<N> for GearTrain<N, NM> {
+    /// Tangent map: the same structure with dF_i = k_i(τ) H(|δ_i| − b_i) dδ_i + 2ζ_i dδ_i'
+    /// (the backlash Jacobian is piecewise constant) and no load or excitation.
+    fn tangent(&self, t: f64, y: &[f64; N], v: &[f64; N], dv: &mut [f64; N]) {
+        let n = Self::COORDINATES;
+        let forcing = self.mesh_forcing(t);
+        let forces: [f64; NM] = std::array::from_fn(|i| {
+            let deflection = self.mesh_state(i, y, &forcing[i]).deflection;
+            let (mut d, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                d += self.gap_map[i][j] * v[j];
+                r += self.gap_map[i][j] * v[n + j];
+            }
+            let mesh = &self.meshes[i];
+            forcing[i].stiffness * backlash_slope(deflection, mesh.backlash) * d + mesh.damping * r
+        });
+        self.accelerations(v, &forces, false, dv);
+    }
+}
