@@ -6,5 +6,12 @@
 //! progress, chunks), [`scenario`] (preset files) and [`worker`] (a background thread). The
 //! command line ([`cli`]) and the window ([`ui`]) are thin clients.
 
+pub mod analysis;
+pub mod cli;
+pub mod export;
 pub mod model;
+pub mod scenario;
+pub mod simulation;
 pub mod solver;
+pub mod sweep;
+pub mod ui;

@@ -61,20 +61,20 @@ pub fn rk4_integrate<const N: usize, S: OdeSystem<N> + ?Sized>(
 
 /// Fixed-step RK4 on the grid `t_n = n·h`, `h = T / steps_per_period`, with the excitation of a
 /// [`PeriodicForcing`] system tabulated at every half step of one excitation period `T`.
-pub struct Rk4Grid<'a, const N: usize, S: PeriodicForcing<N>> {
-    system: &'a S,
+pub struct Rk4Grid<const N: usize, S: PeriodicForcing<N>> {
+    system: S,
     /// Excitation at `t = j·h/2`, `j = 0 .. 2·steps_per_period` (one period, wrapping).
     table: Vec<S::Forcing>,
     steps_per_period: usize,
     step: f64,
 }
 
-impl<'a, const N: usize, S: PeriodicForcing<N>> Rk4Grid<'a, N, S> {
+impl<const N: usize, S: PeriodicForcing<N>> Rk4Grid<N, S> {
     /// Tabulates the excitation of `system` for `steps_per_period` steps per forcing period.
     ///
     /// `steps_per_period` is clamped to at least 1.
     #[must_use]
-    pub fn new(system: &'a S, steps_per_period: usize) -> Self {
+    pub fn new(system: S, steps_per_period: usize) -> Self {
         let steps_per_period = steps_per_period.max(1);
         let step = system.forcing_period() / steps_per_period as f64;
         let table = (0..2 * steps_per_period)
@@ -86,6 +86,12 @@ impl<'a, const N: usize, S: PeriodicForcing<N>> Rk4Grid<'a, N, S> {
             steps_per_period,
             step,
         }
+    }
+
+    /// The system.
+    #[must_use]
+    pub fn system(&self) -> &S {
+        &self.system
     }
 
     /// The step size `h`.
@@ -106,6 +112,12 @@ impl<'a, const N: usize, S: PeriodicForcing<N>> Rk4Grid<'a, N, S> {
         n as f64 * self.step
     }
 
+    /// The tabulated excitation at grid point `n`.
+    #[must_use]
+    pub fn forcing_at(&self, n: u64) -> &S::Forcing {
+        &self.table[(2 * (n % self.steps_per_period as u64)) as usize]
+    }
+
     /// One step from grid point `n` to `n + 1`, in place.
     #[inline]
     pub fn step(&self, n: u64, y: &mut [f64; N]) {
@@ -117,7 +129,7 @@ impl<'a, const N: usize, S: PeriodicForcing<N>> Rk4Grid<'a, N, S> {
             &self.table[(j + 2) % len],
         );
         let h = self.step;
-        let sys = self.system;
+        let sys = &self.system;
         let mut k1 = [0.0; N];
         let mut k2 = [0.0; N];
         let mut k3 = [0.0; N];

@@ -1,0 +1,166 @@
+//! One-sided FFT amplitude spectrum (rustfft), scaled so that a unit-amplitude sine at a bin
+//! frequency reads 1: `A_k = 2|X_k| / Σ w_n` (`A_0 = |X_0| / Σ w_n`), with `X_k = Σ w_n x_n e^{−2πikn/N}`.
+
+use rustfft::{FftPlanner, num_complex::Complex};
+use serde::{Deserialize, Serialize};
+
+/// Window applied before the transform.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Window {
+    /// No window (w = 1).
+    Rectangular,
+    /// Hann, w = sin²(πn/N) (periodic form).
+    #[default]
+    Hann,
+    /// Hamming, w = 0.54 − 0.46 cos(2πn/N).
+    Hamming,
+    /// Blackman, w = 0.42 − 0.5 cos(2πn/N) + 0.08 cos(4πn/N).
+    Blackman,
+}
+
+impl Window {
+    /// Weight of sample `n` of `len`.
+    #[must_use]
+    pub fn weight(self, n: usize, len: usize) -> f64 {
+        let x = std::f64::consts::TAU * n as f64 / len as f64;
+        match self {
+            Self::Rectangular => 1.0,
+            Self::Hann => 0.5 - 0.5 * x.cos(),
+            Self::Hamming => 0.54 - 0.46 * x.cos(),
+            Self::Blackman => 0.42 - 0.5 * x.cos() + 0.08 * (2.0 * x).cos(),
+        }
+    }
+}
+
+/// A one-sided amplitude spectrum.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Spectrum {
+    /// Angular frequency of each bin in units of the signal's time (for τ signals: ω/ω_n, the
+    /// same scale as Ω).
+    pub frequency: Vec<f64>,
+    /// Amplitude of each bin (unit sine → 1).
+    pub amplitude: Vec<f64>,
+}
+
+/// A spectral peak.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Peak {
+    /// Angular frequency (signal time units).
+    pub frequency: f64,
+    /// Amplitude.
+    pub amplitude: f64,
+}
+
+/// Amplitude spectrum of `signal` sampled every `dt`; with `detrend` the mean is removed first
+/// (so the DC bin does not leak through the window into the low bins).
+#[must_use]
+pub fn amplitude_spectrum(signal: &[f64], dt: f64, window: Window, detrend: bool) -> Spectrum {
+    let len = signal.len();
+    if len < 2 || !(dt > 0.0) {
+        return Spectrum::default();
+    }
+    let mean = if detrend {
+        signal.iter().sum::<f64>() / len as f64
+    } else {
+        0.0
+    };
+    let weights: Vec<f64> = (0..len).map(|n| window.weight(n, len)).collect();
+    let gain: f64 = weights.iter().sum();
+    let mut buffer: Vec<Complex<f64>> = signal
+        .iter()
+        .zip(&weights)
+        .map(|(x, w)| Complex::new((x - mean) * w, 0.0))
+        .collect();
+    FftPlanner::new().plan_fft_forward(len).process(&mut buffer);
+    let bins = len / 2 + 1;
+    let resolution = std::f64::consts::TAU / (len as f64 * dt);
+    let amplitude = buffer[..bins]
+        .iter()
+        .enumerate()
+        .map(|(k, x)| {
+            let one_sided = if k == 0 || (len % 2 == 0 && k == len / 2) {
+                1.0
+            } else {
+                2.0
+            };
+            one_sided * x.norm() / gain
+        })
+        .collect();
+    Spectrum {
+        frequency: (0..bins).map(|k| k as f64 * resolution).collect(),
+        amplitude,
+    }
+}
+
+impl Spectrum {
+    /// The `count` largest local maxima (excluding DC), largest first.
+    #[must_use]
+    pub fn peaks(&self, count: usize) -> Vec<Peak> {
+        let a = &self.amplitude;
+        let mut peaks: Vec<Peak> = (1..a.len())
+            .filter(|&k| a[k] > a[k - 1] && a.get(k + 1).is_none_or(|next| a[k] >= *next))
+            .map(|k| Peak {
+                frequency: self.frequency[k],
+                amplitude: a[k],
+            })
+            .collect();
+        peaks.sort_by(|x, y| y.amplitude.total_cmp(&x.amplitude));
+        peaks.truncate(count);
+        peaks
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sine(amplitude: f64, frequency: f64, dt: f64, len: usize) -> Vec<f64> {
+        (0..len)
+            .map(|n| amplitude * (frequency * n as f64 * dt).sin())
+            .collect()
+    }
+
+    #[test]
+    fn unit_sine_on_a_bin_reads_one_with_every_window() {
+        let (len, dt) = (1024, 0.1);
+        let frequency = 37.0 * std::f64::consts::TAU / (len as f64 * dt);
+        for window in [
+            Window::Rectangular,
+            Window::Hann,
+            Window::Hamming,
+            Window::Blackman,
+        ] {
+            let s = amplitude_spectrum(&sine(1.0, frequency, dt, len), dt, window, true);
+            let peak = s.peaks(1)[0];
+            assert!(
+                (peak.amplitude - 1.0).abs() < 1e-9,
+                "{window:?}: {}",
+                peak.amplitude
+            );
+            assert!((peak.frequency - frequency).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn hann_scalloping_loss_between_bins_is_at_most_1_42_db() {
+        let (len, dt) = (1024, 0.1);
+        let frequency = 37.5 * std::f64::consts::TAU / (len as f64 * dt);
+        let s = amplitude_spectrum(&sine(2.0, frequency, dt, len), dt, Window::Hann, true);
+        let peak = s.peaks(1)[0].amplitude;
+        // Hann's worst-case scalloping: 20 log10(peak / true) = −1.42 dB.
+        assert!(
+            (peak / 2.0 - 10f64.powf(-1.42 / 20.0)).abs() < 2e-3,
+            "peak {peak}"
+        );
+    }
+
+    #[test]
+    fn dc_reads_the_mean_without_detrending() {
+        let s = amplitude_spectrum(&[3.0; 64], 1.0, Window::Rectangular, false);
+        assert!((s.amplitude[0] - 3.0).abs() < 1e-12);
+        assert!(s.amplitude[1..].iter().all(|a| a.abs() < 1e-12));
+        let detrended = amplitude_spectrum(&[3.0; 64], 1.0, Window::Hann, true);
+        assert!(detrended.amplitude.iter().all(|a| a.abs() < 1e-12));
+    }
+}
