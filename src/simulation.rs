@@ -645,16 +645,12 @@ fn strobe_states(history: &Chunk, coordinates: usize) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// Tolerance for repeating Poincaré points: 1e-4 of the largest peak-to-peak motion of any
-/// state component (so a period-1 orbit with residual transient well below that still counts).
+/// Tolerance for repeating Poincaré points, in b_c (and b_c per unit τ): 1e-3 of the larger of
+/// b_c and the largest peak-to-peak motion of any state component. Slowly decaying support
+/// modes (ζ ≈ 0.002 reaches them only through the mesh) leave residuals far below that.
 fn period_tolerance(history: &Chunk, coordinates: usize) -> f64 {
-    let spread = history
-        .stats
-        .iter()
-        .take(coordinates)
-        .map(RunningStats::peak_to_peak)
-        .fold(0.0, f64::max);
-    1e-4 * spread.max(1e-6)
+    let spread = history.stats.iter().take(coordinates).map(RunningStats::peak_to_peak).fold(0.0, f64::max);
+    1e-3 * spread.max(1.0)
 }
 
 /// Warnings about settings that make results unreliable.
