@@ -757,11 +757,13 @@ impl Scenario {
             }
         }
         let conflict = |e: toml::de::Error| ScenarioError::Conflict(e.message().to_string());
-        let scenario = Self {
-            description,
-            params: toml::Value::Table(model).try_into().map_err(conflict)?,
-            run: toml::Value::Table(run).try_into().map_err(conflict)?,
-        };
+        // A file that gives `speed` alone must not inherit the default `paper_speed`.
+        let speed_only = model.contains_key("speed") && !model.contains_key("paper_speed");
+        let mut params: Params = toml::Value::Table(model).try_into().map_err(conflict)?;
+        if speed_only {
+            params.paper_speed = None;
+        }
+        let scenario = Self { description, params, run: toml::Value::Table(run).try_into().map_err(conflict)? };
         scenario.check_consistency()?;
         Ok(scenario)
     }
