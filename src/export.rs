@@ -346,3 +346,22 @@ pub fn sweep_csv(
     }
     writer.into_inner().unwrap_or_default()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atomic_write_replaces_whole_or_leaves_the_old_file() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let path = dir.path().join("out.csv");
+        write_atomic(&path, b"old").expect("writes");
+        write_atomic(&path, b"new contents").expect("writes");
+        assert_eq!(std::fs::read(&path).expect("reads"), b"new contents");
+        // A target in a missing directory fails and leaves nothing behind.
+        let missing = dir.path().join("no/such/dir/out.csv");
+        assert!(write_atomic(&missing, b"x").is_err());
+        let leftovers: Vec<_> = std::fs::read_dir(dir.path()).expect("dir").collect();
+        assert_eq!(leftovers.len(), 1, "only out.csv remains");
+    }
+}

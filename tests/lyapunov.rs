@@ -1,0 +1,97 @@
+//! Largest Lyapunov exponent against published and exact values.
+
+use geardyn::analysis::{LyapunovSettings, largest_lyapunov};
+use geardyn::model::{Coefficients, Model, Params, build};
+use geardyn::solver::rk4::rk4_integrate;
+use geardyn::solver::{Linearized, OdeSystem};
+use nalgebra::DMatrix;
+
+/// Lorenz (1963) with σ = 10, ρ = 28, β = 8/3.
+struct Lorenz;
+impl OdeSystem<3> for Lorenz {
+    fn rhs(&self, _t: f64, y: &[f64; 3], dy: &mut [f64; 3]) {
+        dy[0] = 10.0 * (y[1] - y[0]);
+        dy[1] = y[0] * (28.0 - y[2]) - y[1];
+        dy[2] = y[0] * y[1] - 8.0 / 3.0 * y[2];
+    }
+}
+impl Linearized<3> for Lorenz {
+    fn tangent(&self, _t: f64, y: &[f64; 3], v: &[f64; 3], dv: &mut [f64; 3]) {
+        dv[0] = 10.0 * (v[1] - v[0]);
+        dv[1] = (28.0 - y[2]) * v[0] - v[1] - y[0] * v[2];
+        dv[2] = y[1] * v[0] + y[0] * v[1] - 8.0 / 3.0 * v[2];
+    }
+}
+
+/// x'' + 2ζω x' + ω² x = 0: both exponents are −ζω when underdamped.
+struct DampedOscillator {
+    zeta: f64,
+    omega: f64,
+}
+impl OdeSystem<2> for DampedOscillator {
+    fn rhs(&self, _t: f64, y: &[f64; 2], dy: &mut [f64; 2]) {
+        dy[0] = y[1];
+        dy[1] = -2.0 * self.zeta * self.omega * y[1] - self.omega * self.omega * y[0];
+    }
+}
+impl Linearized<2> for DampedOscillator {
+    fn tangent(&self, t: f64, _y: &[f64; 2], v: &[f64; 2], dv: &mut [f64; 2]) {
+        self.rhs(t, v, dv);
+    }
+}
+
+fn settings(step: f64, steps_per_renormalisation: usize, renormalisations: usize) -> LyapunovSettings {
+    LyapunovSettings { step, steps_per_renormalisation, renormalisations, discard_fraction: 0.1, blocks: 10, bound: 1e9 }
+}
+
+#[test]
+fn lorenz_exponent_is_0_906() {
+    let mut y = [1.0, 1.0, 1.0];
+    rk4_integrate(&Lorenz, 0.0, &mut y, 0.01, 10_000);
+    let estimate = largest_lyapunov(&Lorenz, 0.0, y, &settings(0.01, 10, 30_000), &|| false).expect("bounded");
+    assert!((estimate.exponent - 0.9056).abs() < 0.02, "λ = {} ± {}", estimate.exponent, estimate.error);
+    assert!(estimate.error < 0.02 && estimate.error > 0.0, "error estimate {}", estimate.error);
+}
+
+#[test]
+fn damped_oscillator_exponent_is_minus_zeta_omega() {
+    let sys = DampedOscillator { zeta: 0.1, omega: 2.0 };
+    let estimate = largest_lyapunov(&sys, 0.0, [1.0, 0.0], &settings(0.005, 100, 2_000), &|| false).expect("bounded");
+    assert!((estimate.exponent + 0.2).abs() < 2e-3, "λ = {}", estimate.exponent);
+}
+
+#[test]
+fn linear_gear_exponent_is_the_slowest_decay_rate() {
+    let params = Params {
+        coupled: false,
+        backlash: 0.0,
+        stiffness_amplitude: 0.0,
+        mesh_damping: 1625.0,
+        speed: Some(0.5),
+        paper_speed: None,
+        ..Params::default()
+    };
+    let Model::Single(sys) = build(&Coefficients::new(&params)) else { panic!("uncoupled elastic") };
+    let jacobian = DMatrix::from_fn(6, 6, |i, j| {
+        let mut v = [0.0; 6];
+        v[j] = 1.0;
+        let mut dv = [0.0; 6];
+        sys.tangent(0.0, &sys.equilibrium, &v, &mut dv);
+        dv[i]
+    });
+    let exact = jacobian.complex_eigenvalues().iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
+    let step = std::f64::consts::TAU / 0.5 / 256.0;
+    let estimate = largest_lyapunov(&sys, 0.0, sys.equilibrium, &settings(step, 256, 3_000), &|| false).expect("bounded");
+    assert!((estimate.exponent - exact).abs() < 0.02 * exact.abs(), "λ = {} vs exact {exact}", estimate.exponent);
+}
+
+#[test]
+fn cancelling_stops_early_and_keeps_the_estimate_so_far() {
+    let calls = std::cell::Cell::new(0);
+    let cancel = || {
+        calls.set(calls.get() + 1);
+        calls.get() > 50
+    };
+    let estimate = largest_lyapunov(&Lorenz, 0.0, [1.0, 1.0, 20.0], &settings(0.01, 10, 100_000), &cancel).expect("bounded");
+    assert_eq!(estimate.convergence.len(), 50);
+}
