@@ -15,3 +15,4 @@ pub mod simulation;
 pub mod solver;
 pub mod sweep;
 pub mod ui;
+pub mod worker;

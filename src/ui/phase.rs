@@ -1,0 +1,98 @@
+//! Phase portrait: the observable against its rate over the newest mesh periods.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints};
+
+use super::shared::{
+    Command, PanelId, Snapshot, axis_label, panel_header, phase_pair, run_color, value_unit,
+};
+
+/// Most points of one phase-portrait line (older samples are strided).
+pub const MAX_PHASE_POINTS: usize = 20_000;
+
+/// The phase-portrait panel.
+pub struct Phase {
+    /// Mesh periods shown.
+    pub periods: f64,
+    lines: Vec<Vec<PlotPoint>>,
+}
+
+impl Default for Phase {
+    fn default() -> Self {
+        Self {
+            periods: 64.0,
+            lines: Vec::new(),
+        }
+    }
+}
+
+impl Phase {
+    /// Draws the panel.
+    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let Self { periods, lines } = self;
+        let command = panel_header(ui, "Phase portrait", PanelId::Phase);
+        ui.add(
+            egui::Slider::new(periods, 1.0..=1024.0)
+                .logarithmic(true)
+                .text("periods"),
+        )
+        .on_hover_text("How many of the newest mesh periods the portrait shows");
+        let Some(first) = snap.runs.first() else {
+            return command;
+        };
+        let key = &snap.scenario.run.observable;
+        let scales = first.info.scales();
+        let Some((x_index, y_index)) = phase_pair(first, key) else {
+            ui.label("no phase pair for this observable");
+            return command;
+        };
+        let observables = &first.info.observables;
+        let (x_factor, x_unit) = value_unit(&scales, observables[x_index].quantity, snap.units);
+        let (y_factor, y_unit) = value_unit(&scales, observables[y_index].quantity, snap.units);
+        let x_key = observables[x_index].key.clone();
+        let y_key = observables[y_index].key.clone();
+        lines.clear();
+        for run in snap.runs {
+            let (Some(xi), Some(yi)) = (
+                run.info.observable_index(&x_key),
+                run.info.observable_index(&y_key),
+            ) else {
+                lines.push(Vec::new());
+                continue;
+            };
+            let per_period = f64::from(run.info.scenario.run.steps_per_period);
+            let wanted = (*periods * per_period) as usize;
+            let (x, y) = (run.column(xi), run.column(yi));
+            let start = x.len().saturating_sub(wanted);
+            let stride = ((x.len() - start) / MAX_PHASE_POINTS).max(1);
+            lines.push(
+                (start..x.len())
+                    .step_by(stride)
+                    .map(|k| PlotPoint::new(x[k] * x_factor, y[k] * y_factor))
+                    .collect(),
+            );
+        }
+        let width = 1.0 * snap.line_scale;
+        let lines = &*lines;
+        Plot::new("phase")
+            .y_axis_min_width(44.0)
+            .x_grid_spacer(super::shared::grid_1_2_5)
+            .y_grid_spacer(super::shared::grid_1_2_5)
+            .x_axis_formatter(super::shared::tick_label)
+            .y_axis_formatter(super::shared::tick_label)
+            .legend(Legend::default())
+            .x_axis_label(axis_label(&x_key, x_unit))
+            .y_axis_label(axis_label(&y_key, y_unit))
+            .link_axis(egui::Id::unique("phase_poincare"), [true, true])
+            .show(ui, |plot_ui| {
+                for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
+                    plot_ui.line(
+                        Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
+                            .color(run_color(k))
+                            .width(width),
+                    );
+                }
+            });
+        command
+    }
+}

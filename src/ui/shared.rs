@@ -1,0 +1,302 @@
+//! What the panels share: the [`Snapshot`] they draw from, the [`Command`] they return, colours,
+//! unit helpers and per-pixel decimation into plot points.
+
+use egui::Color32;
+use egui_plot::PlotPoint;
+
+use crate::analysis::Spectrum;
+use crate::analysis::decimate::min_max_per_column;
+use crate::model::UnitSystem;
+use crate::model::observables::{Quantity, Scales};
+use crate::scenario::Scenario;
+use crate::sweep::{SweepPoint, SweepSpec};
+use crate::worker::RunHistory;
+
+/// The panels that can be exported or captured.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PanelId {
+    /// Time history.
+    TimeHistory,
+    /// Phase portrait.
+    Phase,
+    /// Poincaré map.
+    Poincare,
+    /// Amplitude spectrum.
+    Spectrum,
+    /// Bifurcation diagram.
+    Bifurcation,
+}
+
+impl PanelId {
+    /// A file-name stem.
+    #[must_use]
+    pub fn stem(self) -> &'static str {
+        match self {
+            Self::TimeHistory => "history",
+            Self::Phase => "phase",
+            Self::Poincare => "poincare",
+            Self::Spectrum => "spectrum",
+            Self::Bifurcation => "bifurcation",
+        }
+    }
+}
+
+/// What a panel asks the app to do; applied in one place ([`crate::ui::App`]).
+#[must_use]
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// Nothing.
+    Nothing,
+    /// Apply `KEY=VALUE` assignments to the scenario (validated; a bad value becomes a message
+    /// that names the field and the range); `field` names the control for the message.
+    Assign {
+        /// The control's label.
+        field: String,
+        /// The assignments.
+        assignments: Vec<String>,
+    },
+    /// Replace the scenario (already edited; validated again by the app).
+    Replace(Box<Scenario>),
+    /// Run the coupled and uncoupled models side by side, or not.
+    Overlay(bool),
+    /// Continue from the current state on a change (instead of the equilibrium).
+    ContinueOnChange(bool),
+    /// Wall-clock pace, mesh periods per second (`None`: unlimited).
+    Pace(Option<f64>),
+    /// Load a shipped preset.
+    LoadPreset(String),
+    /// Open a scenario file through the dialog.
+    OpenPresetFile,
+    /// Save the scenario as a preset file through the dialog.
+    SavePresetFile,
+    /// Pause or resume.
+    TogglePause,
+    /// Restart from the equilibrium.
+    Reset,
+    /// Restart from the current state with the current parameters.
+    ContinueNow,
+    /// Export what a panel shows as CSV.
+    ExportCsv(PanelId),
+    /// Save a PNG of the window.
+    ScreenshotWindow,
+    /// Save a PNG of one panel.
+    ScreenshotPanel(PanelId),
+    /// Set Ω (from a click on the bifurcation diagram).
+    JumpToSpeed(f64),
+    /// Compute a bifurcation diagram.
+    ComputeSweep(SweepSpec),
+    /// Cancel it.
+    CancelSweep,
+    /// Display units.
+    Units(UnitSystem),
+    /// Presentation mode on or off.
+    Presentation(bool),
+    /// Show or hide the teaching panel.
+    ShowTeaching(bool),
+    /// Show or hide the help panel.
+    ShowHelp(bool),
+}
+
+impl Command {
+    /// Keeps the first command of a frame: takes `other` only while `self` is
+    /// [`Command::Nothing`].
+    pub fn keep(&mut self, other: Self) {
+        if *self == Self::Nothing {
+            *self = other;
+        }
+    }
+}
+
+/// The state of the bifurcation sweep.
+#[derive(Debug, Clone, Default)]
+pub struct SweepView {
+    /// Running now.
+    pub running: bool,
+    /// Progress of the running sweep.
+    pub fraction: f64,
+    /// The swept key.
+    pub key: String,
+    /// The last finished points.
+    pub points: Vec<SweepPoint>,
+    /// The observable of the points.
+    pub observable: String,
+    /// Why the last sweep failed.
+    pub error: Option<String>,
+}
+
+/// Everything the panels draw from (read-only).
+pub struct Snapshot<'a> {
+    /// The scenario the controls show.
+    pub scenario: &'a Scenario,
+    /// The live runs (one, or coupled and uncoupled in overlay mode).
+    pub runs: &'a [RunHistory],
+    /// Their spectra of the analysed observable (aligned with `runs`).
+    pub spectra: &'a [Spectrum],
+    /// Display units.
+    pub units: UnitSystem,
+    /// Line-width factor (presentation mode).
+    pub line_scale: f32,
+    /// Overlay mode.
+    pub overlay: bool,
+    /// Paused.
+    pub paused: bool,
+    /// Continue from the current state on a change.
+    pub continue_on_change: bool,
+    /// Pace, mesh periods per second (`None`: unlimited).
+    pub pace: Option<f64>,
+    /// The bifurcation sweep.
+    pub sweep: &'a SweepView,
+    /// Messages (newest last).
+    pub messages: &'a [Message],
+    /// The preset last loaded.
+    pub preset: Option<&'a str>,
+    /// Presentation mode.
+    pub presentation: bool,
+}
+
+/// A message in the status strip.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Message {
+    /// The text.
+    pub text: String,
+    /// An error (red) rather than a note.
+    pub error: bool,
+}
+
+/// Colour of run `k` (coupled blue, uncoupled orange).
+#[must_use]
+pub fn run_color(k: usize) -> Color32 {
+    const COLORS: [Color32; 3] = [
+        Color32::from_rgb(31, 119, 200),
+        Color32::from_rgb(230, 110, 20),
+        Color32::from_rgb(40, 160, 60),
+    ];
+    COLORS[k % COLORS.len()]
+}
+
+/// Factor and label of an observable's values in `units`.
+#[must_use]
+pub fn value_unit(scales: &Scales, quantity: Quantity, units: UnitSystem) -> (f64, &'static str) {
+    scales.unit(quantity.dimension(), units)
+}
+
+/// Factor and axis label of time in `units` (τ, or t in ms).
+#[must_use]
+pub fn time_axis(scales: &Scales, units: UnitSystem) -> (f64, String) {
+    match units {
+        UnitSystem::Dimensionless => (1.0, "τ = ω_n t".to_string()),
+        UnitSystem::Physical => (1e3 / scales.omega_n, "t [ms]".to_string()),
+    }
+}
+
+/// An axis label such as `y1g [b_c]` or `δ1 [µm]`.
+#[must_use]
+pub fn axis_label(key: &str, unit: &str) -> String {
+    let unit = if unit == "um" { "µm" } else { unit };
+    format!("{key} [{unit}]")
+}
+
+/// Per-pixel-column min/max decimation of `(x, y)` visible in `[x_min, x_max]` (in the data's
+/// own units) into `columns` columns, scaled by `(x_factor, y_factor)` for display.
+#[must_use]
+pub fn decimated_line(
+    x: &[f64],
+    y: &[f64],
+    (x_min, x_max): (f64, f64),
+    columns: usize,
+    (x_factor, y_factor): (f64, f64),
+) -> Vec<PlotPoint> {
+    min_max_per_column(x, y, x_min, x_max, columns)
+        .into_iter()
+        .map(|[a, b]| PlotPoint::new(a * x_factor, b * y_factor))
+        .collect()
+}
+
+/// The phase-portrait pair of an observable: itself and its derivative, or δ1 and δ1'.
+#[must_use]
+pub fn phase_pair(run: &RunHistory, key: &str) -> Option<(usize, usize)> {
+    let observables = &run.info.observables;
+    let find = |q: Quantity| observables.iter().position(|o| o.quantity == q);
+    let primary = run.info.observable_index(key)?;
+    if let Some(derivative) = observables[primary].quantity.derivative()
+        && let Some(d) = find(derivative)
+    {
+        return Some((primary, d));
+    }
+    Some((
+        find(Quantity::Deflection(0))?,
+        find(Quantity::DeflectionRate(0))?,
+    ))
+}
+
+/// A small header row of a panel: its title and CSV/PNG buttons.
+pub fn panel_header(ui: &mut egui::Ui, title: &str, panel: PanelId) -> Command {
+    let mut command = Command::Nothing;
+    ui.horizontal(|ui| {
+        ui.strong(title);
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            if ui
+                .small_button("PNG")
+                .on_hover_text(format!("Save a PNG of the {title} panel"))
+                .clicked()
+            {
+                command = Command::ScreenshotPanel(panel);
+            }
+            if ui
+                .small_button("CSV")
+                .on_hover_text(format!("Export what the {title} panel shows as CSV"))
+                .clicked()
+            {
+                command = Command::ExportCsv(panel);
+            }
+        });
+    });
+    command
+}
+
+/// Grid marks on a 1–2–5 sequence (egui_plot's default is powers of ten only, which leaves
+/// ranges such as ±150 µm or 0.2–1.6 with a single labelled tick).
+#[must_use]
+pub fn grid_1_2_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    let (low, high) = input.bounds;
+    let smallest = input.base_step_size.max(f64::MIN_POSITIVE);
+    if !(high > low) || !smallest.is_finite() {
+        return Vec::new();
+    }
+    let mut decade = 10f64.powf(smallest.log10().floor());
+    let mut steps = Vec::new();
+    while steps.len() < 4 {
+        for m in [1.0, 2.0, 5.0] {
+            let step = m * decade;
+            if step >= smallest && steps.len() < 4 {
+                steps.push(step);
+            }
+        }
+        decade *= 10.0;
+    }
+    let mut marks: Vec<egui_plot::GridMark> = Vec::new();
+    for &step in steps.iter().rev() {
+        let first = (low / step).ceil() as i64;
+        let last = (high / step).floor() as i64;
+        if last - first > 2000 {
+            continue;
+        }
+        for k in first..=last {
+            let value = k as f64 * step;
+            if !marks.iter().any(|m| (m.value - value).abs() < step * 1e-6) {
+                marks.push(egui_plot::GridMark {
+                    value,
+                    step_size: step,
+                });
+            }
+        }
+    }
+    marks
+}
+
+/// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5).
+#[must_use]
+pub fn tick_label(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 12.0) as usize;
+    format!("{:.decimals$}", mark.value)
+}

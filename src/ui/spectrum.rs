@@ -1,0 +1,133 @@
+//! Amplitude spectrum (FFT) of the analysed observable over the newest samples, with the mesh
+//! frequencies marked.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints, VLine};
+
+use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, run_color, value_unit};
+
+/// Samples the live spectrum uses (the newest, a power of two).
+pub const SPECTRUM_SAMPLES: usize = 1 << 14;
+
+/// The spectrum panel.
+pub struct SpectrumPanel {
+    /// Logarithmic amplitude axis (log10).
+    pub log_amplitude: bool,
+    /// Highest frequency shown, in mesh orders of pair 1.
+    pub max_order: f64,
+    lines: Vec<Vec<PlotPoint>>,
+}
+
+impl Default for SpectrumPanel {
+    fn default() -> Self {
+        Self {
+            log_amplitude: true,
+            max_order: 4.0,
+            lines: Vec::new(),
+        }
+    }
+}
+
+impl SpectrumPanel {
+    /// Draws the panel.
+    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let Self {
+            log_amplitude,
+            max_order,
+            lines,
+        } = self;
+        let command = panel_header(ui, "Spectrum (FFT)", PanelId::Spectrum);
+        ui.horizontal(|ui| {
+            ui.checkbox(log_amplitude, "log")
+                .on_hover_text("log10 of the amplitude");
+            ui.add(
+                egui::Slider::new(max_order, 0.5..=32.0)
+                    .logarithmic(true)
+                    .text("× Ω max"),
+            )
+            .on_hover_text("Highest frequency shown, in multiples of pair 1's mesh frequency Ω");
+        });
+        let Some(first) = snap.runs.first() else {
+            return command;
+        };
+        let key = &snap.scenario.run.observable;
+        let scales = first.info.scales();
+        let speed = first.info.coefficients.speed;
+        let (frequency_factor, frequency_label) = match snap.units {
+            crate::model::UnitSystem::Dimensionless => (1.0, "ω / ω_n".to_string()),
+            crate::model::UnitSystem::Physical => {
+                (scales.omega_n / std::f64::consts::TAU, "f [Hz]".to_string())
+            }
+        };
+        let unit = first
+            .info
+            .observable_index(key)
+            .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).1)
+            .unwrap_or("-");
+        lines.clear();
+        let limit = *max_order * speed;
+        for (run, spectrum) in snap.runs.iter().zip(snap.spectra) {
+            let factor = run.info.observable_index(key).map_or(1.0, |i| {
+                value_unit(&scales, run.info.observables[i].quantity, snap.units).0
+            });
+            lines.push(
+                spectrum
+                    .frequency
+                    .iter()
+                    .zip(&spectrum.amplitude)
+                    .skip(1)
+                    .take_while(|(w, _)| **w <= limit)
+                    .map(|(w, a)| {
+                        let a = a * factor;
+                        let y = if *log_amplitude {
+                            a.max(1e-12).log10()
+                        } else {
+                            a
+                        };
+                        PlotPoint::new(w * frequency_factor, y)
+                    })
+                    .collect(),
+            );
+        }
+        let y_label = if *log_amplitude {
+            format!("log10 {}", axis_label(key, unit))
+        } else {
+            axis_label(key, unit)
+        };
+        let width = 1.2 * snap.line_scale;
+        let lines = &*lines;
+        let coupled = first.info.coefficients.meshes.len() > 1;
+        let rho = first.info.coefficients.rho;
+        Plot::new("spectrum")
+            .y_axis_min_width(44.0)
+            .x_grid_spacer(super::shared::grid_1_2_5)
+            .y_grid_spacer(super::shared::grid_1_2_5)
+            .x_axis_formatter(super::shared::tick_label)
+            .y_axis_formatter(super::shared::tick_label)
+            .legend(Legend::default())
+            .x_axis_label(frequency_label)
+            .y_axis_label(y_label)
+            .show(ui, |plot_ui| {
+                plot_ui.vline(
+                    VLine::new("Ω (mesh 1)", speed * frequency_factor)
+                        .color(egui::Color32::GRAY)
+                        .width(0.8),
+                );
+                if coupled || snap.overlay {
+                    plot_ui.vline(
+                        VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
+                            .color(egui::Color32::DARK_GRAY)
+                            .width(0.8),
+                    );
+                }
+                for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
+                    plot_ui.line(
+                        Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
+                            .color(run_color(k))
+                            .width(width),
+                    );
+                }
+            });
+        command
+    }
+}

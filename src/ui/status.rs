@@ -1,0 +1,100 @@
+//! The status strip: per run the classification, λ and its error, the contact regime of each
+//! mesh and the amplitude of the observable; then the newest message.
+
+use egui::{RichText, Ui};
+
+use crate::analysis::Classification;
+
+use super::shared::{Command, Snapshot, run_color, value_unit};
+
+/// The status strip.
+#[derive(Default)]
+pub struct StatusStrip;
+
+/// One run's status as text: "period-1 · λ = −0.012 ± 0.003 · mesh 1: no impact · p-p 3.2 µm".
+#[must_use]
+pub fn status_text(run: &crate::worker::RunHistory, units: crate::model::UnitSystem) -> String {
+    if let Some(message) = &run.diverged {
+        return format!("diverged: {message}");
+    }
+    let Some(status) = &run.status else {
+        return "analysing…".to_string();
+    };
+    let mut parts = vec![status.classification.label()];
+    if let Some((lambda, error)) = status.lyapunov_per_period {
+        parts.push(format!("λ = {lambda:+.4} ± {error:.4} per strobe"));
+    }
+    for (i, regime) in status.contact.iter().enumerate() {
+        parts.push(format!("mesh {}: {regime}", i + 1));
+    }
+    let scales = run.info.scales();
+    if let Some(i) = run.info.observable_index(&status.observable) {
+        let (factor, unit) = value_unit(&scales, run.info.observables[i].quantity, units);
+        let unit = if unit == "um" { "µm" } else { unit };
+        parts.push(format!(
+            "{} p-p {:.4} {unit}",
+            status.observable,
+            status.amplitude * factor
+        ));
+    }
+    parts.join(" · ")
+}
+
+impl StatusStrip {
+    /// Draws the strip.
+    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let mut command = Command::Nothing;
+        ui.horizontal_wrapped(|ui| {
+            let pause = if snap.paused { "Resume" } else { "Pause" };
+            if ui.button(pause).on_hover_text("Pause or resume (space)").clicked() {
+                command = Command::TogglePause;
+            }
+            if ui
+                .button("Reset")
+                .on_hover_text("Restart from the static equilibrium (r)")
+                .clicked()
+            {
+                command = Command::Reset;
+            }
+            if ui
+                .button("Continue")
+                .on_hover_text("Restart from the current state with the current parameters")
+                .clicked()
+            {
+                command = Command::ContinueNow;
+            }
+            ui.separator();
+            for (k, run) in snap.runs.iter().enumerate() {
+                let color = match run.status.as_ref().map(|s| s.classification) {
+                    Some(Classification::Chaotic) => egui::Color32::from_rgb(200, 40, 40),
+                    Some(Classification::Diverged) => ui.visuals().error_fg_color,
+                    _ => ui.visuals().text_color(),
+                };
+                ui.label(RichText::new(format!("{}:", run.info.label)).color(run_color(k)));
+                ui.label(RichText::new(status_text(run, snap.units)).color(color))
+                    .on_hover_text(
+                        run.status
+                            .as_ref()
+                            .map(|s| {
+                                format!(
+                                    "background analysis (transient, record, Lyapunov) took {:.2} s{}",
+                                    s.elapsed.as_secs_f64(),
+                                    s.warnings.iter().map(|w| format!("\nwarning: {w}")).collect::<String>()
+                                )
+                            })
+                            .unwrap_or_default(),
+                    );
+                ui.separator();
+            }
+        });
+        if let Some(message) = snap.messages.last() {
+            let color = if message.error {
+                ui.visuals().error_fg_color
+            } else {
+                ui.visuals().weak_text_color()
+            };
+            ui.label(RichText::new(&message.text).color(color));
+        }
+        command
+    }
+}

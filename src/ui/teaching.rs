@@ -1,0 +1,67 @@
+//! The teaching panel: the model's equations (MODEL.md §4) and what each parameter means.
+
+use egui::{RichText, Ui};
+
+use super::controls::documented_keys;
+
+/// The equations, as MODEL.md §4 writes them.
+pub const EQUATIONS: &str = "\
+Backlash   f_b(x) = x − b  (x > b),  0  (|x| ≤ b),  x + b  (x < −b)
+Excitation k_i(τ) = 1 + ε cos(Ω_i τ),   e_i(τ) = ẽ sin(Ω_i τ)
+Mesh force F_i = k_i(τ) f_b(δ_i) + 2ζ δ_i'
+
+Uncoupled (eq. 2), 3 DOF:
+  δ1 = z1 + y1p − y1g − e1(τ)
+  M1 y1p'' + k̃_s y1p + F1 = 0
+  M2 y1g'' + k̃_s y1g − F1 = 0
+  z1'' = F̃ − F1
+
+Coupled (Lagrange form), 4 DOF:
+  δ2 = z2 + α (y1p − y1g) − e2(τ),   Ω_2 = ρΩ = (7/8) Ω
+  M1 y1p'' + k̃_s y1p + F1 + α F2 = 0
+  M2 y1g'' + k̃_s y1g − F1 − α F2 = 0
+  M_z [z1'', z2'']ᵀ = [F̃ − F1, −F2]ᵀ
+
+Dimensionless: τ = ω_n t, lengths in b_c, forces in k_m b_c,
+ω_n = sqrt(k_m / m_e), Ω = ω_h1 / ω_n (pair 1's mesh frequency).";
+
+/// The teaching panel.
+#[derive(Default)]
+pub struct Teaching;
+
+impl Teaching {
+    /// Draws the panel's contents.
+    pub fn ui(&mut self, ui: &mut Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            ui.heading("The model");
+            ui.label(
+                "Two gear pairs on two shafts. Pair 1 (1p–1g) carries the load; pair 2 (2p–2g) idles \
+                 in mesh. Shaft bending (α) and the output shaft couple them. The teeth separate \
+                 when the deflection δ is inside the backlash b: that non-smooth force is what \
+                 makes the response jump, double its period and turn chaotic.",
+            );
+            ui.add_space(6.0);
+            ui.label(RichText::new(EQUATIONS).monospace());
+            ui.add_space(6.0);
+            ui.heading("Parameters");
+            egui::Grid::new("teaching_keys")
+                .striped(true)
+                .num_columns(3)
+                .show(ui, |ui| {
+                    for spec in documented_keys() {
+                        ui.label(RichText::new(spec.key).monospace());
+                        ui.label(spec.unit);
+                        ui.label(spec.doc);
+                        ui.end_row();
+                    }
+                });
+            ui.add_space(6.0);
+            ui.heading("Reading the panels");
+            ui.label(
+                "Poincaré map: one point per strobe period. One point: period-1. n points: \
+                 period-n. A closed curve: quasi-periodic. A cloud with structure: chaos \
+                 (λ > 0 in the status strip).",
+            );
+        });
+    }
+}

@@ -1,0 +1,138 @@
+//! Time history of the analysed observable: the newest mesh periods (follow mode) or the whole
+//! buffer, decimated to one min/max pair per pixel column.
+
+use egui::Ui;
+use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints};
+
+use super::shared::{
+    Command, PanelId, Snapshot, axis_label, decimated_line, panel_header, run_color, time_axis,
+    value_unit,
+};
+
+/// The time-history panel.
+pub struct TimeHistory {
+    /// Follow the newest samples, showing this many mesh periods.
+    pub follow_periods: f64,
+    /// Show the whole buffer instead.
+    pub whole_buffer: bool,
+    /// Visible τ range of the previous frame (when not following).
+    last_range: Option<(f64, f64)>,
+    /// Decimated lines of the current frame, one per run.
+    lines: Vec<Vec<PlotPoint>>,
+    /// Points drawn last frame (after decimation) and samples they stand for.
+    pub drawn: (usize, usize),
+}
+
+impl Default for TimeHistory {
+    fn default() -> Self {
+        Self {
+            follow_periods: 16.0,
+            whole_buffer: false,
+            last_range: None,
+            lines: Vec::new(),
+            drawn: (0, 0),
+        }
+    }
+}
+
+impl TimeHistory {
+    /// Draws the panel.
+    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let Self {
+            follow_periods,
+            whole_buffer,
+            last_range,
+            lines,
+            drawn,
+        } = self;
+        let command = panel_header(ui, "Time history", PanelId::TimeHistory);
+        let key = &snap.scenario.run.observable;
+        ui.horizontal(|ui| {
+            ui.checkbox(whole_buffer, "Whole buffer")
+                .on_hover_text("Show every kept sample (up to 2^18 per run), decimated per pixel");
+            ui.add_enabled(
+                !*whole_buffer,
+                egui::Slider::new(follow_periods, 1.0..=512.0)
+                    .logarithmic(true)
+                    .text("periods shown"),
+            )
+            .on_hover_text("Follow mode: how many mesh periods of pair 1 the window shows");
+        });
+        let Some(first) = snap.runs.first() else {
+            ui.label("waiting for the worker…");
+            return command;
+        };
+        let scales = first.info.scales();
+        let (time_factor, time_label) = time_axis(&scales, snap.units);
+        let unit = first
+            .info
+            .observable_index(key)
+            .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).1)
+            .unwrap_or("-");
+        let columns = (ui.available_width() * ui.ctx().pixels_per_point()).max(1.0) as usize;
+        let newest = snap
+            .runs
+            .iter()
+            .filter_map(|r| r.tau.as_slice().last().copied())
+            .fold(f64::NEG_INFINITY, f64::max);
+        let oldest = snap
+            .runs
+            .iter()
+            .filter_map(|r| r.tau.as_slice().first().copied())
+            .fold(f64::INFINITY, f64::min);
+        let period = std::f64::consts::TAU / first.info.coefficients.speed;
+        let following = !*whole_buffer;
+        let range = if *whole_buffer {
+            (oldest, newest)
+        } else if following {
+            (newest - *follow_periods * period, newest)
+        } else {
+            last_range.unwrap_or((oldest, newest))
+        };
+        lines.clear();
+        let mut samples = 0;
+        for run in snap.runs {
+            let Some(index) = run.info.observable_index(key) else {
+                lines.push(Vec::new());
+                continue;
+            };
+            let (factor, _) = value_unit(&scales, run.info.observables[index].quantity, snap.units);
+            samples += run.tau.len();
+            lines.push(decimated_line(
+                run.tau.as_slice(),
+                run.column(index),
+                range,
+                columns,
+                (time_factor, factor),
+            ));
+        }
+        *drawn = (lines.iter().map(Vec::len).sum(), samples);
+        let width = 1.5 * snap.line_scale;
+        let lines = &*lines;
+        let response = Plot::new("time_history")
+            .y_axis_min_width(44.0)
+            .x_grid_spacer(super::shared::grid_1_2_5)
+            .y_grid_spacer(super::shared::grid_1_2_5)
+            .x_axis_formatter(super::shared::tick_label)
+            .y_axis_formatter(super::shared::tick_label)
+            .legend(Legend::default())
+            .x_axis_label(time_label)
+            .y_axis_label(axis_label(key, unit))
+            .auto_bounds([following, true])
+            .show(ui, |plot_ui| {
+                if following && newest.is_finite() {
+                    plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
+                }
+                for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
+                    plot_ui.line(
+                        Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
+                            .color(run_color(k))
+                            .width(width),
+                    );
+                }
+            });
+        let bounds = response.transform.bounds();
+        *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));
+        command
+    }
+}

@@ -1,0 +1,337 @@
+//! The samples a live run has streamed so far, in bounded ring buffers, and what the panels and
+//! the exports derive from them.
+//!
+//! Memory bound: every series (τ and each observable) keeps the last [`HISTORY_CAP`] samples;
+//! the strobe list keeps the last [`STROBE_CAP`] Poincaré samples. A buffer compacts when it
+//! holds a quarter more than its cap, so a series never holds more than `1.25 · cap` values and
+//! stays one contiguous slice (plots borrow it without copying). A coupled run (15 observables
+//! plus τ) therefore stays below 16 · 1.25 · 2^18 · 8 B ≈ 42 MB however long it runs; the
+//! overlay mode (two runs) below ≈ 70 MB.
+
+use std::time::Duration;
+
+use crate::analysis::{Classification, Spectrum, amplitude_spectrum};
+use crate::export;
+use crate::model::observables::Scales;
+use crate::model::{Coefficients, Observable};
+use crate::scenario::Scenario;
+use crate::simulation::{Chunk, RunReport};
+
+/// Samples kept per series: 2^18 (1024 mesh periods at 256 steps per period).
+pub const HISTORY_CAP: usize = 1 << 18;
+
+/// Poincaré (strobe) samples kept per run: 2^16.
+pub const STROBE_CAP: usize = 1 << 16;
+
+/// A bounded buffer that keeps the newest `cap` values as one contiguous slice.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ring<T> {
+    data: Vec<T>,
+    cap: usize,
+    dropped: u64,
+}
+
+impl<T: Clone> Ring<T> {
+    /// An empty buffer keeping the last `cap` values (at least 1).
+    #[must_use]
+    pub fn with_cap(cap: usize) -> Self {
+        Self {
+            data: Vec::new(),
+            cap: cap.max(1),
+            dropped: 0,
+        }
+    }
+
+    /// Appends values, dropping the oldest beyond the cap.
+    pub fn extend_from_slice(&mut self, values: &[T]) {
+        self.data.extend_from_slice(values);
+        self.compact();
+    }
+
+    /// Appends one value.
+    pub fn push(&mut self, value: T) {
+        self.data.push(value);
+        self.compact();
+    }
+
+    fn compact(&mut self) {
+        if self.data.len() > self.cap + self.cap / 4 {
+            let excess = self.data.len() - self.cap;
+            self.data.drain(..excess);
+            self.dropped += excess as u64;
+        }
+    }
+
+    /// The kept values, oldest first.
+    #[must_use]
+    pub fn as_slice(&self) -> &[T] {
+        &self.data
+    }
+
+    /// Number of kept values.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.data.len()
+    }
+
+    /// Whether nothing is kept.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.data.is_empty()
+    }
+
+    /// Values dropped so far to respect the cap.
+    #[must_use]
+    pub fn dropped(&self) -> u64 {
+        self.dropped
+    }
+
+    /// The cap.
+    #[must_use]
+    pub fn cap(&self) -> usize {
+        self.cap
+    }
+
+    /// The most memory this buffer can hold, in values.
+    #[must_use]
+    pub fn max_len(&self) -> usize {
+        self.cap + self.cap / 4
+    }
+}
+
+/// One strobe sample: grid index, τ and every observable (dimensionless).
+pub type StrobeSample = (u64, f64, Vec<f64>);
+
+/// What the worker says about a run when it starts.
+#[derive(Debug, Clone)]
+pub struct RunInfo {
+    /// "coupled", "uncoupled" or the model's description.
+    pub label: String,
+    /// The scenario the run integrates.
+    pub scenario: Scenario,
+    /// Its dimensionless coefficients.
+    pub coefficients: Coefficients,
+    /// The model's observables (the columns of each chunk).
+    pub observables: Vec<Observable>,
+    /// Step size h (τ).
+    pub step: f64,
+    /// Strobe period (τ).
+    pub strobe_period: f64,
+    /// Kept-sample stride of the chunks (grid steps).
+    pub stride: u64,
+}
+
+impl RunInfo {
+    /// Display scales (b_c, ω_n, k_m b_c) of this run.
+    #[must_use]
+    pub fn scales(&self) -> Scales {
+        let p = &self.scenario.params;
+        export::scales(&self.coefficients, p.reference_length, p.mesh_stiffness)
+    }
+
+    /// Index of the observable called `key`.
+    #[must_use]
+    pub fn observable_index(&self, key: &str) -> Option<usize> {
+        self.observables.iter().position(|o| o.key == key)
+    }
+}
+
+/// The background analysis of a run (from [`crate::simulation::run`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Status {
+    /// The response.
+    pub classification: Classification,
+    /// λ and its standard error per strobe period, if computed.
+    pub lyapunov_per_period: Option<(f64, f64)>,
+    /// Contact regime of each mesh ("no impact", "double-sided impact", …).
+    pub contact: Vec<String>,
+    /// Peak-to-peak of the analysed observable over the recorded window (dimensionless).
+    pub amplitude: f64,
+    /// Key of the analysed observable.
+    pub observable: String,
+    /// Wall time of the analysis.
+    pub elapsed: Duration,
+    /// Warnings of the run (coarse steps, …).
+    pub warnings: Vec<String>,
+}
+
+impl Status {
+    /// The status of a finished run.
+    #[must_use]
+    pub fn of(report: &RunReport) -> Self {
+        Self {
+            classification: report.classification,
+            lyapunov_per_period: report.lyapunov_per_period(),
+            contact: report
+                .contact
+                .iter()
+                .map(|c| c.regime.label().to_string())
+                .collect(),
+            amplitude: report
+                .history
+                .stats
+                .get(report.observable)
+                .map_or(f64::NAN, |s| s.peak_to_peak()),
+            observable: report.observables[report.observable].key.clone(),
+            elapsed: report.elapsed,
+            warnings: report.warnings.clone(),
+        }
+    }
+}
+
+/// The streamed samples of one run.
+#[derive(Debug, Clone)]
+pub struct RunHistory {
+    /// What runs.
+    pub info: RunInfo,
+    /// τ of each kept sample.
+    pub tau: Ring<f64>,
+    /// One buffer per observable, aligned with `tau`.
+    pub columns: Vec<Ring<f64>>,
+    /// Poincaré samples.
+    pub strobes: Ring<StrobeSample>,
+    /// Why the run stopped, if it diverged.
+    pub diverged: Option<String>,
+    /// The background analysis, once it has finished.
+    pub status: Option<Status>,
+    /// Grid steps streamed so far.
+    pub samples_received: u64,
+}
+
+impl RunHistory {
+    /// An empty history of a run.
+    #[must_use]
+    pub fn new(info: RunInfo) -> Self {
+        Self::with_caps(info, HISTORY_CAP, STROBE_CAP)
+    }
+
+    /// An empty history with other caps (tests).
+    #[must_use]
+    pub fn with_caps(info: RunInfo, history_cap: usize, strobe_cap: usize) -> Self {
+        let columns = vec![Ring::with_cap(history_cap); info.observables.len()];
+        Self {
+            info,
+            tau: Ring::with_cap(history_cap),
+            columns,
+            strobes: Ring::with_cap(strobe_cap),
+            diverged: None,
+            status: None,
+            samples_received: 0,
+        }
+    }
+
+    /// Appends a chunk.
+    pub fn absorb(&mut self, chunk: Chunk) {
+        let Chunk {
+            tau,
+            values,
+            strobes,
+            diverged,
+            ..
+        } = chunk;
+        self.samples_received += tau.len() as u64;
+        self.tau.extend_from_slice(&tau);
+        for (ring, column) in self.columns.iter_mut().zip(&values) {
+            ring.extend_from_slice(column);
+        }
+        for strobe in strobes {
+            self.strobes.push(strobe);
+        }
+        if let Some(e) = diverged {
+            self.diverged = Some(e.to_string());
+        }
+    }
+
+    /// The kept samples of one observable.
+    #[must_use]
+    pub fn column(&self, index: usize) -> &[f64] {
+        self.columns.get(index).map_or(&[], Ring::as_slice)
+    }
+
+    /// The kept samples as an engine chunk (what [`export::history_csv`] and
+    /// [`export::poincare_csv`] read).
+    #[must_use]
+    pub fn chunk(&self) -> Chunk {
+        Chunk {
+            tau: self.tau.as_slice().to_vec(),
+            values: self.columns.iter().map(|c| c.as_slice().to_vec()).collect(),
+            strobes: self.strobes.as_slice().to_vec(),
+            ..Chunk::default()
+        }
+    }
+
+    /// Amplitude spectrum of observable `index` over the newest `max_len` samples (rounded
+    /// down to a power of two), with the scenario's window.
+    #[must_use]
+    pub fn spectrum(&self, index: usize, max_len: usize) -> Spectrum {
+        let column = self.column(index);
+        let len = column.len().min(max_len);
+        let len = if len < 2 {
+            len
+        } else {
+            1 << (usize::BITS - 1 - len.leading_zeros())
+        };
+        let signal = &column[column.len() - len..];
+        amplitude_spectrum(
+            signal,
+            self.info.step * self.info.stride as f64,
+            self.info.scenario.run.window,
+            true,
+        )
+    }
+
+    /// The kept samples as a run report, so the engine's own export functions write them.
+    /// Only the fields those functions read are meaningful; `spectrum` is the one given.
+    #[must_use]
+    pub fn report(&self, spectrum: Spectrum) -> RunReport {
+        let info = &self.info;
+        let observable = info
+            .observable_index(&info.scenario.run.observable)
+            .unwrap_or(0);
+        RunReport {
+            scenario: info.scenario.clone(),
+            coefficients: info.coefficients.clone(),
+            observables: info.observables.clone(),
+            observable,
+            history: self.chunk(),
+            peaks: spectrum.peaks(5),
+            spectrum,
+            lyapunov: None,
+            strobe_period: info.strobe_period,
+            classification: self
+                .status
+                .as_ref()
+                .map_or(Classification::QuasiPeriodic, |s| s.classification),
+            contact: Vec::new(),
+            diverged: None,
+            cancelled: false,
+            elapsed: Duration::ZERO,
+            warnings: Vec::new(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ring_keeps_the_newest_values_and_stays_bounded() {
+        let mut ring = Ring::with_cap(8);
+        for k in 0..1000 {
+            ring.push(k);
+            assert!(ring.len() <= ring.max_len());
+        }
+        let kept = ring.as_slice();
+        assert_eq!(kept.last(), Some(&999));
+        assert!(kept.windows(2).all(|w| w[1] == w[0] + 1));
+        assert_eq!(ring.dropped() + ring.len() as u64, 1000);
+    }
+
+    #[test]
+    fn ring_extend_larger_than_cap_keeps_the_tail() {
+        let mut ring = Ring::with_cap(4);
+        ring.extend_from_slice(&[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
+        assert_eq!(ring.as_slice(), &[7, 8, 9, 10]);
+    }
+}

@@ -1,0 +1,753 @@
+//! A background thread that integrates the live scenario and streams its samples, with no
+//! window dependency (the GUI, the tests and a CLI can all drive it).
+//!
+//! [`Cmd`] goes in and [`Event`] comes out over `std::sync::mpsc`; after every event the worker
+//! calls the `wake` closure it was given (the GUI passes `move || ctx.request_repaint()`).
+//! Every start carries a generation number chosen by the caller, and every event carries the
+//! generation it belongs to, so chunks still in the channel after a restart are recognised and
+//! dropped. The worker checks for commands between chunks of at most a few milliseconds, so a
+//! restart takes effect within one frame. A panic inside the worker is caught and reported as
+//! [`Event::Panicked`]; the thread stays alive and waits for the next start.
+//!
+//! Besides streaming, each start launches the full analysis of the scenario
+//! ([`crate::simulation::run`]: classification, λ, contact regime) on a helper thread, and a
+//! sweep ([`crate::sweep::sweep`]) can run on another; both are cancelled by the next start or
+//! sweep.
+
+pub mod history;
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::model::Coefficients;
+use crate::scenario::Scenario;
+use crate::simulation::{self, Chunk, Monitor, Session, Stage};
+use crate::sweep::{self, SweepPoint, SweepSpec};
+
+pub use history::{HISTORY_CAP, Ring, RunHistory, RunInfo, STROBE_CAP, Status};
+
+/// The closure the worker calls after each event.
+pub type Wake = Arc<dyn Fn() + Send + Sync>;
+
+/// Where a (re)start begins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StartFrom {
+    /// The static equilibrium (MODEL.md §4, initial state).
+    #[default]
+    Equilibrium,
+    /// The current state of the running sessions ("continue"), when the model keeps its shape.
+    Current,
+}
+
+/// What the worker is asked to do.
+#[derive(Debug, Clone)]
+pub enum Cmd {
+    /// (Re)start the live run: one session, or two (coupled and uncoupled) with `overlay`.
+    Start {
+        /// Generation of the new run; events of older generations are stale.
+        generation: u64,
+        /// The scenario.
+        scenario: Scenario,
+        /// Run the coupled and the uncoupled model side by side.
+        overlay: bool,
+        /// Where to begin.
+        from: StartFrom,
+    },
+    /// Stop integrating (the sessions are kept).
+    Pause,
+    /// Continue integrating.
+    Resume,
+    /// Wall-clock pace in mesh periods per second (`None`: as fast as possible).
+    Pace(Option<f64>),
+    /// Compute a bifurcation diagram in the background.
+    Sweep {
+        /// Generation of the sweep.
+        generation: u64,
+        /// Base scenario.
+        scenario: Scenario,
+        /// What to sweep.
+        spec: SweepSpec,
+    },
+    /// Cancel a running sweep.
+    CancelSweep,
+    /// Panic inside the worker (to test that the panic is reported and survived).
+    #[doc(hidden)]
+    Panic,
+    /// End the thread.
+    Shutdown,
+}
+
+/// What the worker reports.
+#[derive(Debug, Clone)]
+pub enum Event {
+    /// A run started; `runs[i]` describes run `i` of the chunks that follow.
+    Started {
+        /// Generation.
+        generation: u64,
+        /// One entry per session.
+        runs: Vec<RunInfo>,
+        /// Set when a "continue" fell back to the equilibrium (with the reason).
+        note: Option<String>,
+    },
+    /// Samples of run `run`.
+    Chunk {
+        /// Generation.
+        generation: u64,
+        /// Index into `Started::runs`.
+        run: usize,
+        /// The samples.
+        chunk: Chunk,
+    },
+    /// The background analysis of run `run` finished.
+    Status {
+        /// Generation.
+        generation: u64,
+        /// Index into `Started::runs`.
+        run: usize,
+        /// The result.
+        status: Status,
+    },
+    /// Run `run` diverged; it stopped, the others go on.
+    Diverged {
+        /// Generation.
+        generation: u64,
+        /// Index into `Started::runs`.
+        run: usize,
+        /// The solver's message (where and how far).
+        message: String,
+    },
+    /// The scenario could not start (unknown observable, bad state, …).
+    Failed {
+        /// Generation.
+        generation: u64,
+        /// What is wrong.
+        message: String,
+    },
+    /// A panic inside the worker or one of its helper threads; the run stopped.
+    Panicked {
+        /// The panic message.
+        message: String,
+    },
+    /// Pause state changed.
+    Paused(bool),
+    /// Sweep progress, `fraction ∈ [0, 1]`.
+    SweepProgress {
+        /// Generation of the sweep.
+        generation: u64,
+        /// Done so far.
+        fraction: f64,
+    },
+    /// The sweep finished (or was cancelled, with the points done so far).
+    SweepDone {
+        /// Generation of the sweep.
+        generation: u64,
+        /// The points.
+        points: Vec<SweepPoint>,
+    },
+    /// The sweep could not run.
+    SweepFailed {
+        /// Generation of the sweep.
+        generation: u64,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// The caller's handle: sends commands, receives events, joins the thread on drop.
+pub struct Worker {
+    commands: Sender<Cmd>,
+    events: Receiver<Event>,
+    thread: Option<JoinHandle<()>>,
+    generation: u64,
+    sweep_generation: u64,
+}
+
+impl Worker {
+    /// Starts the thread; it waits for [`Cmd::Start`]. `wake` is called after each event.
+    #[must_use]
+    pub fn spawn(wake: impl Fn() + Send + Sync + 'static) -> Self {
+        let (commands, command_rx) = mpsc::channel();
+        let (event_tx, events) = mpsc::channel();
+        let wake: Wake = Arc::new(wake);
+        let outbox = Outbox {
+            events: event_tx,
+            wake,
+        };
+        let thread = std::thread::Builder::new()
+            .name("geardyn-worker".into())
+            .spawn(move || Live::new(outbox).serve(&command_rx))
+            .ok();
+        Self {
+            commands,
+            events,
+            thread,
+            generation: 0,
+            sweep_generation: 0,
+        }
+    }
+
+    /// Sends a command (ignored once the thread has ended).
+    pub fn send(&self, cmd: Cmd) {
+        let _ = self.commands.send(cmd);
+    }
+
+    /// Restarts the live run with a new generation, which it returns.
+    pub fn start(&mut self, scenario: &Scenario, overlay: bool, from: StartFrom) -> u64 {
+        self.generation += 1;
+        self.send(Cmd::Start {
+            generation: self.generation,
+            scenario: scenario.clone(),
+            overlay,
+            from,
+        });
+        self.generation
+    }
+
+    /// Starts a sweep with a new sweep generation, which it returns.
+    pub fn sweep(&mut self, scenario: &Scenario, spec: SweepSpec) -> u64 {
+        self.sweep_generation += 1;
+        self.send(Cmd::Sweep {
+            generation: self.sweep_generation,
+            scenario: scenario.clone(),
+            spec,
+        });
+        self.sweep_generation
+    }
+
+    /// Generation of the latest start.
+    #[must_use]
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Generation of the latest sweep.
+    #[must_use]
+    pub fn sweep_generation(&self) -> u64 {
+        self.sweep_generation
+    }
+
+    /// The next event, if one is waiting (never blocks).
+    #[must_use]
+    pub fn try_recv(&self) -> Option<Event> {
+        self.events.try_recv().ok()
+    }
+
+    /// The next event, waiting at most `timeout` (for tests and the command line).
+    #[must_use]
+    pub fn recv_timeout(&self, timeout: Duration) -> Option<Event> {
+        self.events.recv_timeout(timeout).ok()
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.send(Cmd::Shutdown);
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+/// The sending side: events plus the wake call.
+#[derive(Clone)]
+struct Outbox {
+    events: Sender<Event>,
+    wake: Wake,
+}
+
+impl Outbox {
+    fn send(&self, event: Event) {
+        let _ = self.events.send(event);
+        (self.wake)();
+    }
+}
+
+/// Cancels a helper thread and reports its progress.
+struct HelperMonitor {
+    cancel: Arc<AtomicBool>,
+    progress: Option<(Outbox, u64, AtomicU32)>,
+}
+
+impl Monitor for HelperMonitor {
+    fn cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+
+    fn progress(&self, _stage: Stage, fraction: f64) {
+        if let Some((outbox, generation, last)) = &self.progress {
+            let percent = (fraction * 100.0).floor() as u32;
+            if last.fetch_max(percent, Ordering::Relaxed) < percent {
+                outbox.send(Event::SweepProgress {
+                    generation: *generation,
+                    fraction,
+                });
+            }
+        }
+    }
+}
+
+/// A panic payload as text.
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_string()
+    }
+}
+
+/// One live session and its progress through the transient.
+struct Stream {
+    session: Session,
+    transient_left: u64,
+    stopped: bool,
+}
+
+/// The worker thread's state.
+struct Live {
+    outbox: Outbox,
+    generation: u64,
+    streams: Vec<Stream>,
+    paused: bool,
+    pace: Option<f64>,
+    paced_since: Instant,
+    paced_periods: f64,
+    analysis_cancel: Arc<AtomicBool>,
+    sweep_cancel: Arc<AtomicBool>,
+    /// Last scenarios started (kept for "continue").
+    scenarios: Vec<Scenario>,
+    /// Serialises helper analyses so at most one `simulation::run` per stream is in flight.
+    helpers: Arc<Mutex<()>>,
+}
+
+/// Default pace: mesh periods per second of wall time.
+pub const DEFAULT_PACE: f64 = 5000.0;
+
+impl Live {
+    fn new(outbox: Outbox) -> Self {
+        Self {
+            outbox,
+            generation: 0,
+            streams: Vec::new(),
+            paused: false,
+            pace: Some(DEFAULT_PACE),
+            paced_since: Instant::now(),
+            paced_periods: 0.0,
+            analysis_cancel: Arc::new(AtomicBool::new(false)),
+            sweep_cancel: Arc::new(AtomicBool::new(false)),
+            scenarios: Vec::new(),
+            helpers: Arc::new(Mutex::new(())),
+        }
+    }
+
+    fn running(&self) -> bool {
+        !self.paused && self.streams.iter().any(|s| !s.stopped)
+    }
+
+    /// The command loop: blocks while idle, polls between chunks while running.
+    fn serve(mut self, commands: &Receiver<Cmd>) {
+        loop {
+            let next = if self.running() {
+                match self.pace_delay() {
+                    Some(delay) => match commands.recv_timeout(delay) {
+                        Ok(cmd) => Some(cmd),
+                        Err(RecvTimeoutError::Timeout) => None,
+                        Err(RecvTimeoutError::Disconnected) => return,
+                    },
+                    None => match commands.try_recv() {
+                        Ok(cmd) => Some(cmd),
+                        Err(TryRecvError::Empty) => None,
+                        Err(TryRecvError::Disconnected) => return,
+                    },
+                }
+            } else {
+                match commands.recv() {
+                    Ok(cmd) => Some(cmd),
+                    Err(_) => return,
+                }
+            };
+            let outcome = catch_unwind(AssertUnwindSafe(|| match next {
+                Some(Cmd::Shutdown) => false,
+                Some(cmd) => {
+                    self.handle(cmd);
+                    true
+                }
+                None => {
+                    self.step_streams();
+                    true
+                }
+            }));
+            match outcome {
+                Ok(true) => {}
+                Ok(false) => break,
+                Err(payload) => {
+                    self.streams.clear();
+                    self.outbox.send(Event::Panicked {
+                        message: panic_message(payload.as_ref()),
+                    });
+                }
+            }
+        }
+        self.analysis_cancel.store(true, Ordering::Relaxed);
+        self.sweep_cancel.store(true, Ordering::Relaxed);
+    }
+
+    /// How long to wait before the next chunk to hold the pace, if at all.
+    fn pace_delay(&self) -> Option<Duration> {
+        let pace = self.pace?;
+        let due = self.paced_periods / pace;
+        let elapsed = self.paced_since.elapsed().as_secs_f64();
+        (due > elapsed).then(|| Duration::from_secs_f64((due - elapsed).min(0.05)))
+    }
+
+    fn restart_pace(&mut self) {
+        self.paced_since = Instant::now();
+        self.paced_periods = 0.0;
+    }
+
+    fn handle(&mut self, cmd: Cmd) {
+        match cmd {
+            Cmd::Start {
+                generation,
+                scenario,
+                overlay,
+                from,
+            } => self.start(generation, &scenario, overlay, from),
+            Cmd::Pause => {
+                self.paused = true;
+                self.outbox.send(Event::Paused(true));
+            }
+            Cmd::Resume => {
+                self.paused = false;
+                self.restart_pace();
+                self.outbox.send(Event::Paused(false));
+            }
+            Cmd::Pace(pace) => {
+                self.pace = pace.filter(|p| p.is_finite() && *p > 0.0);
+                self.restart_pace();
+            }
+            Cmd::Sweep {
+                generation,
+                scenario,
+                spec,
+            } => self.start_sweep(generation, scenario, spec),
+            Cmd::CancelSweep => self.sweep_cancel.store(true, Ordering::Relaxed),
+            Cmd::Panic => panic!("panic requested by Cmd::Panic"),
+            Cmd::Shutdown => {}
+        }
+    }
+
+    /// The scenarios of the runs: the scenario itself, or its coupled and uncoupled forms.
+    fn scenarios_of(scenario: &Scenario, overlay: bool) -> Vec<(String, Scenario)> {
+        if !overlay {
+            let label = Coefficients::new(&scenario.params).model.describe();
+            return vec![(label, scenario.clone())];
+        }
+        let mut coupled = scenario.clone();
+        coupled.params.coupled = true;
+        let mut uncoupled = scenario.clone();
+        uncoupled.params.coupled = false;
+        vec![
+            ("coupled".to_string(), coupled),
+            ("uncoupled".to_string(), uncoupled),
+        ]
+    }
+
+    fn start(&mut self, generation: u64, scenario: &Scenario, overlay: bool, from: StartFrom) {
+        self.analysis_cancel.store(true, Ordering::Relaxed);
+        self.analysis_cancel = Arc::new(AtomicBool::new(false));
+        self.generation = generation;
+        let previous = std::mem::take(&mut self.streams);
+        let mut note = None;
+        let mut streams = Vec::new();
+        let mut infos = Vec::new();
+        let mut scenarios = Vec::new();
+        for (k, (label, mut scenario)) in Self::scenarios_of(scenario, overlay)
+            .into_iter()
+            .enumerate()
+        {
+            // The uncoupled model has no pair-2 observables: fall back to δ1.
+            if !scenario.params.coupled && scenario.run.observable.ends_with('2') {
+                scenario.run.observable = "delta1".to_string();
+            }
+            let resumed = match (from, previous.get(k)) {
+                (StartFrom::Current, Some(old)) if !old.stopped => {
+                    let state = old.session.state();
+                    match Session::resume(&scenario, &state, old.session.index()) {
+                        Ok(session) => Some(session),
+                        Err(e) => {
+                            note = Some(format!(
+                                "cannot continue ({e}); restarted from the equilibrium"
+                            ));
+                            None
+                        }
+                    }
+                }
+                (StartFrom::Current, _) => {
+                    note = Some("nothing to continue from; started from the equilibrium".into());
+                    None
+                }
+                _ => None,
+            };
+            let session = match resumed.map_or_else(|| Session::new(&scenario), Ok) {
+                Ok(session) => session,
+                Err(e) => {
+                    self.outbox.send(Event::Failed {
+                        generation,
+                        message: e.to_string(),
+                    });
+                    self.streams.clear();
+                    return;
+                }
+            };
+            let strobe = session.strobe_steps(scenario.run.strobe);
+            infos.push(RunInfo {
+                label,
+                scenario: scenario.clone(),
+                coefficients: session.coefficients().clone(),
+                observables: session.model().observables(),
+                step: session.step_size(),
+                strobe_period: strobe as f64 * session.step_size(),
+                stride: 1,
+            });
+            let transient_left = u64::from(scenario.run.steps_per_period)
+                * u64::from(scenario.run.transient_periods);
+            streams.push(Stream {
+                session,
+                transient_left,
+                stopped: false,
+            });
+            scenarios.push(scenario);
+        }
+        self.streams = streams;
+        self.scenarios = scenarios.clone();
+        self.restart_pace();
+        self.outbox.send(Event::Started {
+            generation,
+            runs: infos,
+            note,
+        });
+        for (run, scenario) in scenarios.into_iter().enumerate() {
+            self.spawn_analysis(generation, run, scenario);
+        }
+    }
+
+    /// The status strip's analysis of one run, on a helper thread.
+    fn spawn_analysis(&self, generation: u64, run: usize, scenario: Scenario) {
+        let outbox = self.outbox.clone();
+        let cancel = self.analysis_cancel.clone();
+        let helpers = self.helpers.clone();
+        let spawned = std::thread::Builder::new()
+            .name("geardyn-analysis".into())
+            .spawn(move || {
+                let monitor = HelperMonitor {
+                    cancel,
+                    progress: None,
+                };
+                let result = catch_unwind(AssertUnwindSafe(|| {
+                    // One analysis at a time per helper slot: a cancelled one ends within a chunk.
+                    let _slot = helpers.lock();
+                    if monitor.cancelled() {
+                        return None;
+                    }
+                    Some(simulation::run(&scenario, &monitor))
+                }));
+                match result {
+                    Ok(Some(Ok(report))) if !report.cancelled => outbox.send(Event::Status {
+                        generation,
+                        run,
+                        status: Status::of(&report),
+                    }),
+                    Ok(Some(Err(e))) => outbox.send(Event::Failed {
+                        generation,
+                        message: e.to_string(),
+                    }),
+                    Ok(_) => {}
+                    Err(payload) => outbox.send(Event::Panicked {
+                        message: panic_message(payload.as_ref()),
+                    }),
+                }
+            });
+        if let Err(e) = spawned {
+            self.outbox.send(Event::Failed {
+                generation,
+                message: format!("cannot start the analysis thread: {e}"),
+            });
+        }
+    }
+
+    fn start_sweep(&mut self, generation: u64, scenario: Scenario, spec: SweepSpec) {
+        self.sweep_cancel.store(true, Ordering::Relaxed);
+        self.sweep_cancel = Arc::new(AtomicBool::new(false));
+        let outbox = self.outbox.clone();
+        let cancel = self.sweep_cancel.clone();
+        let spawned = std::thread::Builder::new()
+            .name("geardyn-sweep".into())
+            .spawn(move || {
+                let monitor = HelperMonitor {
+                    cancel,
+                    progress: Some((outbox.clone(), generation, AtomicU32::new(0))),
+                };
+                let result = catch_unwind(AssertUnwindSafe(|| {
+                    sweep::sweep(&scenario, &spec, &monitor)
+                }));
+                match result {
+                    Ok(Ok(points)) => outbox.send(Event::SweepDone { generation, points }),
+                    Ok(Err(e)) => outbox.send(Event::SweepFailed {
+                        generation,
+                        message: e.to_string(),
+                    }),
+                    Err(payload) => outbox.send(Event::SweepFailed {
+                        generation,
+                        message: format!("the sweep panicked: {}", panic_message(payload.as_ref())),
+                    }),
+                }
+            });
+        if let Err(e) = spawned {
+            self.outbox.send(Event::SweepFailed {
+                generation,
+                message: format!("cannot start the sweep thread: {e}"),
+            });
+        }
+    }
+
+    /// Advances every stream by one chunk (a few milliseconds of work).
+    fn step_streams(&mut self) {
+        let generation = self.generation;
+        let mut periods = 0.0_f64;
+        for (run, stream) in self.streams.iter_mut().enumerate() {
+            if stream.stopped {
+                continue;
+            }
+            let settings = stream.session.settings();
+            let per_period = u64::from(settings.steps_per_period).max(1);
+            let common = stream
+                .session
+                .strobe_steps(crate::analysis::Strobe::Common)
+                .max(per_period);
+            // At least 8 mesh periods and one common period per chunk.
+            let steps = common.max(8 * per_period);
+            if stream.transient_left > 0 {
+                let n = stream.transient_left.min(steps * 16);
+                if let Err(e) = stream.session.advance(n) {
+                    stream.stopped = true;
+                    self.outbox.send(Event::Diverged {
+                        generation,
+                        run,
+                        message: e.to_string(),
+                    });
+                }
+                stream.transient_left -= n;
+                continue;
+            }
+            let chunk = stream.session.record(steps, 1);
+            periods = periods.max(steps as f64 / per_period as f64);
+            let diverged = chunk.diverged.as_ref().map(ToString::to_string);
+            self.outbox.send(Event::Chunk {
+                generation,
+                run,
+                chunk,
+            });
+            if let Some(message) = diverged {
+                stream.stopped = true;
+                self.outbox.send(Event::Diverged {
+                    generation,
+                    run,
+                    message,
+                });
+            }
+        }
+        self.paced_periods += periods;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quick(coupled: bool) -> Scenario {
+        crate::scenario::preset("paper-fig4")
+            .and_then(|s| {
+                s.with_assignments(&[
+                    format!("coupled={coupled}"),
+                    "transient_periods=2".into(),
+                    "record_periods=4".into(),
+                    "lyapunov_periods=0".into(),
+                    "steps_per_period=64".into(),
+                ])
+            })
+            .unwrap_or_default()
+    }
+
+    fn next_matching(worker: &Worker, mut want: impl FnMut(&Event) -> bool) -> Option<Event> {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        while Instant::now() < deadline {
+            if let Some(e) = worker.recv_timeout(Duration::from_millis(100))
+                && want(&e)
+            {
+                return Some(e);
+            }
+        }
+        None
+    }
+
+    #[test]
+    fn a_start_streams_chunks_of_its_generation() {
+        let mut worker = Worker::spawn(|| {});
+        worker.send(Cmd::Pace(None));
+        let generation = worker.start(&quick(true), false, StartFrom::Equilibrium);
+        let started = next_matching(&worker, |e| matches!(e, Event::Started { .. }));
+        let Some(Event::Started { runs, .. }) = started else {
+            panic!("no start event");
+        };
+        assert_eq!(runs.len(), 1);
+        assert_eq!(runs[0].observables.len(), 15);
+        let chunk = next_matching(&worker, |e| matches!(e, Event::Chunk { .. }));
+        assert!(matches!(chunk, Some(Event::Chunk { generation: g, .. }) if g == generation));
+    }
+
+    #[test]
+    fn overlay_runs_a_coupled_and_an_uncoupled_session() {
+        let mut worker = Worker::spawn(|| {});
+        let _ = worker.start(&quick(true), true, StartFrom::Equilibrium);
+        let Some(Event::Started { runs, .. }) =
+            next_matching(&worker, |e| matches!(e, Event::Started { .. }))
+        else {
+            panic!("no start event");
+        };
+        let shapes: Vec<usize> = runs.iter().map(|r| r.observables.len()).collect();
+        assert_eq!(shapes, vec![15, 10]);
+    }
+
+    #[test]
+    fn a_panic_is_reported_and_the_worker_survives() {
+        let mut worker = Worker::spawn(|| {});
+        worker.send(Cmd::Panic);
+        assert!(next_matching(&worker, |e| matches!(e, Event::Panicked { .. })).is_some());
+        let generation = worker.start(&quick(false), false, StartFrom::Equilibrium);
+        let chunk = next_matching(&worker, |e| matches!(e, Event::Chunk { .. }));
+        assert!(matches!(chunk, Some(Event::Chunk { generation: g, .. }) if g == generation));
+    }
+
+    #[test]
+    fn the_status_analysis_arrives() {
+        let mut worker = Worker::spawn(|| {});
+        let _ = worker.start(&quick(false), false, StartFrom::Equilibrium);
+        assert!(next_matching(&worker, |e| matches!(e, Event::Status { .. })).is_some());
+    }
+
+    #[test]
+    fn a_diverging_run_reports_divergence() {
+        let scenario = quick(false)
+            .with_assignments(&["divergence_bound=1e-3"])
+            .unwrap_or_default();
+        let mut worker = Worker::spawn(|| {});
+        let _ = worker.start(&scenario, false, StartFrom::Equilibrium);
+        assert!(next_matching(&worker, |e| matches!(e, Event::Diverged { .. })).is_some());
+    }
+}
