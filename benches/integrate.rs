@@ -18,7 +18,12 @@ use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 const STEPS: u64 = 256 * 8 * 50;
 
 fn coupled() -> GearTrain<8, 2> {
-    let params = Params { paper_speed: Some(5.0), transmission_error: 20e-6, input_torque: 50.0, ..Params::default() };
+    let params = Params {
+        paper_speed: Some(5.0),
+        transmission_error: 20e-6,
+        input_torque: 50.0,
+        ..Params::default()
+    };
     match build(&Coefficients::new(&params)) {
         Model::Coupled(sys) => sys,
         _ => unreachable!("default model is coupled and elastic"),
@@ -43,7 +48,14 @@ impl HandWritten {
         let table = (0..2 * steps_per_period)
             .map(|j| {
                 let f = sys.mesh_forcing(j as f64 * 0.5 * h);
-                [f[0].stiffness, f[0].error, f[0].error_rate, f[1].stiffness, f[1].error, f[1].error_rate]
+                [
+                    f[0].stiffness,
+                    f[0].error,
+                    f[0].error_rate,
+                    f[1].stiffness,
+                    f[1].error,
+                    f[1].error_rate,
+                ]
             })
             .collect();
         Self {
@@ -65,7 +77,15 @@ impl HandWritten {
 
     #[inline(always)]
     fn rhs(&self, y: &[f64; 8], f: &[f64; 6], dy: &mut [f64; 8]) {
-        let fb = |x: f64, b: f64| if x > b { x - b } else if x < -b { x + b } else { 0.0 };
+        let fb = |x: f64, b: f64| {
+            if x > b {
+                x - b
+            } else if x < -b {
+                x + b
+            } else {
+                0.0
+            }
+        };
         let d1 = y[2] + y[0] - y[1] - f[1];
         let v1 = y[6] + y[4] - y[5] - f[2];
         let d2 = y[3] + self.alpha * (y[0] - y[1]) - f[4];
@@ -87,8 +107,13 @@ impl HandWritten {
         let h = self.h;
         for n in 0..steps as usize {
             let j = (2 * n) % len;
-            let (f0, fm, f1) = (&self.table[j], &self.table[j + 1], &self.table[(j + 2) % len]);
-            let (mut k1, mut k2, mut k3, mut k4, mut t) = ([0.0; 8], [0.0; 8], [0.0; 8], [0.0; 8], [0.0; 8]);
+            let (f0, fm, f1) = (
+                &self.table[j],
+                &self.table[j + 1],
+                &self.table[(j + 2) % len],
+            );
+            let (mut k1, mut k2, mut k3, mut k4, mut t) =
+                ([0.0; 8], [0.0; 8], [0.0; 8], [0.0; 8], [0.0; 8]);
             self.rhs(y, f0, &mut k1);
             for i in 0..8 {
                 t[i] = y[i] + 0.5 * h * k1[i];
@@ -144,24 +169,47 @@ fn rk4(c: &mut Criterion) {
 }
 
 fn speed_sweep(c: &mut Criterion) {
-    let scenario = preset("paper-fig4").expect("preset").with_assignments(&["transient_periods=500", "record_periods=200", "steps_per_period=256"]).expect("valid");
+    let scenario = preset("paper-fig4")
+        .expect("preset")
+        .with_assignments(&[
+            "transient_periods=500",
+            "record_periods=200",
+            "steps_per_period=256",
+        ])
+        .expect("valid");
     let mut group = c.benchmark_group("sweep");
     group.sample_size(10);
     for start in [Start::Equilibrium, Start::Continuation] {
-        let spec = SweepSpec { key: "paper_speed".into(), from: 0.5, to: 8.0, steps: 400, direction: Direction::Up, start };
-        group.bench_with_input(BenchmarkId::new("400_speeds", format!("{start:?}")), &spec, |b, spec| {
-            b.iter(|| black_box(sweep(&scenario, spec, &Quiet).expect("sweeps").len()));
-        });
+        let spec = SweepSpec {
+            key: "paper_speed".into(),
+            from: 0.5,
+            to: 8.0,
+            steps: 400,
+            direction: Direction::Up,
+            start,
+        };
+        group.bench_with_input(
+            BenchmarkId::new("400_speeds", format!("{start:?}")),
+            &spec,
+            |b, spec| {
+                b.iter(|| black_box(sweep(&scenario, spec, &Quiet).expect("sweeps").len()));
+            },
+        );
     }
     group.finish();
 }
 
 fn decimate(c: &mut Criterion) {
     let x: Vec<f64> = (0..500_000).map(|i| i as f64 * 0.01).collect();
-    let y: Vec<f64> = x.iter().map(|v| (v * 1.3).sin() + 0.1 * (v * 17.0).cos()).collect();
+    let y: Vec<f64> = x
+        .iter()
+        .map(|v| (v * 1.3).sin() + 0.1 * (v * 17.0).cos())
+        .collect();
     let mut group = c.benchmark_group("decimate");
     group.throughput(Throughput::Elements(x.len() as u64));
-    group.bench_function("500k_to_1000_columns", |b| b.iter(|| black_box(min_max_per_column(&x, &y, 0.0, 5000.0, 1000).len())));
+    group.bench_function("500k_to_1000_columns", |b| {
+        b.iter(|| black_box(min_max_per_column(&x, &y, 0.0, 5000.0, 1000).len()))
+    });
     group.finish();
 }
 

@@ -763,7 +763,11 @@ impl Scenario {
         if speed_only {
             params.paper_speed = None;
         }
-        let scenario = Self { description, params, run: toml::Value::Table(run).try_into().map_err(conflict)? };
+        let scenario = Self {
+            description,
+            params,
+            run: toml::Value::Table(run).try_into().map_err(conflict)?,
+        };
         scenario.check_consistency()?;
         Ok(scenario)
     }

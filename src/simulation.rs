@@ -649,7 +649,12 @@ fn strobe_states(history: &Chunk, coordinates: usize) -> Vec<Vec<f64>> {
 /// b_c and the largest peak-to-peak motion of any state component. Slowly decaying support
 /// modes (ζ ≈ 0.002 reaches them only through the mesh) leave residuals far below that.
 fn period_tolerance(history: &Chunk, coordinates: usize) -> f64 {
-    let spread = history.stats.iter().take(coordinates).map(RunningStats::peak_to_peak).fold(0.0, f64::max);
+    let spread = history
+        .stats
+        .iter()
+        .take(coordinates)
+        .map(RunningStats::peak_to_peak)
+        .fold(0.0, f64::max);
     1e-3 * spread.max(1.0)
 }
 

@@ -4,7 +4,12 @@ use std::path::Path;
 use std::process::{Command, Output};
 
 fn geardyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geardyn")).args(args).env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY").output().expect("runs")
+    Command::new(env!("CARGO_BIN_EXE_geardyn"))
+        .args(args)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("runs")
 }
 
 fn stderr(o: &Output) -> String {
@@ -12,22 +17,50 @@ fn stderr(o: &Output) -> String {
 }
 
 fn header(path: &Path) -> String {
-    std::fs::read_to_string(path).expect("file").lines().next().unwrap_or_default().to_string()
+    std::fs::read_to_string(path)
+        .expect("file")
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .to_string()
 }
 
 #[test]
 fn run_writes_the_four_files_with_units_in_headers() {
     let dir = tempfile::tempdir().expect("temp dir");
     let out = dir.path().join("run");
-    let o = geardyn(&["run", "--preset", "paper-fig4", "--set", "record_periods=50", "--out", out.to_str().expect("utf-8")]);
+    let o = geardyn(&[
+        "run",
+        "--preset",
+        "paper-fig4",
+        "--set",
+        "record_periods=50",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let history = header(&out.join("history.csv"));
-    assert!(history.starts_with("tau,") && history.contains("y1g [b_c]") && history.contains("delta1 [b_c]"), "{history}");
+    assert!(
+        history.starts_with("tau,")
+            && history.contains("y1g [b_c]")
+            && history.contains("delta1 [b_c]"),
+        "{history}"
+    );
     assert!(header(&out.join("poincare.csv")).contains("y1g [b_c]"));
     assert!(header(&out.join("spectrum.csv")).contains("frequency [Hz]"));
     let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary")).expect("json");
-    for key in ["classification", "period", "lyapunov_per_period", "lyapunov_error", "contact", "amplitude", "dominant_frequencies", "elapsed_s"] {
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
+            .expect("json");
+    for key in [
+        "classification",
+        "period",
+        "lyapunov_per_period",
+        "lyapunov_error",
+        "contact",
+        "amplitude",
+        "dominant_frequencies",
+        "elapsed_s",
+    ] {
         assert!(summary.get(key).is_some(), "summary lacks {key}");
     }
     assert_eq!(summary["classification"], "chaotic");
@@ -37,10 +70,23 @@ fn run_writes_the_four_files_with_units_in_headers() {
 #[test]
 fn physical_units_are_labelled() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let o = geardyn(&["run", "--preset", "paper-fig4", "--set", "units=physical", "--set", "lyapunov_periods=0", "--out", dir.path().to_str().expect("utf-8")]);
+    let o = geardyn(&[
+        "run",
+        "--preset",
+        "paper-fig4",
+        "--set",
+        "units=physical",
+        "--set",
+        "lyapunov_periods=0",
+        "--out",
+        dir.path().to_str().expect("utf-8"),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let history = header(&dir.path().join("history.csv"));
-    assert!(history.starts_with("t [s],") && history.contains("y1g [um]") && history.contains("F1 [N]"), "{history}");
+    assert!(
+        history.starts_with("t [s],") && history.contains("y1g [um]") && history.contains("F1 [N]"),
+        "{history}"
+    );
 }
 
 #[test]
@@ -51,13 +97,45 @@ fn bad_input_exits_2_with_one_line_naming_the_problem() {
     std::fs::write(&malformed, "backlash = [").expect("write");
     for (args, needle) in [
         (vec!["run", "--set", "mass_1p=-1", "--out", out], "mass_1p"),
-        (vec!["run", "--set", "backlash=nan", "--out", out], "backlash"),
+        (
+            vec!["run", "--set", "backlash=nan", "--out", out],
+            "backlash",
+        ),
         (vec!["run", "--set", "speed=0", "--out", out], "speed"),
-        (vec!["run", "--set", "backlsh=1e-5", "--out", out], "backlash"),
-        (vec!["run", "--preset", "nope", "--out", out], "unknown preset"),
-        (vec!["run", "--params", "/no/such/file.toml", "--out", out], "/no/such/file.toml"),
-        (vec!["run", "--params", malformed.to_str().expect("utf-8"), "--out", out], "not valid TOML"),
-        (vec!["run", "--set", "steps_per_period=65536", "--set", "record_periods=1000000", "--out", out], "exceeds the limit"),
+        (
+            vec!["run", "--set", "backlsh=1e-5", "--out", out],
+            "backlash",
+        ),
+        (
+            vec!["run", "--preset", "nope", "--out", out],
+            "unknown preset",
+        ),
+        (
+            vec!["run", "--params", "/no/such/file.toml", "--out", out],
+            "/no/such/file.toml",
+        ),
+        (
+            vec![
+                "run",
+                "--params",
+                malformed.to_str().expect("utf-8"),
+                "--out",
+                out,
+            ],
+            "not valid TOML",
+        ),
+        (
+            vec![
+                "run",
+                "--set",
+                "steps_per_period=65536",
+                "--set",
+                "record_periods=1000000",
+                "--out",
+                out,
+            ],
+            "exceeds the limit",
+        ),
         (vec!["info", "--set", "mesh_stiffness=-5"], "mesh_stiffness"),
     ] {
         let o = geardyn(&args);
@@ -66,7 +144,10 @@ fn bad_input_exits_2_with_one_line_naming_the_problem() {
         assert_eq!(message.trim_end().lines().count(), 1, "{args:?}: {message}");
         assert!(message.contains(needle), "{args:?}: {message}");
     }
-    assert!(!dir.path().join("history.csv").exists(), "no output for bad input");
+    assert!(
+        !dir.path().join("history.csv").exists(),
+        "no output for bad input"
+    );
 }
 
 #[test]
@@ -74,18 +155,53 @@ fn a_diverging_run_says_so_and_writes_no_nan() {
     // Parametric resonance of the linear single pair (b = 0, no damping, Ω = 2·ω): unbounded.
     let dir = tempfile::tempdir().expect("temp dir");
     let o = geardyn(&[
-        "run", "--set", "coupled=false", "--set", "supports=rigid", "--set", "observable=delta1",
-        "--set", "backlash=0", "--set", "mesh_damping=0", "--set", "stiffness_amplitude=3e8",
-        "--set", "speed=2", "--set", "transient_periods=0", "--set", "record_periods=20000",
-        "--out", dir.path().to_str().expect("utf-8"),
+        "run",
+        "--set",
+        "coupled=false",
+        "--set",
+        "supports=rigid",
+        "--set",
+        "observable=delta1",
+        "--set",
+        "backlash=0",
+        "--set",
+        "mesh_damping=0",
+        "--set",
+        "stiffness_amplitude=3e8",
+        "--set",
+        "speed=2",
+        "--set",
+        "transient_periods=0",
+        "--set",
+        "record_periods=20000",
+        "--out",
+        dir.path().to_str().expect("utf-8"),
     ]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("diverged"), "{}", stderr(&o));
-    let summary = std::fs::read_to_string(dir.path().join("summary.json")).expect("summary");
-    assert!(summary.contains("\"classification\": \"diverged\""), "{summary}");
-    for file in ["history.csv", "poincare.csv", "spectrum.csv", "summary.json"] {
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("summary.json")).expect("summary"),
+    )
+    .expect("json");
+    assert_eq!(summary["classification"], "diverged");
+    let amplitudes = summary["amplitude"].as_object().expect("amplitudes");
+    assert!(
+        amplitudes
+            .values()
+            .all(|v| v.as_f64().is_some_and(f64::is_finite)),
+        "{amplitudes:?}"
+    );
+    for file in ["history.csv", "poincare.csv", "spectrum.csv"] {
         let text = std::fs::read_to_string(dir.path().join(file)).expect("file");
-        assert!(!text.to_lowercase().contains("nan") && !text.contains("inf"), "{file} has non-finite values");
+        let values: Vec<f64> = text
+            .lines()
+            .skip(1)
+            .flat_map(|l| l.split(',').map(|v| v.parse::<f64>().expect("number")))
+            .collect();
+        assert!(
+            values.iter().all(|v| v.is_finite()),
+            "{file} has non-finite values"
+        );
     }
 }
 
@@ -94,11 +210,17 @@ fn info_json_uses_model_symbols() {
     let o = geardyn(&["info", "--json"]);
     assert!(o.status.success());
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
-    for key in ["omega_n", "zeta", "eps", "ks", "b", "e", "Fm", "M1", "M2", "Mz", "ma", "mb", "mc", "alpha", "beta", "rho", "speed"] {
+    for key in [
+        "omega_n", "zeta", "eps", "ks", "b", "e", "Fm", "M1", "M2", "Mz", "ma", "mb", "mc",
+        "alpha", "beta", "rho", "speed",
+    ] {
         assert!(json.get(key).is_some(), "info --json lacks {key}");
     }
     let text = String::from_utf8_lossy(&geardyn(&["info"]).stdout).to_string();
-    assert!(text.contains("r = 4") && text.contains("0.739988"), "{text}");
+    assert!(
+        text.contains("r = 4") && text.contains("0.739988"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -106,13 +228,33 @@ fn sweep_writes_bifurcation_and_response_columns() {
     let dir = tempfile::tempdir().expect("temp dir");
     let out = dir.path().join("sweep.csv");
     let o = geardyn(&[
-        "sweep", "--preset", "jump-phenomenon", "--param", "speed", "--from", "0.6", "--to", "0.8", "--steps", "5",
-        "--transient", "50", "--record", "10", "--direction", "both", "--out", out.to_str().expect("utf-8"),
+        "sweep",
+        "--preset",
+        "jump-phenomenon",
+        "--param",
+        "speed",
+        "--from",
+        "0.6",
+        "--to",
+        "0.8",
+        "--steps",
+        "5",
+        "--transient",
+        "50",
+        "--record",
+        "10",
+        "--direction",
+        "both",
+        "--out",
+        out.to_str().expect("utf-8"),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&out).expect("csv");
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("speed,direction,point,delta1 [b_c],dte_rms [b_c],dte_peak_to_peak [b_c],diverged"));
+    assert_eq!(
+        lines.next(),
+        Some("speed,direction,point,delta1 [b_c],dte_rms [b_c],dte_peak_to_peak [b_c],diverged")
+    );
     assert_eq!(lines.count(), 2 * 5 * 10);
     assert!(text.contains(",down,"));
 }

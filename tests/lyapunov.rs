@@ -40,24 +40,55 @@ impl Linearized<2> for DampedOscillator {
     }
 }
 
-fn settings(step: f64, steps_per_renormalisation: usize, renormalisations: usize) -> LyapunovSettings {
-    LyapunovSettings { step, steps_per_renormalisation, renormalisations, discard_fraction: 0.1, blocks: 10, bound: 1e9 }
+fn settings(
+    step: f64,
+    steps_per_renormalisation: usize,
+    renormalisations: usize,
+) -> LyapunovSettings {
+    LyapunovSettings {
+        step,
+        steps_per_renormalisation,
+        renormalisations,
+        discard_fraction: 0.1,
+        blocks: 10,
+        bound: 1e9,
+    }
 }
 
 #[test]
 fn lorenz_exponent_is_0_906() {
     let mut y = [1.0, 1.0, 1.0];
     rk4_integrate(&Lorenz, 0.0, &mut y, 0.01, 10_000);
-    let estimate = largest_lyapunov(&Lorenz, 0.0, y, &settings(0.01, 10, 30_000), &|| false).expect("bounded");
-    assert!((estimate.exponent - 0.9056).abs() < 0.02, "λ = {} ± {}", estimate.exponent, estimate.error);
-    assert!(estimate.error < 0.02 && estimate.error > 0.0, "error estimate {}", estimate.error);
+    let estimate =
+        largest_lyapunov(&Lorenz, 0.0, y, &settings(0.01, 10, 30_000), &|| false).expect("bounded");
+    assert!(
+        (estimate.exponent - 0.9056).abs() < 0.02,
+        "λ = {} ± {}",
+        estimate.exponent,
+        estimate.error
+    );
+    assert!(
+        estimate.error < 0.02 && estimate.error > 0.0,
+        "error estimate {}",
+        estimate.error
+    );
 }
 
 #[test]
 fn damped_oscillator_exponent_is_minus_zeta_omega() {
-    let sys = DampedOscillator { zeta: 0.1, omega: 2.0 };
-    let estimate = largest_lyapunov(&sys, 0.0, [1.0, 0.0], &settings(0.005, 100, 2_000), &|| false).expect("bounded");
-    assert!((estimate.exponent + 0.2).abs() < 2e-3, "λ = {}", estimate.exponent);
+    let sys = DampedOscillator {
+        zeta: 0.1,
+        omega: 2.0,
+    };
+    let estimate = largest_lyapunov(&sys, 0.0, [1.0, 0.0], &settings(0.005, 100, 2_000), &|| {
+        false
+    })
+    .expect("bounded");
+    assert!(
+        (estimate.exponent + 0.2).abs() < 2e-3,
+        "λ = {}",
+        estimate.exponent
+    );
 }
 
 #[test]
@@ -71,7 +102,9 @@ fn linear_gear_exponent_is_the_slowest_decay_rate() {
         paper_speed: None,
         ..Params::default()
     };
-    let Model::Single(sys) = build(&Coefficients::new(&params)) else { panic!("uncoupled elastic") };
+    let Model::Single(sys) = build(&Coefficients::new(&params)) else {
+        panic!("uncoupled elastic")
+    };
     let jacobian = DMatrix::from_fn(6, 6, |i, j| {
         let mut v = [0.0; 6];
         v[j] = 1.0;
@@ -79,10 +112,25 @@ fn linear_gear_exponent_is_the_slowest_decay_rate() {
         sys.tangent(0.0, &sys.equilibrium, &v, &mut dv);
         dv[i]
     });
-    let exact = jacobian.complex_eigenvalues().iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
+    let exact = jacobian
+        .complex_eigenvalues()
+        .iter()
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max);
     let step = std::f64::consts::TAU / 0.5 / 256.0;
-    let estimate = largest_lyapunov(&sys, 0.0, sys.equilibrium, &settings(step, 256, 3_000), &|| false).expect("bounded");
-    assert!((estimate.exponent - exact).abs() < 0.02 * exact.abs(), "λ = {} vs exact {exact}", estimate.exponent);
+    let estimate = largest_lyapunov(
+        &sys,
+        0.0,
+        sys.equilibrium,
+        &settings(step, 256, 3_000),
+        &|| false,
+    )
+    .expect("bounded");
+    assert!(
+        (estimate.exponent - exact).abs() < 0.02 * exact.abs(),
+        "λ = {} vs exact {exact}",
+        estimate.exponent
+    );
 }
 
 #[test]
@@ -92,6 +140,13 @@ fn cancelling_stops_early_and_keeps_the_estimate_so_far() {
         calls.set(calls.get() + 1);
         calls.get() > 50
     };
-    let estimate = largest_lyapunov(&Lorenz, 0.0, [1.0, 1.0, 20.0], &settings(0.01, 10, 100_000), &cancel).expect("bounded");
+    let estimate = largest_lyapunov(
+        &Lorenz,
+        0.0,
+        [1.0, 1.0, 20.0],
+        &settings(0.01, 10, 100_000),
+        &cancel,
+    )
+    .expect("bounded");
     assert_eq!(estimate.convergence.len(), 50);
 }

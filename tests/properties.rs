@@ -17,8 +17,16 @@ fn params() -> impl Strategy<Value = Params> {
     )
         .prop_map(|(coupled, paper, rigid, masses, stiffness, load)| Params {
             coupled,
-            coupling_form: if paper { CouplingForm::Paper } else { CouplingForm::Lagrange },
-            supports: if rigid { Supports::Rigid } else { Supports::Elastic },
+            coupling_form: if paper {
+                CouplingForm::Paper
+            } else {
+                CouplingForm::Lagrange
+            },
+            supports: if rigid {
+                Supports::Rigid
+            } else {
+                Supports::Elastic
+            },
             mass_1p: masses.0,
             mass_1g: masses.1,
             mass_2p: masses.2,
@@ -36,7 +44,11 @@ fn params() -> impl Strategy<Value = Params> {
 
 /// The residual |f(0, y_eq)|₁ with ε = 0 and e = 0 (the mean system), and whether it is finite.
 fn equilibrium_residual(params: &Params) -> f64 {
-    let mean = Params { stiffness_amplitude: 0.0, transmission_error: 0.0, ..params.clone() };
+    let mean = Params {
+        stiffness_amplitude: 0.0,
+        transmission_error: 0.0,
+        ..params.clone()
+    };
     let model = build(&Coefficients::new(&mean));
     geardyn::with_model!(&model, sys => {
         let mut dy = sys.equilibrium;

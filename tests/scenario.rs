@@ -3,26 +3,40 @@
 use geardyn::scenario::{KEYS, Scenario, ScenarioError, preset};
 
 fn error_of(text: &str) -> String {
-    Scenario::from_toml(text, "test.toml").expect_err("must be rejected").to_string()
+    Scenario::from_toml(text, "test.toml")
+        .expect_err("must be rejected")
+        .to_string()
 }
 
 #[test]
 fn unknown_key_is_named_with_a_suggestion() {
     let message = error_of("backlsh = 1e-5");
-    assert!(message.contains("unknown key `backlsh`") && message.contains("`backlash`"), "{message}");
+    assert!(
+        message.contains("unknown key `backlsh`") && message.contains("`backlash`"),
+        "{message}"
+    );
 }
 
 #[test]
 fn negative_mass_names_key_value_and_range() {
     let message = error_of("mass_1p = -0.3");
-    assert!(message.contains("mass_1p") && message.contains("-0.3") && message.contains("(0, 1000]") && message.contains("kg"), "{message}");
+    assert!(
+        message.contains("mass_1p")
+            && message.contains("-0.3")
+            && message.contains("(0, 1000]")
+            && message.contains("kg"),
+        "{message}"
+    );
 }
 
 #[test]
 fn nan_and_infinity_are_out_of_range() {
     for text in ["backlash = nan", "mesh_stiffness = inf"] {
         let message = error_of(text);
-        assert!(message.contains("outside the allowed range"), "{text}: {message}");
+        assert!(
+            message.contains("outside the allowed range"),
+            "{text}: {message}"
+        );
     }
 }
 
@@ -36,7 +50,10 @@ fn wrong_types_say_what_is_expected() {
 #[test]
 fn zero_speed_is_rejected() {
     let message = error_of("speed = 0.0");
-    assert!(message.contains("speed") && message.contains("(0, 50]"), "{message}");
+    assert!(
+        message.contains("speed") && message.contains("(0, 50]"),
+        "{message}"
+    );
 }
 
 #[test]
@@ -57,20 +74,33 @@ fn absurd_step_counts_are_rejected() {
 
 #[test]
 fn malformed_toml_is_a_syntax_error() {
-    assert!(matches!(Scenario::from_toml("backlash = = 3", "x.toml"), Err(ScenarioError::Syntax { .. })));
+    assert!(matches!(
+        Scenario::from_toml("backlash = = 3", "x.toml"),
+        Err(ScenarioError::Syntax { .. })
+    ));
 }
 
 #[test]
 fn assignments_override_and_swap_speeds() {
     let base = preset("paper-fig4").expect("preset");
-    let changed = base.with_assignments(&["speed=0.5", "coupled=false", "coupling_form=paper"]).expect("valid");
+    let changed = base
+        .with_assignments(&["speed=0.5", "coupled=false", "coupling_form=paper"])
+        .expect("valid");
     assert_eq!(changed.params.speed, Some(0.5));
     assert_eq!(changed.params.paper_speed, None);
     assert!(!changed.params.coupled);
     let back = changed.with_assignments(&["paper_speed=2"]).expect("valid");
-    assert_eq!((back.params.speed, back.params.paper_speed), (None, Some(2.0)));
+    assert_eq!(
+        (back.params.speed, back.params.paper_speed),
+        (None, Some(2.0))
+    );
     assert!(base.with_assignments(&["speed"]).is_err());
-    assert!(base.with_assignments(&["mass_1g=-1"]).expect_err("negative").to_string().contains("mass_1g"));
+    assert!(
+        base.with_assignments(&["mass_1g=-1"])
+            .expect_err("negative")
+            .to_string()
+            .contains("mass_1g")
+    );
 }
 
 #[test]

@@ -20,8 +20,17 @@ fn cubic_exact(t: f64) -> f64 {
     -(1.0 + t.powi(3)).ln()
 }
 
-fn observed_order(error: impl Fn(usize) -> f64) -> f64 {
-    (error(20) / error(40)).log2()
+/// y' = y cos t, y(0) = 1: y(t) = exp(sin t).
+struct Periodic;
+impl OdeSystem<1> for Periodic {
+    fn rhs(&self, t: f64, y: &[f64; 1], dy: &mut [f64; 1]) {
+        dy[0] = y[0] * t.cos();
+    }
+}
+
+/// Observed order from the errors at `n` and `2n` steps.
+fn observed_order(error: impl Fn(usize) -> f64, n: usize) -> f64 {
+    (error(n) / error(2 * n)).log2()
 }
 
 #[test]
@@ -31,18 +40,18 @@ fn rk4_converges_with_order_four() {
         rk4_integrate(&Cubic, 0.0, &mut y, 1.0 / n as f64, n);
         (y[0] - cubic_exact(1.0)).abs()
     };
-    let order = observed_order(error);
+    let order = observed_order(error, 20);
     assert!((order - 4.0).abs() < 0.25, "observed RK4 order {order}");
 }
 
 #[test]
 fn dormand_prince_converges_with_order_five() {
     let error = |n: usize| {
-        let h = 1.0 / n as f64;
-        let y = (0..n).fold([0.0], |y, k| fixed_step(&Cubic, k as f64 * h, &y, h));
-        (y[0] - cubic_exact(1.0)).abs()
+        let h = 2.0 / n as f64;
+        let y = (0..n).fold([1.0], |y, k| fixed_step(&Periodic, k as f64 * h, &y, h));
+        (y[0] - 2f64.sin().exp()).abs()
     };
-    let order = observed_order(error);
+    let order = observed_order(error, 16);
     assert!((order - 5.0).abs() < 0.35, "observed DOPRI5 order {order}");
 }
 
@@ -50,13 +59,27 @@ fn dormand_prince_converges_with_order_five() {
 fn adaptive_error_follows_the_tolerance() {
     let mut steps = Vec::new();
     for tol in [1e-6, 1e-9, 1e-12] {
-        let mut solver = Dopri5::new(&Cubic, 0.0, [0.0], Tolerances { rtol: tol, atol: tol }, 1.0);
-        let y = solver.advance_to(&Cubic, 1.0, 1e9, 1_000_000).expect("integrates");
+        let mut solver = Dopri5::new(
+            &Cubic,
+            0.0,
+            [0.0],
+            Tolerances {
+                rtol: tol,
+                atol: tol,
+            },
+            1.0,
+        );
+        let y = solver
+            .advance_to(&Cubic, 1.0, 1e9, 1_000_000)
+            .expect("integrates");
         let error = (y[0] - cubic_exact(1.0)).abs();
         assert!(error < 100.0 * tol, "tol {tol}: error {error}");
         steps.push(solver.stats().accepted);
     }
-    assert!(steps[0] < steps[1] && steps[1] < steps[2], "steps {steps:?}");
+    assert!(
+        steps[0] < steps[1] && steps[1] < steps[2],
+        "steps {steps:?}"
+    );
 }
 
 /// x'' = −f_b(x) with b = 1: in contact a unit harmonic oscillator about ±1, in the gap free
@@ -79,68 +102,151 @@ impl OdeSystem<2> for Impacting {
 #[test]
 fn events_land_on_the_backlash_boundaries() {
     let period = std::f64::consts::TAU + 4.0;
-    let mut solver = Dopri5::new(&Impacting, 0.0, [1.0, 1.0], Tolerances { rtol: 1e-11, atol: 1e-11 }, 0.5);
+    let mut solver = Dopri5::new(
+        &Impacting,
+        0.0,
+        [1.0, 1.0],
+        Tolerances {
+            rtol: 1e-11,
+            atol: 1e-11,
+        },
+        0.5,
+    );
     // In the middle of the first flight, x = 0 and v = −1.
-    let mid = solver.advance_to(&Impacting, std::f64::consts::PI + 1.0, 1e9, 100_000).expect("integrates");
-    assert!(mid[0].abs() < 1e-8 && (mid[1] + 1.0).abs() < 1e-8, "{mid:?}");
-    let end = solver.advance_to(&Impacting, 3.0 * period, 1e9, 100_000).expect("integrates");
-    assert!((end[0] - 1.0).abs() < 1e-7 && (end[1] - 1.0).abs() < 1e-7, "after three periods {end:?}");
+    let mid = solver
+        .advance_to(&Impacting, std::f64::consts::PI + 1.0, 1e9, 100_000)
+        .expect("integrates");
+    assert!(
+        mid[0].abs() < 1e-8 && (mid[1] + 1.0).abs() < 1e-8,
+        "{mid:?}"
+    );
+    let end = solver
+        .advance_to(&Impacting, 3.0 * period, 1e9, 100_000)
+        .expect("integrates");
+    assert!(
+        (end[0] - 1.0).abs() < 1e-7 && (end[1] - 1.0).abs() < 1e-7,
+        "after three periods {end:?}"
+    );
     // Three periods cross the two boundaries 12 times (the start sits on one).
     assert!(solver.stats().events >= 11, "{:?}", solver.stats());
 }
 
 fn linear(params: Params) -> Params {
-    Params { backlash: 0.0, stiffness_amplitude: 0.0, mesh_damping: 1625.0, speed: Some(0.5), paper_speed: None, ..params }
+    Params {
+        backlash: 0.0,
+        stiffness_amplitude: 0.0,
+        mesh_damping: 1625.0,
+        speed: Some(0.5),
+        paper_speed: None,
+        ..params
+    }
 }
 
-/// Constant Jacobian J and the forcing `c + u sin Ωτ + w cos Ωτ` of a linear train.
-fn linear_parts<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>) -> (DMatrix<f64>, [DVector<f64>; 3]) {
+/// Constant Jacobian J, static part c and, per mesh i, the forcing `u_i sin Ω_iτ + w_i cos Ω_iτ`
+/// of a linear train (each mesh's share found with the other meshes' error switched off).
+fn linear_parts<const N: usize, const NM: usize>(
+    sys: &GearTrain<N, NM>,
+) -> (
+    DMatrix<f64>,
+    DVector<f64>,
+    Vec<(f64, DVector<f64>, DVector<f64>)>,
+) {
     let jacobian = DMatrix::from_fn(N, N, |i, j| {
         let mut v = [0.0; N];
         v[j] = 1.0;
         let mut dv = [0.0; N];
-        sys.tangent(0.0, &[0.0; N], &v, &mut dv);
+        sys.tangent(0.0, &sys.equilibrium, &v, &mut dv);
         dv[i]
     });
-    let omega = sys.meshes[0].frequency;
-    let at = |tau: f64| {
+    let rhs_at = |system: &GearTrain<N, NM>, tau: f64| {
         let mut dy = [0.0; N];
-        sys.rhs(tau, &[0.0; N], &mut dy);
+        system.rhs(tau, &[0.0; N], &mut dy);
         DVector::from_column_slice(&dy)
     };
-    let (r0, r_quarter, r_half) = (at(0.0), at(0.5 * std::f64::consts::PI / omega), at(std::f64::consts::PI / omega));
-    let constant = (&r0 + &r_half) * 0.5;
-    let cosine = (&r0 - &r_half) * 0.5;
-    let sine = &r_quarter - &constant;
-    (jacobian, [constant, sine, cosine])
+    let mut unexcited = sys.clone();
+    unexcited
+        .meshes
+        .iter_mut()
+        .for_each(|m| m.error_harmonics.clear());
+    let constant = rhs_at(&unexcited, 0.0);
+    let harmonics = (0..NM)
+        .map(|i| {
+            let mut alone = sys.clone();
+            for (k, mesh) in alone.meshes.iter_mut().enumerate() {
+                if k != i {
+                    mesh.error_harmonics.clear();
+                }
+            }
+            let omega = alone.meshes[i].frequency;
+            let quarter = 0.5 * std::f64::consts::PI / omega;
+            let (r0, r_quarter, r_half) = (
+                rhs_at(&alone, 0.0),
+                rhs_at(&alone, quarter),
+                rhs_at(&alone, 2.0 * quarter),
+            );
+            let cosine = (&r0 - &r_half) * 0.5;
+            let sine = &r_quarter - (&r0 + &r_half) * 0.5;
+            (omega, sine, cosine)
+        })
+        .collect();
+    (jacobian, constant, harmonics)
 }
 
-/// Max relative deviation of the integrated steady state from the closed form over one period.
+/// Max relative deviation of the integrated steady state from the closed form over one
+/// excitation period.
 fn steady_state_error<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>) -> f64 {
-    let (jacobian, [constant, sine, cosine]) = linear_parts(sys);
-    let omega = sys.meshes[0].frequency;
-    let mean = -jacobian.clone().lu().solve(&constant).expect("J is invertible");
-    // (iΩ − J) Y = w − i u, so that u sin + w cos = Re[(w − iu) e^{iΩτ}].
-    let lhs = DMatrix::<Complex<f64>>::from_fn(N, N, |i, j| {
-        Complex::new(-jacobian[(i, j)], if i == j { omega } else { 0.0 })
-    });
-    let rhs = DVector::<Complex<f64>>::from_fn(N, |i, _| Complex::new(cosine[i], -sine[i]));
-    let amplitude = lhs.lu().solve(&rhs).expect("not at resonance");
+    let (jacobian, constant, harmonics) = linear_parts(sys);
+    let mean = -jacobian
+        .clone()
+        .lu()
+        .solve(&constant)
+        .expect("J is invertible");
+    // (iΩ − J) Y = w − i u, so that u sin + w cos = Re[(w − iu) e^{iΩτ}]; one Y per mesh.
+    let responses: Vec<(f64, DVector<Complex<f64>>)> = harmonics
+        .iter()
+        .map(|(omega, sine, cosine)| {
+            let lhs = DMatrix::<Complex<f64>>::from_fn(N, N, |i, j| {
+                Complex::new(-jacobian[(i, j)], if i == j { *omega } else { 0.0 })
+            });
+            let rhs = DVector::<Complex<f64>>::from_fn(N, |i, _| Complex::new(cosine[i], -sine[i]));
+            (*omega, lhs.lu().solve(&rhs).expect("not at resonance"))
+        })
+        .collect();
     let closed_form = |tau: f64| -> Vec<f64> {
-        let phase = Complex::new(0.0, omega * tau).exp();
-        (0..N).map(|i| mean[i] + (amplitude[i] * phase).re).collect()
+        (0..N)
+            .map(|i| {
+                mean[i]
+                    + responses
+                        .iter()
+                        .map(|(w, y)| (y[i] * Complex::new(0.0, w * tau).exp()).re)
+                        .sum::<f64>()
+            })
+            .collect()
     };
     // Integrate until the slowest mode has decayed by e^-25.
-    let slowest = jacobian.complex_eigenvalues().iter().map(|l| -l.re).fold(f64::INFINITY, f64::min);
-    let period = std::f64::consts::TAU / omega;
+    let slowest = jacobian
+        .complex_eigenvalues()
+        .iter()
+        .map(|l| -l.re)
+        .fold(f64::INFINITY, f64::min);
+    let period = std::f64::consts::TAU / sys.meshes[0].frequency;
     let transient_periods = (25.0 / slowest / period).ceil() as u64;
-    let settings = RunSettings { steps_per_period: 512, ..RunSettings::default() };
+    let settings = RunSettings {
+        steps_per_period: 512,
+        ..RunSettings::default()
+    };
     let mut run = Integration::new(sys.clone(), &settings, sys.equilibrium, 0);
-    run.advance(512 * transient_periods, |_, _| {}).expect("bounded");
-    let scale = amplitude.iter().map(|a| a.norm()).fold(0.0, f64::max);
+    run.advance(512 * transient_periods, |_, _| {})
+        .expect("bounded");
+    let scale = responses
+        .iter()
+        .flat_map(|(_, y)| y.iter().map(|a| a.norm()))
+        .fold(0.0, f64::max);
+    let step = run.step_size();
+    let cycle = (sys.excitation_period / step).round() as u64;
     let mut worst = 0.0_f64;
-    run.advance(512, |n, y| {
-        let exact = closed_form(n as f64 * run_step(sys, 512));
+    run.advance(cycle, |n, y| {
+        let exact = closed_form(n as f64 * step);
         for i in 0..N {
             worst = worst.max((y[i] - exact[i]).abs() / scale);
         }
@@ -149,34 +255,56 @@ fn steady_state_error<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>) -
     worst
 }
 
-fn run_step<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>, steps: u32) -> f64 {
-    std::f64::consts::TAU / sys.meshes[0].frequency / f64::from(steps)
-}
-
 #[test]
 fn linear_gear_models_reach_the_closed_form_harmonic_steady_state() {
     for params in [
-        linear(Params { coupled: false, ..Params::default() }),
-        linear(Params { coupled: false, supports: Supports::Rigid, ..Params::default() }),
-        linear(Params { coupled: true, ..Params::default() }),
+        linear(Params {
+            coupled: false,
+            ..Params::default()
+        }),
+        linear(Params {
+            coupled: false,
+            supports: Supports::Rigid,
+            ..Params::default()
+        }),
+        linear(Params {
+            coupled: true,
+            ..Params::default()
+        }),
     ] {
         let model = build(&Coefficients::new(&params));
         let error = geardyn::with_model!(&model, sys => steady_state_error(sys));
-        assert!(error < 1e-6, "{}: relative error {error:e}", Coefficients::new(&params).model.describe());
+        assert!(
+            error < 1e-6,
+            "{}: relative error {error:e}",
+            Coefficients::new(&params).model.describe()
+        );
     }
 }
 
-fn integrate_both<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>, periods: u64) -> f64 {
-    let steps = 2048;
+fn integrate_both<const N: usize, const NM: usize>(
+    sys: &GearTrain<N, NM>,
+    periods: u64,
+    steps: u32,
+) -> f64 {
     let end = |integrator| {
-        let settings = RunSettings { integrator, steps_per_period: steps, rtol: 1e-12, atol: 1e-12, ..RunSettings::default() };
+        let settings = RunSettings {
+            integrator,
+            steps_per_period: steps,
+            rtol: 1e-12,
+            atol: 1e-12,
+            ..RunSettings::default()
+        };
         let mut run = Integration::new(sys.clone(), &settings, sys.equilibrium, 0);
-        run.advance(u64::from(steps) * periods, |_, _| {}).expect("bounded");
+        run.advance(u64::from(steps) * periods, |_, _| {})
+            .expect("bounded");
         *run.state()
     };
     let (rk4, dopri) = (end(Integrator::Rk4), end(Integrator::Dopri5));
     let scale = dopri.iter().map(|v| v.abs()).fold(1.0, f64::max);
-    (0..N).map(|i| (rk4[i] - dopri[i]).abs() / scale).fold(0.0, f64::max)
+    (0..N)
+        .map(|i| (rk4[i] - dopri[i]).abs() / scale)
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -190,8 +318,19 @@ fn rk4_and_adaptive_agree_on_impacting_gear_cases() {
     };
     for params in [impacting(false), impacting(true)] {
         let model = build(&Coefficients::new(&params));
-        let difference = geardyn::with_model!(&model, sys => integrate_both(sys, 6));
-        assert!(difference < 1e-6, "coupled = {}: RK4 vs DOPRI5 differ by {difference:e}", params.coupled);
+        let coarse = geardyn::with_model!(&model, sys => integrate_both(sys, 6, 2048));
+        let fine = geardyn::with_model!(&model, sys => integrate_both(sys, 6, 16384));
+        // RK4 steps over the contact kinks, so it converges more slowly there than on smooth
+        // problems; DOPRI5 lands on them. Both must agree once RK4's step is fine enough.
+        assert!(
+            fine < 1e-6,
+            "coupled = {}: RK4 vs DOPRI5 differ by {fine:e}",
+            params.coupled
+        );
+        assert!(
+            coarse > 10.0 * fine,
+            "RK4 converges towards DOPRI5: {coarse:e} → {fine:e}"
+        );
     }
 }
 
@@ -203,11 +342,14 @@ fn energy(c: &Coefficients, model: &Model, y: &[f64]) -> f64 {
     let kinetic = 0.5 * (c.m1 * v[0] * v[0] + c.m2 * v[1] * v[1])
         + 0.5 * (mz[0][0] * v[2] * v[2] + 2.0 * mz[0][1] * v[2] * v[3] + mz[1][1] * v[3] * v[3]);
     let springs = 0.5 * c.ks * (q[0] * q[0] + q[1] * q[1]);
-    let Model::Coupled(sys) = model else { panic!("coupled elastic") };
+    let Model::Coupled(sys) = model else {
+        panic!("coupled elastic")
+    };
     let mesh: f64 = (0..2)
         .map(|i| {
             let delta: f64 = (0..4).map(|j| sys.gap_map[i][j] * q[j]).sum();
-            0.5 * sys.meshes[i].stiffness * geardyn::model::backlash(delta, sys.meshes[i].backlash).powi(2)
+            0.5 * sys.meshes[i].stiffness
+                * geardyn::model::backlash(delta, sys.meshes[i].backlash).powi(2)
         })
         .sum();
     kinetic + springs + mesh - c.fm * q[2]
@@ -226,30 +368,45 @@ fn lagrange_form_conserves_energy_without_damping_and_excitation() {
     };
     let c = Coefficients::new(&params);
     let model = build(&c);
-    let Model::Coupled(sys) = &model else { panic!("coupled elastic") };
+    let Model::Coupled(sys) = &model else {
+        panic!("coupled elastic")
+    };
     // Start off equilibrium, with a kick that opens both meshes' backlash.
     let mut start = sys.equilibrium;
     start[6] = 3.0;
     start[7] = -4.0;
-    let settings = RunSettings { steps_per_period: 4096, ..RunSettings::default() };
+    // DOPRI5 lands on each contact kink; the energy then drifts only by its tolerance.
+    let settings = RunSettings {
+        integrator: Integrator::Dopri5,
+        rtol: 1e-12,
+        atol: 1e-12,
+        steps_per_period: 256,
+        ..RunSettings::default()
+    };
     let mut run = Integration::new(sys.clone(), &settings, start, 0);
     let e0 = energy(&c, &model, &start);
     let mut drift = 0.0_f64;
     let mut separated = false;
-    run.advance(4096 * 20, |_, y| {
+    run.advance(256 * 20, |_, y| {
         drift = drift.max((energy(&c, &model, y) - e0).abs() / e0.abs());
         let delta2: f64 = (0..4).map(|j| sys.gap_map[1][j] * y[j]).sum();
         separated |= delta2.abs() < sys.meshes[1].backlash;
     })
     .expect("bounded");
     assert!(separated, "the idle mesh should pass through its backlash");
-    assert!(drift < 1e-7, "relative energy drift {drift:e}");
+    assert!(drift < 1e-8, "relative energy drift {drift:e}");
 }
 
 #[test]
 fn forcing_table_matches_direct_evaluation() {
-    let c = Coefficients::new(&Params { stiffness_harmonics: vec![1e7], error_harmonics: vec![2e-6], ..Params::default() });
-    let Model::Coupled(sys) = build(&c) else { panic!("coupled elastic") };
+    let c = Coefficients::new(&Params {
+        stiffness_harmonics: vec![1e7],
+        error_harmonics: vec![2e-6],
+        ..Params::default()
+    });
+    let Model::Coupled(sys) = build(&c) else {
+        panic!("coupled elastic")
+    };
     let tau = 1.2345;
     let direct = sys.forcing(tau);
     let mut by_rhs = [0.0; 8];

@@ -31,11 +31,12 @@ pub fn backlash(x: f64, b: f64) -> f64 {
     }
 }
 
-/// Slope of [`backlash`]: 1 in contact, 0 inside the gap.
+/// Slope of [`backlash`]: 1 in contact, 0 inside the gap (1 everywhere when b = 0, where
+/// f_b is the identity).
 #[inline(always)]
 #[must_use]
 pub fn backlash_slope(x: f64, b: f64) -> f64 {
-    if x.abs() > b { 1.0 } else { 0.0 }
+    if x.abs() >= b { 1.0 } else { 0.0 }
 }
 
 /// One mesh's time-varying excitation at an instant.

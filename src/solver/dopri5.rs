@@ -148,7 +148,12 @@ fn trial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
 
 /// One Dormand–Prince step of fixed size `h` without error control (for convergence studies).
 #[must_use]
-pub fn fixed_step<const N: usize, S: OdeSystem<N> + ?Sized>(sys: &S, t: f64, y: &[f64; N], h: f64) -> [f64; N] {
+pub fn fixed_step<const N: usize, S: OdeSystem<N> + ?Sized>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+) -> [f64; N] {
     let mut f0 = [0.0; N];
     sys.rhs(t, y, &mut f0);
     trial_step(sys, t, y, &f0, h, Tolerances::default()).y_new
