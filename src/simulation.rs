@@ -143,12 +143,11 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
         match method {
             Method::Rk4(grid) => {
                 let mut y = *state;
-                let result = grid.run(*index, steps, &mut y, bound, |n, y| {
+                grid.run(*index, steps, &mut y, bound, |n, y| {
                     *index = n;
                     *state = *y;
                     visit(n, y);
-                });
-                result
+                })
             }
             Method::Dopri5 { system, solver } => {
                 for _ in 0..steps {

@@ -144,13 +144,12 @@ fn linear(params: Params) -> Params {
 
 /// Constant Jacobian J, static part c and, per mesh i, the forcing `u_i sin Ω_iτ + w_i cos Ω_iτ`
 /// of a linear train (each mesh's share found with the other meshes' error switched off).
+/// Static part and per-mesh (Ω_i, u_i, w_i) of a linear train's forcing.
+type Forcing = (DVector<f64>, Vec<(f64, DVector<f64>, DVector<f64>)>);
+
 fn linear_parts<const N: usize, const NM: usize>(
     sys: &GearTrain<N, NM>,
-) -> (
-    DMatrix<f64>,
-    DVector<f64>,
-    Vec<(f64, DVector<f64>, DVector<f64>)>,
-) {
+) -> (DMatrix<f64>, Forcing) {
     let jacobian = DMatrix::from_fn(N, N, |i, j| {
         let mut v = [0.0; N];
         v[j] = 1.0;
@@ -189,13 +188,13 @@ fn linear_parts<const N: usize, const NM: usize>(
             (omega, sine, cosine)
         })
         .collect();
-    (jacobian, constant, harmonics)
+    (jacobian, (constant, harmonics))
 }
 
 /// Max relative deviation of the integrated steady state from the closed form over one
 /// excitation period.
 fn steady_state_error<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>) -> f64 {
-    let (jacobian, constant, harmonics) = linear_parts(sys);
+    let (jacobian, (constant, harmonics)) = linear_parts(sys);
     let mean = -jacobian
         .clone()
         .lu()

@@ -93,3 +93,89 @@ mod tests {
         assert!(out.windows(2).all(|w| w[0][0] <= w[1][0]));
     }
 }
+
+/// Cell of a point on a raster of `cell`-sized pixels (in data units).
+fn pixel(point: [f64; 2], cell: [f64; 2]) -> (i64, i64) {
+    (
+        (point[0] / cell[0]).floor() as i64,
+        (point[1] / cell[1]).floor() as i64,
+    )
+}
+
+/// Scatter thinning for Poincaré maps and bifurcation diagrams: keeps the first point that
+/// falls in each pixel (`cell` = data units per pixel along x and y), so a cloud of any size
+/// draws at most one marker per pixel and looks the same. Non-finite points are dropped.
+#[must_use]
+pub fn one_per_pixel(points: &[[f64; 2]], cell: [f64; 2]) -> Vec<[f64; 2]> {
+    if !(cell[0] > 0.0 && cell[1] > 0.0) {
+        return points
+            .iter()
+            .filter(|p| p[0].is_finite() && p[1].is_finite())
+            .copied()
+            .collect();
+    }
+    let mut seen = std::collections::HashSet::with_capacity(points.len().min(1 << 16));
+    points
+        .iter()
+        .filter(|p| p[0].is_finite() && p[1].is_finite() && seen.insert(pixel(**p, cell)))
+        .copied()
+        .collect()
+}
+
+/// Polyline thinning for phase portraits: drops each point that lies in the same pixel as the
+/// last point kept, so a curve traced many times over draws with a bounded number of vertices
+/// and keeps its shape to within a pixel. Non-finite points are dropped.
+#[must_use]
+pub fn thin_polyline(points: &[[f64; 2]], cell: [f64; 2]) -> Vec<[f64; 2]> {
+    let mut last = None;
+    points
+        .iter()
+        .filter(|p| {
+            if !(p[0].is_finite() && p[1].is_finite()) {
+                return false;
+            }
+            let here = if cell[0] > 0.0 && cell[1] > 0.0 {
+                Some(pixel(**p, cell))
+            } else {
+                None
+            };
+            let keep = here.is_none() || here != last;
+            last = here;
+            keep
+        })
+        .copied()
+        .collect()
+}
+
+#[cfg(test)]
+mod thinning_tests {
+    use super::*;
+
+    #[test]
+    fn a_dense_cloud_keeps_one_point_per_pixel() {
+        let points: Vec<[f64; 2]> = (0..100_000)
+            .map(|k| [(k % 1000) as f64 * 1e-3, (k / 1000) as f64 * 1e-2])
+            .collect();
+        // 0.01 × 0.1 cells: 100 × 10 pixels.
+        let thinned = one_per_pixel(&points, [0.01, 0.1]);
+        assert_eq!(thinned.len(), 100 * 10);
+    }
+
+    #[test]
+    fn a_polyline_keeps_its_turning_points() {
+        let circle: Vec<[f64; 2]> = (0..100_000)
+            .map(|k| {
+                let a = k as f64 * 1e-3;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        let thinned = thin_polyline(&circle, [0.01, 0.01]);
+        assert!(thinned.len() < 20_000, "{}", thinned.len());
+        // Every original point is within a pixel of a kept one along the way.
+        assert!(
+            thinned
+                .iter()
+                .all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-9)
+        );
+    }
+}

@@ -79,7 +79,7 @@ pub fn amplitude_spectrum(signal: &[f64], dt: f64, window: Window, detrend: bool
         .iter()
         .enumerate()
         .map(|(k, x)| {
-            let one_sided = if k == 0 || (len % 2 == 0 && k == len / 2) {
+            let one_sided = if k == 0 || (len.is_multiple_of(2) && k == len / 2) {
                 1.0
             } else {
                 2.0

@@ -2,7 +2,7 @@
 //! diagram jumps the live run to that speed.
 
 use egui::Ui;
-use egui_plot::{Legend, Plot, PlotPoint, PlotPoints, Points, VLine};
+use egui_plot::{PlotPoint, PlotPoints, Points, VLine};
 
 use crate::sweep::{Direction, Start, SweepSpec};
 
@@ -173,39 +173,34 @@ impl Bifurcation {
         let speed = snap.runs.first().map(|r| r.info.coefficients.speed);
         let radius = 1.0 * snap.line_scale;
         let points = &*points;
-        let response = Plot::new("bifurcation")
-            .y_axis_min_width(44.0)
-            .x_grid_spacer(super::shared::grid_1_2_5)
-            .y_grid_spacer(super::shared::grid_1_2_5)
-            .x_axis_formatter(super::shared::tick_label)
-            .y_axis_formatter(super::shared::tick_label)
-            .legend(Legend::default())
-            .x_axis_label("Ω = ω_h1 / ω_n")
-            .y_axis_label(format!("{} at strobes", axis_label(observable, unit)))
-            .show(ui, |plot_ui| {
-                for (k, (series, name)) in points.iter().zip(["sweep up", "sweep down"]).enumerate()
-                {
-                    if !series.is_empty() {
-                        plot_ui.points(
-                            Points::new(name, PlotPoints::Borrowed(series))
-                                .color(run_color(k))
-                                .radius(radius),
-                        );
-                    }
-                }
-                if let Some(speed) = speed {
-                    plot_ui.vline(
-                        VLine::new("live Ω", speed)
-                            .color(egui::Color32::RED)
-                            .width(1.0),
+        let response = super::shared::labelled_plot(
+            "bifurcation",
+            "Ω = ω_h1 / ω_n",
+            format!("{} at strobes", axis_label(observable, unit)),
+        )
+        .show(ui, |plot_ui| {
+            for (k, (series, name)) in points.iter().zip(["sweep up", "sweep down"]).enumerate() {
+                if !series.is_empty() {
+                    plot_ui.points(
+                        Points::new(name, PlotPoints::Borrowed(series))
+                            .color(run_color(k))
+                            .radius(radius),
                     );
                 }
-                if plot_ui.response().clicked() {
-                    plot_ui.pointer_coordinate()
-                } else {
-                    None
-                }
-            });
+            }
+            if let Some(speed) = speed {
+                plot_ui.vline(
+                    VLine::new("live Ω", speed)
+                        .color(egui::Color32::RED)
+                        .width(1.0),
+                );
+            }
+            if plot_ui.response().clicked() {
+                plot_ui.pointer_coordinate()
+            } else {
+                None
+            }
+        });
         if let Some(point) = response.inner
             && point.x > 0.0
         {

@@ -1,10 +1,13 @@
 //! Phase portrait: the observable against its rate over the newest mesh periods.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints};
+use egui_plot::{Line, PlotPoint, PlotPoints};
+
+use crate::analysis::decimate::thin_polyline;
 
 use super::shared::{
-    Command, PanelId, Snapshot, axis_label, panel_header, phase_pair, run_color, value_unit,
+    Command, PanelId, Snapshot, axis_label, data_per_pixel, panel_header, phase_pair, run_color,
+    value_unit,
 };
 
 /// Most points of one phase-portrait line (older samples are strided).
@@ -15,6 +18,8 @@ pub struct Phase {
     /// Mesh periods shown.
     pub periods: f64,
     lines: Vec<Vec<PlotPoint>>,
+    /// Data units per pixel along x and y, from the last frame's plot transform.
+    cell: [f64; 2],
 }
 
 impl Default for Phase {
@@ -22,6 +27,7 @@ impl Default for Phase {
         Self {
             periods: 64.0,
             lines: Vec::new(),
+            cell: [0.0; 2],
         }
     }
 }
@@ -29,7 +35,11 @@ impl Default for Phase {
 impl Phase {
     /// Draws the panel.
     pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
-        let Self { periods, lines } = self;
+        let Self {
+            periods,
+            lines,
+            cell,
+        } = self;
         let command = panel_header(ui, "Phase portrait", PanelId::Phase);
         ui.add(
             egui::Slider::new(periods, 1.0..=1024.0)
@@ -65,34 +75,35 @@ impl Phase {
             let (x, y) = (run.column(xi), run.column(yi));
             let start = x.len().saturating_sub(wanted);
             let stride = ((x.len() - start) / MAX_PHASE_POINTS).max(1);
+            let curve: Vec<[f64; 2]> = (start..x.len())
+                .step_by(stride)
+                .map(|k| [x[k] * x_factor, y[k] * y_factor])
+                .collect();
             lines.push(
-                (start..x.len())
-                    .step_by(stride)
-                    .map(|k| PlotPoint::new(x[k] * x_factor, y[k] * y_factor))
+                thin_polyline(&curve, *cell)
+                    .into_iter()
+                    .map(|[a, b]| PlotPoint::new(a, b))
                     .collect(),
             );
         }
         let width = 1.0 * snap.line_scale;
         let lines = &*lines;
-        Plot::new("phase")
-            .y_axis_min_width(44.0)
-            .x_grid_spacer(super::shared::grid_1_2_5)
-            .y_grid_spacer(super::shared::grid_1_2_5)
-            .x_axis_formatter(super::shared::tick_label)
-            .y_axis_formatter(super::shared::tick_label)
-            .legend(Legend::default())
-            .x_axis_label(axis_label(&x_key, x_unit))
-            .y_axis_label(axis_label(&y_key, y_unit))
-            .link_axis(egui::Id::unique("phase_poincare"), [true, true])
-            .show(ui, |plot_ui| {
-                for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
-                    plot_ui.line(
-                        Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
-                            .color(run_color(k))
-                            .width(width),
-                    );
-                }
-            });
+        super::shared::labelled_plot(
+            "phase",
+            axis_label(&x_key, x_unit),
+            axis_label(&y_key, y_unit),
+        )
+        .link_axis(egui::Id::unique("phase_poincare"), [true, true])
+        .show(ui, |plot_ui| {
+            *cell = data_per_pixel(plot_ui.transform());
+            for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
+                plot_ui.line(
+                    Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
+                        .color(run_color(k))
+                        .width(width),
+                );
+            }
+        });
         command
     }
 }

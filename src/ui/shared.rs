@@ -254,6 +254,35 @@ pub fn panel_header(ui: &mut egui::Ui, title: &str, panel: PanelId) -> Command {
     command
 }
 
+/// Data units per screen pixel along x and y of a plot (for thinning to one point per pixel).
+#[must_use]
+pub fn data_per_pixel(transform: &egui_plot::PlotTransform) -> [f64; 2] {
+    let (bounds, frame) = (transform.bounds(), transform.frame());
+    [
+        bounds.width() / f64::from(frame.width().max(1.0)),
+        bounds.height() / f64::from(frame.height().max(1.0)),
+    ]
+}
+
+/// A plot with geardyn's axes: 1–2–5 grids, tick labels with the decimals their step needs, a
+/// legend, and axis labels (with units).
+#[must_use]
+pub fn labelled_plot<'a>(
+    id: &str,
+    x_label: impl Into<egui::WidgetText>,
+    y_label: impl Into<egui::WidgetText>,
+) -> egui_plot::Plot<'a> {
+    egui_plot::Plot::new(id)
+        .y_axis_min_width(44.0)
+        .x_grid_spacer(grid_1_2_5)
+        .y_grid_spacer(grid_1_2_5)
+        .x_axis_formatter(tick_label)
+        .y_axis_formatter(tick_label)
+        .legend(egui_plot::Legend::default())
+        .x_axis_label(x_label)
+        .y_axis_label(y_label)
+}
+
 /// Grid marks on a 1–2–5 sequence (egui_plot's default is powers of ten only, which leaves
 /// ranges such as ±150 µm or 0.2–1.6 with a single labelled tick).
 #[must_use]

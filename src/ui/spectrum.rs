@@ -2,7 +2,7 @@
 //! frequencies marked.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints, VLine};
+use egui_plot::{Line, PlotPoint, PlotPoints, VLine};
 
 use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, run_color, value_unit};
 
@@ -98,36 +98,27 @@ impl SpectrumPanel {
         let lines = &*lines;
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
-        Plot::new("spectrum")
-            .y_axis_min_width(44.0)
-            .x_grid_spacer(super::shared::grid_1_2_5)
-            .y_grid_spacer(super::shared::grid_1_2_5)
-            .x_axis_formatter(super::shared::tick_label)
-            .y_axis_formatter(super::shared::tick_label)
-            .legend(Legend::default())
-            .x_axis_label(frequency_label)
-            .y_axis_label(y_label)
-            .show(ui, |plot_ui| {
+        super::shared::labelled_plot("spectrum", frequency_label, y_label).show(ui, |plot_ui| {
+            plot_ui.vline(
+                VLine::new("Ω (mesh 1)", speed * frequency_factor)
+                    .color(egui::Color32::GRAY)
+                    .width(0.8),
+            );
+            if coupled || snap.overlay {
                 plot_ui.vline(
-                    VLine::new("Ω (mesh 1)", speed * frequency_factor)
-                        .color(egui::Color32::GRAY)
+                    VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
+                        .color(egui::Color32::DARK_GRAY)
                         .width(0.8),
                 );
-                if coupled || snap.overlay {
-                    plot_ui.vline(
-                        VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
-                            .color(egui::Color32::DARK_GRAY)
-                            .width(0.8),
-                    );
-                }
-                for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
-                    plot_ui.line(
-                        Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
-                            .color(run_color(k))
-                            .width(width),
-                    );
-                }
-            });
+            }
+            for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
+                plot_ui.line(
+                    Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
+                        .color(run_color(k))
+                        .width(width),
+                );
+            }
+        });
         command
     }
 }

@@ -2,7 +2,7 @@
 //! buffer, decimated to one min/max pair per pixel column.
 
 use egui::Ui;
-use egui_plot::{Legend, Line, Plot, PlotPoint, PlotPoints};
+use egui_plot::{Line, PlotPoint, PlotPoints};
 
 use super::shared::{
     Command, PanelId, Snapshot, axis_label, decimated_line, panel_header, run_color, time_axis,
@@ -109,28 +109,21 @@ impl TimeHistory {
         *drawn = (lines.iter().map(Vec::len).sum(), samples);
         let width = 1.5 * snap.line_scale;
         let lines = &*lines;
-        let response = Plot::new("time_history")
-            .y_axis_min_width(44.0)
-            .x_grid_spacer(super::shared::grid_1_2_5)
-            .y_grid_spacer(super::shared::grid_1_2_5)
-            .x_axis_formatter(super::shared::tick_label)
-            .y_axis_formatter(super::shared::tick_label)
-            .legend(Legend::default())
-            .x_axis_label(time_label)
-            .y_axis_label(axis_label(key, unit))
-            .auto_bounds([following, true])
-            .show(ui, |plot_ui| {
-                if following && newest.is_finite() {
-                    plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
-                }
-                for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
-                    plot_ui.line(
-                        Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
-                            .color(run_color(k))
-                            .width(width),
-                    );
-                }
-            });
+        let response =
+            super::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
+                .auto_bounds([following, true])
+                .show(ui, |plot_ui| {
+                    if following && newest.is_finite() {
+                        plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
+                    }
+                    for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
+                        plot_ui.line(
+                            Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
+                                .color(run_color(k))
+                                .width(width),
+                        );
+                    }
+                });
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));
         command
