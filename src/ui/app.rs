@@ -144,6 +144,8 @@ struct Perf {
     frame_intervals: Vec<Duration>,
     last_frame: Option<Instant>,
     points: usize,
+    /// `GEARDYN_PERF_FILL`: fill the buffers at full speed, then measure at the default pace.
+    fill: bool,
 }
 
 impl Perf {
@@ -286,6 +288,7 @@ impl App {
             settings.pace = None;
             settings.overlay = true;
             perf.enabled = true;
+            perf.fill = true;
         }
         let scenario = Scenario::from_toml(&settings.scenario_toml, "settings").unwrap_or_default();
         let ctx = cc.egui_ctx.clone();
@@ -1121,6 +1124,14 @@ impl eframe::App for App {
         }
         if self.perf.enabled {
             self.perf.points = drawn.1;
+            if self.perf.fill && drawn.1 >= 500_000 {
+                // Buffers full: back to the default pace and measure the steady state from here.
+                self.perf.fill = false;
+                self.settings.pace = Some(DEFAULT_PACE);
+                self.worker.send(Cmd::Pace(self.settings.pace));
+                self.perf.frame_intervals.clear();
+                self.perf.ui_times.clear();
+            }
             if has_data {
                 if self.perf.first_plot.is_none() {
                     self.perf.first_plot = self.perf.launched.map(|t| t.elapsed());

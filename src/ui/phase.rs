@@ -6,8 +6,7 @@ use egui_plot::{Line, PlotPoint, PlotPoints};
 use crate::analysis::decimate::thin_polyline;
 
 use super::shared::{
-    Command, PanelId, Snapshot, axis_label, data_per_pixel, panel_header, phase_pair, run_color,
-    value_unit,
+    Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, run_color,
 };
 
 /// Most points of one phase-portrait line (older samples are strided).
@@ -47,26 +46,14 @@ impl Phase {
                 .text("periods"),
         )
         .on_hover_text("How many of the newest mesh periods the portrait shows");
-        let Some(first) = snap.runs.first() else {
-            return command;
-        };
-        let key = &snap.scenario.run.observable;
-        let scales = first.info.scales();
-        let Some((x_index, y_index)) = phase_pair(first, key) else {
+        let Some(axes) = PhaseAxes::of(snap) else {
             ui.label("no phase pair for this observable");
             return command;
         };
-        let observables = &first.info.observables;
-        let (x_factor, x_unit) = value_unit(&scales, observables[x_index].quantity, snap.units);
-        let (y_factor, y_unit) = value_unit(&scales, observables[y_index].quantity, snap.units);
-        let x_key = observables[x_index].key.clone();
-        let y_key = observables[y_index].key.clone();
+        let [x_factor, y_factor] = axes.factors;
         lines.clear();
         for run in snap.runs {
-            let (Some(xi), Some(yi)) = (
-                run.info.observable_index(&x_key),
-                run.info.observable_index(&y_key),
-            ) else {
+            let Some((xi, yi)) = axes.indices(run) else {
                 lines.push(Vec::new());
                 continue;
             };
@@ -88,13 +75,7 @@ impl Phase {
         }
         let width = 1.0 * snap.line_scale;
         let lines = &*lines;
-        super::shared::labelled_plot(
-            "phase",
-            axis_label(&x_key, x_unit),
-            axis_label(&y_key, y_unit),
-        )
-        .link_axis(egui::Id::unique("phase_poincare"), [true, true])
-        .show(ui, |plot_ui| {
+        axes.plot("phase").show(ui, |plot_ui| {
             *cell = data_per_pixel(plot_ui.transform());
             for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
                 plot_ui.line(

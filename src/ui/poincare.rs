@@ -6,8 +6,7 @@ use egui_plot::{PlotPoint, PlotPoints, Points};
 use crate::analysis::decimate::one_per_pixel;
 
 use super::shared::{
-    Command, PanelId, Snapshot, axis_label, data_per_pixel, panel_header, phase_pair, run_color,
-    value_unit,
+    Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, run_color,
 };
 
 /// Most strobe points drawn per run (the newest).
@@ -32,26 +31,14 @@ impl Poincare {
             cell,
         } = self;
         let command = panel_header(ui, "Poincaré map", PanelId::Poincare);
-        let Some(first) = snap.runs.first() else {
+        let Some(axes) = PhaseAxes::of(snap) else {
             return command;
         };
-        let key = &snap.scenario.run.observable;
-        let scales = first.info.scales();
-        let Some((x_index, y_index)) = phase_pair(first, key) else {
-            return command;
-        };
-        let observables = &first.info.observables;
-        let (x_factor, x_unit) = value_unit(&scales, observables[x_index].quantity, snap.units);
-        let (y_factor, y_unit) = value_unit(&scales, observables[y_index].quantity, snap.units);
-        let x_key = observables[x_index].key.clone();
-        let y_key = observables[y_index].key.clone();
+        let [x_factor, y_factor] = axes.factors;
         points.clear();
         *drawn = 0;
         for run in snap.runs {
-            let (Some(xi), Some(yi)) = (
-                run.info.observable_index(&x_key),
-                run.info.observable_index(&y_key),
-            ) else {
+            let Some((xi, yi)) = axes.indices(run) else {
                 points.push(Vec::new());
                 continue;
             };
@@ -76,13 +63,7 @@ impl Poincare {
         ui.label(format!("{} strobes · every {strobe}", *drawn));
         let radius = 1.5 * snap.line_scale;
         let points = &*points;
-        super::shared::labelled_plot(
-            "poincare",
-            axis_label(&x_key, x_unit),
-            axis_label(&y_key, y_unit),
-        )
-        .link_axis(egui::Id::unique("phase_poincare"), [true, true])
-        .show(ui, |plot_ui| {
+        axes.plot("poincare").show(ui, |plot_ui| {
             *cell = data_per_pixel(plot_ui.transform());
             for (k, (series, run)) in points.iter().zip(snap.runs).enumerate() {
                 plot_ui.points(

@@ -229,6 +229,58 @@ pub fn phase_pair(run: &RunHistory, key: &str) -> Option<(usize, usize)> {
     ))
 }
 
+/// The axes shared by the phase portrait and the Poincaré map: the observable and its rate,
+/// with their display factors and labels.
+pub struct PhaseAxes {
+    /// Keys of the x and y observables.
+    pub keys: [String; 2],
+    /// Display factors of x and y.
+    pub factors: [f64; 2],
+    /// Axis labels with units.
+    pub labels: [String; 2],
+}
+
+impl PhaseAxes {
+    /// The phase axes of the scenario's observable on the first run, if it has a phase pair.
+    #[must_use]
+    pub fn of(snap: &Snapshot<'_>) -> Option<Self> {
+        let first = snap.runs.first()?;
+        let (x, y) = phase_pair(first, &snap.scenario.run.observable)?;
+        let scales = first.info.scales();
+        let observables = &first.info.observables;
+        let axis = |i: usize| {
+            let (factor, unit) = value_unit(&scales, observables[i].quantity, snap.units);
+            (
+                observables[i].key.clone(),
+                factor,
+                axis_label(&observables[i].key, unit),
+            )
+        };
+        let ((x_key, x_factor, x_label), (y_key, y_factor, y_label)) = (axis(x), axis(y));
+        Some(Self {
+            keys: [x_key, y_key],
+            factors: [x_factor, y_factor],
+            labels: [x_label, y_label],
+        })
+    }
+
+    /// Column indices of the two observables in `run` (absent in a model without them).
+    #[must_use]
+    pub fn indices(&self, run: &RunHistory) -> Option<(usize, usize)> {
+        Some((
+            run.info.observable_index(&self.keys[0])?,
+            run.info.observable_index(&self.keys[1])?,
+        ))
+    }
+
+    /// A plot on these axes, linked with the other phase-plane panel.
+    #[must_use]
+    pub fn plot<'a>(&self, id: &str) -> egui_plot::Plot<'a> {
+        labelled_plot(id, self.labels[0].clone(), self.labels[1].clone())
+            .link_axis(egui::Id::unique("phase_poincare"), [true, true])
+    }
+}
+
 /// A small header row of a panel: its title and CSV/PNG buttons.
 pub fn panel_header(ui: &mut egui::Ui, title: &str, panel: PanelId) -> Command {
     let mut command = Command::Nothing;
