@@ -266,3 +266,17 @@ fn presets_lists_every_preset_with_a_description() {
         assert!(text.contains(name), "{name} missing");
     }
 }
+
+#[test]
+fn without_a_display_the_window_says_so_and_names_the_headless_commands() {
+    for args in [vec![], vec!["gui"]] {
+        let o = geardyn(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let message = stderr(&o);
+        assert_eq!(message.trim_end().lines().count(), 1, "{message}");
+        assert!(
+            message.contains("no display") && message.contains("geardyn run"),
+            "{message}"
+        );
+    }
+}
