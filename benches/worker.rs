@@ -19,11 +19,17 @@ fn restart_to_first_chunk(c: &mut Criterion) {
             b.iter(|| {
                 // A new speed each time, as a slider drag sends.
                 speed = if speed > 0.9 { 0.80 } else { speed + 0.001 };
-                let scenario = base.with_assignments(&[format!("speed={speed}")]).expect("valid");
+                let scenario = base
+                    .with_assignments(&[format!("speed={speed}")])
+                    .expect("valid");
                 let generation = worker.start(&scenario, false, StartFrom::Equilibrium);
                 loop {
                     match worker.recv_timeout(Duration::from_secs(10)) {
-                        Some(Event::Chunk { generation: g, chunk, .. }) if g == generation => break black_box(chunk.tau.len()),
+                        Some(Event::Chunk {
+                            generation: g,
+                            chunk,
+                            ..
+                        }) if g == generation => break black_box(chunk.tau.len()),
                         Some(_) => {}
                         None => panic!("no chunk within 10 s"),
                     }
