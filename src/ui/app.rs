@@ -143,6 +143,8 @@ struct Perf {
     ui_times: Vec<Duration>,
     frame_intervals: Vec<Duration>,
     last_frame: Option<Instant>,
+    /// eframe's CPU time of each whole frame (app, tessellation and painting).
+    frame_cpu: Vec<Duration>,
     points: usize,
     /// `GEARDYN_PERF_FILL`: fill the buffers at full speed, then measure at the default pace.
     fill: bool,
@@ -165,11 +167,12 @@ impl Perf {
             )
         };
         format!(
-            "geardyn perf: first plot {} after launch; slider-to-new-data {}; ui() time {}; frame interval {}; samples in view {}",
+            "geardyn perf: first plot {} after launch; slider-to-new-data {}; ui() time {}; frame CPU (app + tessellation + paint) {}; frame interval {}; samples in view {}",
             self.first_plot
                 .map_or("n/a".into(), |d| format!("{:.0} ms", d.as_secs_f64() * 1e3)),
             stats(&self.latencies),
             stats(&self.ui_times),
+            stats(&self.frame_cpu),
             stats(&self.frame_intervals),
             self.points
         )
@@ -998,8 +1001,13 @@ impl eframe::App for App {
         }
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let started = Instant::now();
+        if self.perf.enabled
+            && let Some(cpu) = frame.info().cpu_usage
+        {
+            self.perf.frame_cpu.push(Duration::from_secs_f32(cpu));
+        }
         self.frame += 1;
         let ctx = ui.ctx().clone();
         let mut commands = Vec::new();
@@ -1131,6 +1139,7 @@ impl eframe::App for App {
                 self.worker.send(Cmd::Pace(self.settings.pace));
                 self.perf.frame_intervals.clear();
                 self.perf.ui_times.clear();
+                self.perf.frame_cpu.clear();
             }
             if has_data {
                 if self.perf.first_plot.is_none() {
