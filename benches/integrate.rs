@@ -77,15 +77,7 @@ impl HandWritten {
 
     #[inline(always)]
     fn rhs(&self, y: &[f64; 8], f: &[f64; 6], dy: &mut [f64; 8]) {
-        let fb = |x: f64, b: f64| {
-            if x > b {
-                x - b
-            } else if x < -b {
-                x + b
-            } else {
-                0.0
-            }
-        };
+        let fb = geardyn::model::backlash;
         let d1 = y[2] + y[0] - y[1] - f[1];
         let v1 = y[6] + y[4] - y[5] - f[2];
         let d2 = y[3] + self.alpha * (y[0] - y[1]) - f[4];

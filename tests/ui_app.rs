@@ -307,16 +307,11 @@ fn inject_engine_run(h: &mut Harness<'_, App>, scenario: &Scenario) {
     let mut session = Session::new(scenario).expect("session");
     session.advance(64 * 40).expect("transient");
     let chunk = session.record(64 * 48, 1);
-    let strobe = session.strobe_steps(scenario.run.strobe);
-    let info = RunInfo {
-        label: "coupled (Lagrange), elastic supports".into(),
-        scenario: scenario.clone(),
-        coefficients: session.coefficients().clone(),
-        observables: session.model().observables(),
-        step: session.step_size(),
-        strobe_period: strobe as f64 * session.step_size(),
-        stride: 1,
-    };
+    let info = RunInfo::of_session(
+        "coupled (Lagrange), elastic supports".into(),
+        scenario,
+        &session,
+    );
     let generation = h.state().generation();
     let app = h.state_mut();
     app.apply_event(Event::Started {

@@ -1,13 +1,11 @@
 //! Phase portrait: the observable against its rate over the newest mesh periods.
 
 use egui::Ui;
-use egui_plot::{Line, PlotPoint, PlotPoints};
+use egui_plot::PlotPoint;
 
 use crate::analysis::decimate::thin_polyline;
 
-use super::shared::{
-    Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, run_color,
-};
+use super::shared::{Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header};
 
 /// Most points of one phase-portrait line (older samples are strided).
 pub const MAX_PHASE_POINTS: usize = 20_000;
@@ -77,13 +75,7 @@ impl Phase {
         let lines = &*lines;
         axes.plot("phase").show(ui, |plot_ui| {
             *cell = data_per_pixel(plot_ui.transform());
-            for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
-                plot_ui.line(
-                    Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
-                        .color(run_color(k))
-                        .width(width),
-                );
-            }
+            super::shared::run_lines(plot_ui, lines, snap.runs, width);
         });
         command
     }

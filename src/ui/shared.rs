@@ -316,6 +316,25 @@ pub fn data_per_pixel(transform: &egui_plot::PlotTransform) -> [f64; 2] {
     ]
 }
 
+/// Draws one line per run, in the run colours, with the run labels as legend entries.
+pub fn run_lines<'a>(
+    plot_ui: &mut egui_plot::PlotUi<'a>,
+    lines: &'a [Vec<PlotPoint>],
+    runs: &[RunHistory],
+    width: f32,
+) {
+    for (k, (line, run)) in lines.iter().zip(runs).enumerate() {
+        plot_ui.line(
+            egui_plot::Line::new(
+                run.info.label.clone(),
+                egui_plot::PlotPoints::Borrowed(line),
+            )
+            .color(run_color(k))
+            .width(width),
+        );
+    }
+}
+
 /// A plot with geardyn's axes: 1–2–5 grids, tick labels with the decimals their step needs, a
 /// legend, and axis labels (with units).
 #[must_use]

@@ -2,9 +2,9 @@
 //! frequencies marked.
 
 use egui::Ui;
-use egui_plot::{Line, PlotPoint, PlotPoints, VLine};
+use egui_plot::{PlotPoint, VLine};
 
-use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, run_color, value_unit};
+use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, value_unit};
 
 /// Samples the live spectrum uses (the newest, a power of two).
 pub const SPECTRUM_SAMPLES: usize = 1 << 14;
@@ -111,13 +111,7 @@ impl SpectrumPanel {
                         .width(0.8),
                 );
             }
-            for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
-                plot_ui.line(
-                    Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
-                        .color(run_color(k))
-                        .width(width),
-                );
-            }
+            super::shared::run_lines(plot_ui, lines, snap.runs, width);
         });
         command
     }

@@ -2,11 +2,10 @@
 //! buffer, decimated to one min/max pair per pixel column.
 
 use egui::Ui;
-use egui_plot::{Line, PlotPoint, PlotPoints};
+use egui_plot::PlotPoint;
 
 use super::shared::{
-    Command, PanelId, Snapshot, axis_label, decimated_line, panel_header, run_color, time_axis,
-    value_unit,
+    Command, PanelId, Snapshot, axis_label, decimated_line, panel_header, time_axis, value_unit,
 };
 
 /// The time-history panel.
@@ -116,13 +115,7 @@ impl TimeHistory {
                     if following && newest.is_finite() {
                         plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
                     }
-                    for (k, (line, run)) in lines.iter().zip(snap.runs).enumerate() {
-                        plot_ui.line(
-                            Line::new(run.info.label.clone(), PlotPoints::Borrowed(line))
-                                .color(run_color(k))
-                                .width(width),
-                        );
-                    }
+                    super::shared::run_lines(plot_ui, lines, snap.runs, width);
                 });
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));

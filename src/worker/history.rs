@@ -15,7 +15,7 @@ use crate::export;
 use crate::model::observables::Scales;
 use crate::model::{Coefficients, Observable};
 use crate::scenario::Scenario;
-use crate::simulation::{Chunk, RunReport};
+use crate::simulation::{Chunk, RunReport, Session};
 
 /// Samples kept per series: 2^18 (1024 mesh periods at 256 steps per period).
 pub const HISTORY_CAP: usize = 1 << 18;
@@ -122,6 +122,21 @@ pub struct RunInfo {
 }
 
 impl RunInfo {
+    /// The description of a freshly started `session` of `scenario`, with whole-grid chunks.
+    #[must_use]
+    pub fn of_session(label: String, scenario: &Scenario, session: &Session) -> Self {
+        let strobe = session.strobe_steps(scenario.run.strobe);
+        Self {
+            label,
+            scenario: scenario.clone(),
+            coefficients: session.coefficients().clone(),
+            observables: session.model().observables(),
+            step: session.step_size(),
+            strobe_period: strobe as f64 * session.step_size(),
+            stride: 1,
+        }
+    }
+
     /// Display scales (b_c, ω_n, k_m b_c) of this run.
     #[must_use]
     pub fn scales(&self) -> Scales {

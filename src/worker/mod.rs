@@ -505,16 +505,7 @@ impl Live {
                     return;
                 }
             };
-            let strobe = session.strobe_steps(scenario.run.strobe);
-            infos.push(RunInfo {
-                label,
-                scenario: scenario.clone(),
-                coefficients: session.coefficients().clone(),
-                observables: session.model().observables(),
-                step: session.step_size(),
-                strobe_period: strobe as f64 * session.step_size(),
-                stride: 1,
-            });
+            infos.push(RunInfo::of_session(label, &scenario, &session));
             let transient_left = u64::from(scenario.run.steps_per_period)
                 * u64::from(scenario.run.transient_periods);
             streams.push(Stream {
