@@ -8,7 +8,7 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use geardyn::analysis::decimate::min_max_per_column;
+use geardyn::analysis::decimate::per_column;
 use geardyn::model::{Coefficients, GearTrain, Model, Params, build};
 use geardyn::scenario::preset;
 use geardyn::simulation::Quiet;
@@ -200,7 +200,7 @@ fn decimate(c: &mut Criterion) {
     let mut group = c.benchmark_group("decimate");
     group.throughput(Throughput::Elements(x.len() as u64));
     group.bench_function("500k_to_1000_columns", |b| {
-        b.iter(|| black_box(min_max_per_column(&x, &y, 0.0, 5000.0, 1000).len()))
+        b.iter(|| black_box(per_column(&x, &y, 0.0, 5000.0, 1000)))
     });
     group.finish();
 }

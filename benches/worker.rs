@@ -12,7 +12,12 @@ use geardyn::worker::{Event, StartFrom, Worker};
 fn restart_to_first_chunk(c: &mut Criterion) {
     let mut worker = Worker::spawn(|| {});
     let mut group = c.benchmark_group("worker");
-    for name in ["paper-fig4", "paper-fig4-uncoupled", "jump-phenomenon"] {
+    for name in [
+        "paper-fig4",
+        "paper-fig4-uncoupled",
+        "paper-fig3",
+        "jump-phenomenon",
+    ] {
         let base = preset(name).expect("preset");
         let mut speed = 0.80;
         group.bench_function(format!("slider_move_to_first_chunk/{name}"), |b| {

@@ -145,13 +145,15 @@ fn exporting_the_time_history_writes_the_engines_own_csv() {
     h.step();
     let written = std::fs::read(&path).expect("the CSV was written");
 
-    // The same window from the engine alone: transient, then exactly as many recorded periods.
+    // The same window from the engine alone: the live view streams its transient too, so the
+    // engine records exactly as many periods from the start.
     let run_info = &h.state().runs()[0].info;
     let periods = len / 64;
     assert_eq!(len % 64, 0, "whole periods were streamed");
     let engine_scenario = run_info
         .scenario
         .with_assignments(&[
+            "transient_periods=0".into(),
             format!("record_periods={periods}"),
             "lyapunov_periods=0".into(),
         ])

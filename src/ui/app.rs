@@ -19,6 +19,7 @@ use super::bifurcation::{Bifurcation, SweepSettings};
 use super::controls::Controls;
 use super::dialog::{FileDialog, FileFilter, RfdDialog};
 use super::help::Help;
+use super::perf::{Perf, Step};
 use super::phase::Phase;
 use super::poincare::Poincare;
 use super::shared::{Command, Message, PanelId, Snapshot, SweepView, phase_pair, value_unit};
@@ -132,53 +133,6 @@ struct ScreenshotJob {
     result: Arc<Mutex<Option<Result<(), String>>>>,
 }
 
-/// Timings of an instrumented run (`GEARDYN_PERF=1`), printed to stderr.
-#[derive(Default)]
-struct Perf {
-    enabled: bool,
-    launched: Option<Instant>,
-    first_plot: Option<Duration>,
-    change_at: Option<(Instant, u64)>,
-    latencies: Vec<Duration>,
-    ui_times: Vec<Duration>,
-    frame_intervals: Vec<Duration>,
-    last_frame: Option<Instant>,
-    /// eframe's CPU time of each whole frame (app, tessellation and painting).
-    frame_cpu: Vec<Duration>,
-    points: usize,
-    /// `GEARDYN_PERF_FILL`: fill the buffers at full speed, then measure at the default pace.
-    fill: bool,
-}
-
-impl Perf {
-    fn report(&self) -> String {
-        let stats = |v: &[Duration]| {
-            if v.is_empty() {
-                return "n/a".to_string();
-            }
-            let mut sorted: Vec<f64> = v.iter().map(|d| d.as_secs_f64() * 1e3).collect();
-            sorted.sort_by(f64::total_cmp);
-            let mean = sorted.iter().sum::<f64>() / sorted.len() as f64;
-            let p95 = sorted[(sorted.len() * 95 / 100).min(sorted.len() - 1)];
-            format!(
-                "mean {mean:.2} ms, p95 {p95:.2} ms, max {:.2} ms (n = {})",
-                sorted[sorted.len() - 1],
-                sorted.len()
-            )
-        };
-        format!(
-            "geardyn perf: first plot {} after launch; slider-to-new-data {}; ui() time {}; frame CPU (app + tessellation + paint) {}; frame interval {}; samples in view {}",
-            self.first_plot
-                .map_or("n/a".into(), |d| format!("{:.0} ms", d.as_secs_f64() * 1e3)),
-            stats(&self.latencies),
-            stats(&self.ui_times),
-            stats(&self.frame_cpu),
-            stats(&self.frame_intervals),
-            self.points
-        )
-    }
-}
-
 /// The panels.
 #[derive(Default)]
 struct Panels {
@@ -282,16 +236,10 @@ impl App {
                 }),
             }
         }
-        let mut perf = Perf {
-            enabled: std::env::var_os("GEARDYN_PERF").is_some(),
-            launched: Some(Instant::now()),
-            ..Perf::default()
-        };
-        if std::env::var_os("GEARDYN_PERF_FILL").is_some() {
+        let perf = Perf::from_env();
+        if perf.fills() {
             settings.pace = None;
             settings.overlay = true;
-            perf.enabled = true;
-            perf.fill = true;
         }
         let scenario = Scenario::from_toml(&settings.scenario_toml, "settings").unwrap_or_default();
         let ctx = cc.egui_ctx.clone();
@@ -325,8 +273,10 @@ impl App {
             style_applied: None,
             perf,
         };
-        if std::env::var_os("GEARDYN_PERF_FILL").is_some() {
+        if app.perf.fills() {
+            // A measurement, not a session: its settings (overlay, full pace) are not kept.
             app.panels.time_history.whole_buffer = true;
+            app.persist = false;
         }
         app.panels.bifurcation.settings = app.settings.sweep.clone();
         app.worker.send(Cmd::Pace(app.settings.pace));
@@ -338,6 +288,10 @@ impl App {
                 let spec = app.sweep_spec();
                 app.apply(&ctx, Command::ComputeSweep(spec));
             }
+        }
+        if app.perf.fills() {
+            // The empty-window baseline comes first, with the worker idle.
+            app.worker.send(Cmd::Pause);
         }
         app
     }
@@ -416,7 +370,7 @@ impl App {
         }
         self.runs.clear();
         self.spectra.clear();
-        self.perf.change_at = Some((Instant::now(), self.worker.generation()));
+        self.perf.changed(self.worker.generation());
     }
 
     /// Takes a validated scenario and restarts.
@@ -825,10 +779,7 @@ impl App {
                         .iter()
                         .all(|r| r.status.is_some() || r.diverged.is_some())
                     && !self.sweep.running;
-                let waited = self
-                    .perf
-                    .launched
-                    .is_some_and(|t| t.elapsed() > SCREENSHOT_WAIT);
+                let waited = self.perf.since_launch() > SCREENSHOT_WAIT;
                 self.frame >= u64::from(frames) && (analysed || waited)
             }
             None => true,
@@ -875,6 +826,22 @@ impl App {
             }
         }
         ctx.request_repaint();
+    }
+
+    /// The end of a frame for the instrumented run ([`super::perf`]).
+    fn perf_step(&mut self, ctx: &egui::Context, points: usize, shown: Option<u64>) {
+        match self.perf.frame_end(points, shown) {
+            Step::Continue => {}
+            Step::StartFilling => self.worker.send(Cmd::Resume),
+            Step::StartMeasuring => self.worker.send(Cmd::Pause),
+            Step::Exit => {
+                eprintln!("{}", self.perf.report());
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+        }
+        if self.perf.fills() {
+            ctx.request_repaint();
+        }
     }
 
     fn shortcuts(&mut self, ctx: &egui::Context) -> Vec<Command> {
@@ -989,27 +956,20 @@ impl eframe::App for App {
         if self.screenshot.is_some() {
             self.drive_screenshot(ctx);
         }
-        if self.perf.enabled {
-            let now = Instant::now();
-            if let Some(last) = self.perf.last_frame {
-                self.perf.frame_intervals.push(now - last);
-            }
-            self.perf.last_frame = Some(now);
-            if self.perf.frame_intervals.len() % 300 == 299 {
-                eprintln!("{}", self.perf.report());
-            }
+        if self.perf.report_due() {
+            eprintln!("{}", self.perf.report());
         }
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
-        let started = Instant::now();
-        if self.perf.enabled
-            && let Some(cpu) = frame.info().cpu_usage
-        {
-            self.perf.frame_cpu.push(Duration::from_secs_f32(cpu));
-        }
+        self.perf.frame_start(frame.info().cpu_usage);
         self.frame += 1;
         let ctx = ui.ctx().clone();
+        if self.perf.empty_window() {
+            egui::CentralPanel::default().show(ui, |ui| ui.label("measuring an empty window"));
+            self.perf_step(&ctx, 0, None);
+            return;
+        }
         let mut commands = Vec::new();
         commands.push(
             egui::Panel::top("toolbar")
@@ -1044,6 +1004,8 @@ impl eframe::App for App {
             egui::Panel::left("controls")
                 .resizable(true)
                 .default_size(340.0)
+                // Narrower, a slider row's label and slider would overlap.
+                .size_range(300.0..=560.0)
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical()
                         .show(ui, |ui| panels.controls.ui(ui, &snap))
@@ -1113,7 +1075,6 @@ impl eframe::App for App {
                 .inner,
         );
         let drawn = panels.time_history.drawn;
-        let has_data = self.runs.iter().any(|r| !r.tau.is_empty());
         if self.settings.show_help {
             let mut open = true;
             egui::Window::new("Help")
@@ -1130,30 +1091,10 @@ impl eframe::App for App {
         if !self.paused && !self.runs.is_empty() {
             ctx.request_repaint_after(Duration::from_millis(16));
         }
-        if self.perf.enabled {
-            self.perf.points = drawn.1;
-            if self.perf.fill && drawn.1 >= 500_000 {
-                // Buffers full: back to the default pace and measure the steady state from here.
-                self.perf.fill = false;
-                self.settings.pace = Some(DEFAULT_PACE);
-                self.worker.send(Cmd::Pace(self.settings.pace));
-                self.perf.frame_intervals.clear();
-                self.perf.ui_times.clear();
-                self.perf.frame_cpu.clear();
-            }
-            if has_data {
-                if self.perf.first_plot.is_none() {
-                    self.perf.first_plot = self.perf.launched.map(|t| t.elapsed());
-                }
-                if let Some((at, generation)) = self.perf.change_at
-                    && generation == self.worker.generation()
-                {
-                    self.perf.latencies.push(at.elapsed());
-                    self.perf.change_at = None;
-                }
-            }
-            self.perf.ui_times.push(started.elapsed());
-        }
+        // After the commands: a change this frame restarted the run and cleared its data.
+        let has_data = self.runs.iter().any(|r| !r.tau.is_empty());
+        let shown = has_data.then(|| self.worker.generation());
+        self.perf_step(&ctx, drawn.1, shown);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -2,10 +2,11 @@
 //! diagram jumps the live run to that speed.
 
 use egui::Ui;
-use egui_plot::{PlotPoint, PlotPoints, Points, VLine};
+use egui_plot::{PlotPoint, VLine};
 
 use crate::sweep::{Direction, Start, SweepSpec};
 
+use super::raster::{RasterTextures, Style};
 use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, run_color, value_unit};
 
 /// What the next sweep computes.
@@ -50,6 +51,7 @@ pub struct Bifurcation {
     points: Vec<Vec<PlotPoint>>,
     /// Number of points of the last drawing, to rebuild only on change.
     built_from: (usize, usize),
+    textures: RasterTextures,
 }
 
 impl Bifurcation {
@@ -59,6 +61,7 @@ impl Bifurcation {
             settings,
             points,
             built_from,
+            textures,
         } = self;
         let mut command = panel_header(ui, "Bifurcation diagram", PanelId::Bifurcation);
         ui.horizontal_wrapped(|ui| {
@@ -179,15 +182,13 @@ impl Bifurcation {
             format!("{} at strobes", axis_label(observable, unit)),
         )
         .show(ui, |plot_ui| {
-            for (k, (series, name)) in points.iter().zip(["sweep up", "sweep down"]).enumerate() {
-                if !series.is_empty() {
-                    plot_ui.points(
-                        Points::new(name, PlotPoints::Borrowed(series))
-                            .color(run_color(k))
-                            .radius(radius),
-                    );
-                }
-            }
+            let series = points
+                .iter()
+                .zip(["sweep up", "sweep down"])
+                .enumerate()
+                .filter(|(_, (series, _))| !series.is_empty())
+                .map(|(k, (series, name))| (name.to_string(), run_color(k), series.as_slice()));
+            textures.show(plot_ui, series, Style::Markers(radius));
             if let Some(speed) = speed {
                 plot_ui.vline(
                     VLine::new("live Ω", speed)

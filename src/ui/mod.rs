@@ -11,8 +11,10 @@ pub mod bifurcation;
 pub mod controls;
 pub mod dialog;
 pub mod help;
+pub mod perf;
 pub mod phase;
 pub mod poincare;
+pub mod raster;
 pub mod shared;
 pub mod spectrum;
 pub mod status;
@@ -52,6 +54,9 @@ pub fn launch(args: &GuiArgs) -> Result<(), Failure> {
             .with_app_id("geardyn"),
         renderer: eframe::Renderer::Glow,
         persist_window: args.screenshot.is_none(),
+        // egui's dithering (noise against banding in gradients, which geardyn does not draw)
+        // is per-pixel shader work: about 4 ms a frame on Mesa's llvmpipe.
+        dithering: false,
         ..Default::default()
     };
     let outcome = Arc::new(std::sync::Mutex::new(None::<String>));

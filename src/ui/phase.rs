@@ -3,9 +3,12 @@
 use egui::Ui;
 use egui_plot::PlotPoint;
 
-use crate::analysis::decimate::thin_polyline;
+use crate::analysis::decimate::simplify_polyline;
 
-use super::shared::{Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header};
+use super::raster::{RasterTextures, Style};
+use super::shared::{
+    Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, run_color,
+};
 
 /// Most points of one phase-portrait line (older samples are strided).
 pub const MAX_PHASE_POINTS: usize = 20_000;
@@ -17,6 +20,7 @@ pub struct Phase {
     lines: Vec<Vec<PlotPoint>>,
     /// Data units per pixel along x and y, from the last frame's plot transform.
     cell: [f64; 2],
+    textures: RasterTextures,
 }
 
 impl Default for Phase {
@@ -25,6 +29,7 @@ impl Default for Phase {
             periods: 64.0,
             lines: Vec::new(),
             cell: [0.0; 2],
+            textures: RasterTextures::default(),
         }
     }
 }
@@ -36,6 +41,7 @@ impl Phase {
             periods,
             lines,
             cell,
+            textures,
         } = self;
         let command = panel_header(ui, "Phase portrait", PanelId::Phase);
         ui.add(
@@ -65,7 +71,7 @@ impl Phase {
                 .map(|k| [x[k] * x_factor, y[k] * y_factor])
                 .collect();
             lines.push(
-                thin_polyline(&curve, *cell)
+                simplify_polyline(&curve, *cell, 0.5)
                     .into_iter()
                     .map(|[a, b]| PlotPoint::new(a, b))
                     .collect(),
@@ -75,7 +81,12 @@ impl Phase {
         let lines = &*lines;
         axes.plot("phase").show(ui, |plot_ui| {
             *cell = data_per_pixel(plot_ui.transform());
-            super::shared::run_lines(plot_ui, lines, snap.runs, width);
+            let series = lines
+                .iter()
+                .zip(snap.runs)
+                .enumerate()
+                .map(|(k, (line, run))| (run.info.label.clone(), run_color(k), line.as_slice()));
+            textures.show(plot_ui, series, Style::Line(width));
         });
         command
     }

@@ -1,25 +1,19 @@
 //! Poincaré map: the state at each strobe (mesh or common period), on the phase-portrait axes.
 
 use egui::Ui;
-use egui_plot::{PlotPoint, PlotPoints, Points};
+use egui_plot::PlotPoint;
 
-use crate::analysis::decimate::one_per_pixel;
+use super::raster::{RasterTextures, Style};
+use super::shared::{Command, PanelId, PhaseAxes, Snapshot, panel_header, run_color};
 
-use super::shared::{
-    Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, run_color,
-};
-
-/// Most strobe points drawn per run (the newest).
-pub const MAX_POINCARE_POINTS: usize = 20_000;
-
-/// The Poincaré panel.
+/// The Poincaré panel: every kept strobe sample (up to the history's strobe cap), painted as one
+/// image per run (see [`super::raster`]).
 #[derive(Default)]
 pub struct Poincare {
     points: Vec<Vec<PlotPoint>>,
-    /// Strobe points shown last frame (before thinning to one marker per pixel).
+    /// Strobe points shown last frame.
     pub drawn: usize,
-    /// Data units per pixel along x and y, from the last frame's plot transform.
-    cell: [f64; 2],
+    textures: RasterTextures,
 }
 
 impl Poincare {
@@ -28,7 +22,7 @@ impl Poincare {
         let Self {
             points,
             drawn,
-            cell,
+            textures,
         } = self;
         let command = panel_header(ui, "Poincaré map", PanelId::Poincare);
         let Some(axes) = PhaseAxes::of(snap) else {
@@ -42,19 +36,14 @@ impl Poincare {
                 points.push(Vec::new());
                 continue;
             };
-            let strobes = run.strobes.as_slice();
-            let start = strobes.len().saturating_sub(MAX_POINCARE_POINTS);
-            let cloud: Vec<[f64; 2]> = strobes[start..]
+            let cloud: Vec<PlotPoint> = run
+                .strobes
+                .as_slice()
                 .iter()
-                .map(|(_, _, row)| [row[xi] * x_factor, row[yi] * y_factor])
+                .map(|(_, _, row)| PlotPoint::new(row[xi] * x_factor, row[yi] * y_factor))
                 .collect();
             *drawn += cloud.len();
-            points.push(
-                one_per_pixel(&cloud, *cell)
-                    .into_iter()
-                    .map(|[x, y]| PlotPoint::new(x, y))
-                    .collect(),
-            );
+            points.push(cloud);
         }
         let strobe = match snap.scenario.run.strobe {
             crate::analysis::Strobe::Mesh => "mesh period",
@@ -64,14 +53,14 @@ impl Poincare {
         let radius = 1.5 * snap.line_scale;
         let points = &*points;
         axes.plot("poincare").show(ui, |plot_ui| {
-            *cell = data_per_pixel(plot_ui.transform());
-            for (k, (series, run)) in points.iter().zip(snap.runs).enumerate() {
-                plot_ui.points(
-                    Points::new(run.info.label.clone(), PlotPoints::Borrowed(series))
-                        .color(run_color(k))
-                        .radius(radius),
-                );
-            }
+            let series = points
+                .iter()
+                .zip(snap.runs)
+                .enumerate()
+                .map(|(k, (series, run))| {
+                    (run.info.label.clone(), run_color(k), series.as_slice())
+                });
+            textures.show(plot_ui, series, Style::Markers(radius));
         });
         command
     }

@@ -5,7 +5,7 @@ use egui::Color32;
 use egui_plot::PlotPoint;
 
 use crate::analysis::Spectrum;
-use crate::analysis::decimate::min_max_per_column;
+use crate::analysis::decimate::{Decimated, per_column};
 use crate::model::UnitSystem;
 use crate::model::observables::{Quantity, Scales};
 use crate::scenario::Scenario;
@@ -196,20 +196,82 @@ pub fn axis_label(key: &str, unit: &str) -> String {
     format!("{key} [{unit}]")
 }
 
-/// Per-pixel-column min/max decimation of `(x, y)` visible in `[x_min, x_max]` (in the data's
-/// own units) into `columns` columns, scaled by `(x_factor, y_factor)` for display.
+/// One run's time history as drawn: a line through the samples, or, where a pixel column
+/// holds more than two samples, the band between each column's minimum and maximum
+/// ([`Decimated::Envelope`]), outlined so its edges are anti-aliased.
+pub enum Trace {
+    /// Sparse data: the samples themselves.
+    Line(Vec<PlotPoint>),
+    /// Dense data: per column, its position and the band's bottom and top.
+    Band {
+        /// Column positions.
+        x: Vec<f64>,
+        /// Bottom of each column's band.
+        low: Vec<f64>,
+        /// Top of each column's band.
+        high: Vec<f64>,
+    },
+}
+
+impl Trace {
+    /// Vertices this trace draws.
+    #[must_use]
+    pub fn vertices(&self) -> usize {
+        match self {
+            Self::Line(points) => points.len(),
+            Self::Band { x, .. } => 2 * x.len(),
+        }
+    }
+}
+
+/// Per-pixel-column decimation of `(x, y)` visible in `[x_min, x_max]` (in the data's own
+/// units) into `columns` columns, scaled by `(x_factor, y_factor)` for display.
 #[must_use]
-pub fn decimated_line(
+pub fn decimated_trace(
     x: &[f64],
     y: &[f64],
     (x_min, x_max): (f64, f64),
     columns: usize,
     (x_factor, y_factor): (f64, f64),
-) -> Vec<PlotPoint> {
-    min_max_per_column(x, y, x_min, x_max, columns)
-        .into_iter()
-        .map(|[a, b]| PlotPoint::new(a * x_factor, b * y_factor))
-        .collect()
+) -> Trace {
+    let scaled = |values: Vec<f64>, factor: f64| values.into_iter().map(|v| v * factor).collect();
+    match per_column(x, y, x_min, x_max, columns) {
+        Decimated::Points(points) => Trace::Line(
+            points
+                .into_iter()
+                .map(|[a, b]| PlotPoint::new(a * x_factor, b * y_factor))
+                .collect(),
+        ),
+        Decimated::Envelope(band) => Trace::Band {
+            x: scaled(band.x, x_factor),
+            low: scaled(band.low, y_factor),
+            high: scaled(band.high, y_factor),
+        },
+    }
+}
+
+/// Draws one trace per run, in the run colours, with the run labels as legend entries.
+pub fn run_traces<'a>(
+    plot_ui: &mut egui_plot::PlotUi<'a>,
+    traces: &'a [Trace],
+    runs: &[RunHistory],
+    width: f32,
+) {
+    for (k, (trace, run)) in traces.iter().zip(runs).enumerate() {
+        let (name, color) = (run.info.label.clone(), run_color(k));
+        match trace {
+            Trace::Line(points) => plot_ui.line(
+                egui_plot::Line::new(name, egui_plot::PlotPoints::Borrowed(points))
+                    .color(color)
+                    .width(width),
+            ),
+            Trace::Band { x, low, high } => plot_ui.add(
+                egui_plot::FilledArea::new(name, x, low, high)
+                    .fill_color(color)
+                    .stroke(egui::Stroke::new(width, color)),
+            ),
+        }
+    }
 }
 
 /// The phase-portrait pair of an observable: itself and its derivative, or δ1 and δ1'.
@@ -344,6 +406,9 @@ pub fn labelled_plot<'a>(
     y_label: impl Into<egui::WidgetText>,
 ) -> egui_plot::Plot<'a> {
     egui_plot::Plot::new(id)
+        // Grid lines at least 20 px apart (egui_plot's default is 8): the faintest lines barely
+        // show, and each costs a full-width feathered line on a software renderer.
+        .grid_spacing(20.0..=300.0)
         .y_axis_min_width(44.0)
         .x_grid_spacer(grid_1_2_5)
         .y_grid_spacer(grid_1_2_5)
@@ -354,8 +419,10 @@ pub fn labelled_plot<'a>(
         .y_axis_label(y_label)
 }
 
-/// Grid marks on a 1–2–5 sequence (egui_plot's default is powers of ten only, which leaves
-/// ranges such as ±150 µm or 0.2–1.6 with a single labelled tick).
+/// Grid marks on a nested 1–2–5 sequence: the finest step is the first of 1, 2, 5 × 10^k at or
+/// above egui_plot's base step, and each coarser level is a multiple of the one below (× 5 after
+/// a 1 or a 2, × 2 after a 5: 1, 5, 10, 50 or 2, 10, 50, 100 or 5, 10, 50, 100). Coarser lines and
+/// their labels therefore land on finer ones and never crowd them (0.5 next to 0.6).
 #[must_use]
 pub fn grid_1_2_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     let (low, high) = input.bounds;
@@ -364,34 +431,42 @@ pub fn grid_1_2_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
         return Vec::new();
     }
     let mut decade = 10f64.powf(smallest.log10().floor());
-    let mut steps = Vec::new();
-    while steps.len() < 4 {
-        for m in [1.0, 2.0, 5.0] {
-            let step = m * decade;
-            if step >= smallest && steps.len() < 4 {
-                steps.push(step);
-            }
-        }
-        decade *= 10.0;
+    let mut mantissa = [1.0, 2.0, 5.0]
+        .into_iter()
+        .find(|m| m * decade >= smallest * (1.0 - 1e-9))
+        .unwrap_or_else(|| {
+            decade *= 10.0;
+            1.0
+        });
+    let finest = mantissa * decade;
+    // Each level's step in units of the finest one.
+    let mut ratios = vec![1_i64];
+    let mut step = finest;
+    while ratios.len() < 4 {
+        let factor = if mantissa == 5.0 { 2.0 } else { 5.0 };
+        mantissa = if mantissa == 1.0 { 5.0 } else { 1.0 };
+        step *= factor;
+        ratios.push((step / finest).round() as i64);
     }
-    let mut marks: Vec<egui_plot::GridMark> = Vec::new();
-    for &step in steps.iter().rev() {
-        let first = (low / step).ceil() as i64;
-        let last = (high / step).floor() as i64;
-        if last - first > 2000 {
-            continue;
-        }
-        for k in first..=last {
-            let value = k as f64 * step;
-            if !marks.iter().any(|m| (m.value - value).abs() < step * 1e-6) {
-                marks.push(egui_plot::GridMark {
-                    value,
-                    step_size: step,
-                });
-            }
-        }
+    let first = (low / finest).ceil() as i64;
+    let last = (high / finest).floor() as i64;
+    if last - first > 2000 {
+        return Vec::new();
     }
-    marks
+    (first..=last)
+        .map(|k| {
+            let ratio = ratios
+                .iter()
+                .rev()
+                .find(|r| k % **r == 0)
+                .copied()
+                .unwrap_or(1);
+            egui_plot::GridMark {
+                value: k as f64 * finest,
+                step_size: ratio as f64 * finest,
+            }
+        })
+        .collect()
 }
 
 /// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5).
@@ -399,4 +474,65 @@ pub fn grid_1_2_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
 pub fn tick_label(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 12.0) as usize;
     format!("{:.decimals$}", mark.value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn marks(low: f64, high: f64, base: f64) -> Vec<egui_plot::GridMark> {
+        grid_1_2_5(egui_plot::GridInput {
+            bounds: (low, high),
+            base_step_size: base,
+        })
+    }
+
+    #[test]
+    fn grid_levels_nest_so_labels_never_crowd() {
+        for base in [0.013, 0.02, 0.04, 0.07, 0.3, 3.0, 17.0] {
+            let all = marks(-0.85 * base * 40.0, 0.9 * base * 40.0, base);
+            assert!(!all.is_empty());
+            let finest = all
+                .iter()
+                .map(|m| m.step_size)
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                finest >= base * (1.0 - 1e-9),
+                "base {base}: finest {finest}"
+            );
+            for m in &all {
+                // On its own level and on every finer one.
+                let on =
+                    |step: f64| ((m.value / step).round() * step - m.value).abs() < 1e-9 * step;
+                assert!(
+                    on(m.step_size) && on(finest),
+                    "base {base}: {} / {}",
+                    m.value,
+                    m.step_size
+                );
+            }
+            let mut steps: Vec<f64> = all.iter().map(|m| m.step_size).collect();
+            steps.sort_by(f64::total_cmp);
+            steps.dedup();
+            // Every level is a whole multiple of the one below it.
+            assert!(
+                steps.windows(2).all(|w| {
+                    let ratio = w[1] / w[0];
+                    (ratio - ratio.round()).abs() < 1e-9
+                }),
+                "base {base}: {steps:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_1_2_5_step_is_chosen_at_or_above_the_base() {
+        let all = marks(0.0, 10.0, 0.15);
+        let finest = all
+            .iter()
+            .map(|m| m.step_size)
+            .fold(f64::INFINITY, f64::min);
+        assert!((finest - 0.2).abs() < 1e-12, "{finest}");
+        assert_eq!(all.len(), 51);
+    }
 }

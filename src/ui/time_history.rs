@@ -2,10 +2,10 @@
 //! buffer, decimated to one min/max pair per pixel column.
 
 use egui::Ui;
-use egui_plot::PlotPoint;
 
 use super::shared::{
-    Command, PanelId, Snapshot, axis_label, decimated_line, panel_header, time_axis, value_unit,
+    Command, PanelId, Snapshot, Trace, axis_label, decimated_trace, panel_header, time_axis,
+    value_unit,
 };
 
 /// The time-history panel.
@@ -16,9 +16,9 @@ pub struct TimeHistory {
     pub whole_buffer: bool,
     /// Visible τ range of the previous frame (when not following).
     last_range: Option<(f64, f64)>,
-    /// Decimated lines of the current frame, one per run.
-    lines: Vec<Vec<PlotPoint>>,
-    /// Points drawn last frame (after decimation) and samples they stand for.
+    /// Decimated traces of the current frame, one per run.
+    traces: Vec<Trace>,
+    /// Vertices drawn last frame (after decimation) and samples they stand for.
     pub drawn: (usize, usize),
 }
 
@@ -28,7 +28,7 @@ impl Default for TimeHistory {
             follow_periods: 16.0,
             whole_buffer: false,
             last_range: None,
-            lines: Vec::new(),
+            traces: Vec::new(),
             drawn: (0, 0),
         }
     }
@@ -41,7 +41,7 @@ impl TimeHistory {
             follow_periods,
             whole_buffer,
             last_range,
-            lines,
+            traces,
             drawn,
         } = self;
         let command = panel_header(ui, "Time history", PanelId::TimeHistory);
@@ -88,16 +88,16 @@ impl TimeHistory {
         } else {
             last_range.unwrap_or((oldest, newest))
         };
-        lines.clear();
+        traces.clear();
         let mut samples = 0;
         for run in snap.runs {
             let Some(index) = run.info.observable_index(key) else {
-                lines.push(Vec::new());
+                traces.push(Trace::Line(Vec::new()));
                 continue;
             };
             let (factor, _) = value_unit(&scales, run.info.observables[index].quantity, snap.units);
             samples += run.tau.len();
-            lines.push(decimated_line(
+            traces.push(decimated_trace(
                 run.tau.as_slice(),
                 run.column(index),
                 range,
@@ -105,9 +105,9 @@ impl TimeHistory {
                 (time_factor, factor),
             ));
         }
-        *drawn = (lines.iter().map(Vec::len).sum(), samples);
+        *drawn = (traces.iter().map(Trace::vertices).sum(), samples);
         let width = 1.5 * snap.line_scale;
-        let lines = &*lines;
+        let traces = &*traces;
         let response =
             super::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
                 .auto_bounds([following, true])
@@ -115,7 +115,7 @@ impl TimeHistory {
                     if following && newest.is_finite() {
                         plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
                     }
-                    super::shared::run_lines(plot_ui, lines, snap.runs, width);
+                    super::shared::run_traces(plot_ui, traces, snap.runs, width);
                 });
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));

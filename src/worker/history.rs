@@ -1,12 +1,13 @@
 //! The samples a live run has streamed so far, in bounded ring buffers, and what the panels and
 //! the exports derive from them.
 //!
-//! Memory bound: every series (τ and each observable) keeps the last [`HISTORY_CAP`] samples;
-//! the strobe list keeps the last [`STROBE_CAP`] Poincaré samples. A buffer compacts when it
-//! holds a quarter more than its cap, so a series never holds more than `1.25 · cap` values and
-//! stays one contiguous slice (plots borrow it without copying). A coupled run (15 observables
-//! plus τ) therefore stays below 16 · 1.25 · 2^18 · 8 B ≈ 42 MB however long it runs; the
-//! overlay mode (two runs) below ≈ 70 MB.
+//! Memory bound: every series (τ and each observable) shows the last [`HISTORY_CAP`] samples;
+//! the strobe list the last [`STROBE_CAP`] Poincaré samples. A buffer stores at most twice its
+//! cap and, when full, moves its newest `cap` values to the front, so the shown values stay one
+//! contiguous slice (plots borrow it without copying) and each value is moved at most once
+//! (the live view streams over a million samples a second). A coupled run (15 observables plus
+//! τ) therefore stays below 16 · 2 · 2^18 · 8 B = 64 MiB of samples however long it runs, plus
+//! 2 · 2^16 strobe rows of ≈ 0.2 kB; the overlay mode (two runs) below ≈ 130 MiB in all.
 
 use std::time::Duration;
 
@@ -23,12 +24,13 @@ pub const HISTORY_CAP: usize = 1 << 18;
 /// Poincaré (strobe) samples kept per run: 2^16.
 pub const STROBE_CAP: usize = 1 << 16;
 
-/// A bounded buffer that keeps the newest `cap` values as one contiguous slice.
+/// A bounded buffer that shows the newest `cap` values as one contiguous slice (see the module
+/// docs for how it stays bounded).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ring<T> {
     data: Vec<T>,
     cap: usize,
-    dropped: u64,
+    pushed: u64,
 }
 
 impl<T: Clone> Ring<T> {
@@ -38,40 +40,36 @@ impl<T: Clone> Ring<T> {
         Self {
             data: Vec::new(),
             cap: cap.max(1),
-            dropped: 0,
+            pushed: 0,
         }
     }
 
     /// Appends values, dropping the oldest beyond the cap.
     pub fn extend_from_slice(&mut self, values: &[T]) {
-        self.data.extend_from_slice(values);
-        self.compact();
+        self.pushed += values.len() as u64;
+        let tail = &values[values.len().saturating_sub(self.cap)..];
+        if self.data.len() + tail.len() > self.max_len() {
+            let keep = (self.cap - tail.len()).min(self.data.len());
+            self.data.drain(..self.data.len() - keep);
+        }
+        self.data.extend_from_slice(tail);
     }
 
     /// Appends one value.
     pub fn push(&mut self, value: T) {
-        self.data.push(value);
-        self.compact();
-    }
-
-    fn compact(&mut self) {
-        if self.data.len() > self.cap + self.cap / 4 {
-            let excess = self.data.len() - self.cap;
-            self.data.drain(..excess);
-            self.dropped += excess as u64;
-        }
+        self.extend_from_slice(std::slice::from_ref(&value));
     }
 
     /// The kept values, oldest first.
     #[must_use]
     pub fn as_slice(&self) -> &[T] {
-        &self.data
+        &self.data[self.data.len().saturating_sub(self.cap)..]
     }
 
-    /// Number of kept values.
+    /// Number of kept values (at most the cap).
     #[must_use]
     pub fn len(&self) -> usize {
-        self.data.len()
+        self.data.len().min(self.cap)
     }
 
     /// Whether nothing is kept.
@@ -83,7 +81,7 @@ impl<T: Clone> Ring<T> {
     /// Values dropped so far to respect the cap.
     #[must_use]
     pub fn dropped(&self) -> u64 {
-        self.dropped
+        self.pushed - self.len() as u64
     }
 
     /// The cap.
@@ -92,10 +90,16 @@ impl<T: Clone> Ring<T> {
         self.cap
     }
 
-    /// The most memory this buffer can hold, in values.
+    /// The most values this buffer stores at once: twice the cap.
     #[must_use]
     pub fn max_len(&self) -> usize {
-        self.cap + self.cap / 4
+        2 * self.cap
+    }
+
+    /// Values stored now (shown ones and the ones waiting to be moved out).
+    #[must_use]
+    pub fn stored(&self) -> usize {
+        self.data.len()
     }
 }
 
@@ -335,10 +339,11 @@ mod tests {
         let mut ring = Ring::with_cap(8);
         for k in 0..1000 {
             ring.push(k);
-            assert!(ring.len() <= ring.max_len());
+            assert!(ring.stored() <= ring.max_len());
+            assert_eq!(ring.len(), (k + 1).min(8));
         }
         let kept = ring.as_slice();
-        assert_eq!(kept.last(), Some(&999));
+        assert_eq!(kept, &[992, 993, 994, 995, 996, 997, 998, 999]);
         assert!(kept.windows(2).all(|w| w[1] == w[0] + 1));
         assert_eq!(ring.dropped() + ring.len() as u64, 1000);
     }
@@ -348,5 +353,24 @@ mod tests {
         let mut ring = Ring::with_cap(4);
         ring.extend_from_slice(&[1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
         assert_eq!(ring.as_slice(), &[7, 8, 9, 10]);
+        assert_eq!(ring.stored(), 4);
+        assert_eq!(ring.dropped(), 6);
+    }
+
+    #[test]
+    fn ring_moves_each_value_at_most_once_on_average() {
+        // Chunks of 3 into a cap of 64: the buffer compacts once per 64 values or so, moving 64.
+        let mut ring = Ring::with_cap(64);
+        let mut compactions = 0;
+        for k in 0..10_000u32 {
+            let before = ring.stored();
+            ring.extend_from_slice(&[3 * k, 3 * k + 1, 3 * k + 2]);
+            if ring.stored() < before + 3 {
+                compactions += 1;
+            }
+            assert!(ring.stored() <= 128);
+            assert_eq!(ring.as_slice().last(), Some(&(3 * k + 2)));
+        }
+        assert!(compactions <= 30_000 / 60, "{compactions}");
     }
 }

@@ -6,7 +6,10 @@
 //! Every start carries a generation number chosen by the caller, and every event carries the
 //! generation it belongs to, so chunks still in the channel after a restart are recognised and
 //! dropped. The worker checks for commands between chunks of at most a few milliseconds, so a
-//! restart takes effect within one frame. A panic inside the worker is caught and reported as
+//! restart takes effect within one frame. The stream is bounded: at most
+//! [`MAX_PENDING_CHUNKS`] chunks are in flight (sent, not yet received), and the worker waits
+//! while that many are, so a window that draws slower than the worker integrates slows the
+//! stream, never grows the channel. A panic inside the worker is caught and reported as
 //! [`Event::Panicked`]; the thread stays alive and waits for the next start.
 //!
 //! Besides streaming, each start launches the full analysis of the scenario
@@ -17,7 +20,7 @@
 pub mod history;
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
@@ -157,10 +160,16 @@ pub enum Event {
     },
 }
 
+/// Chunks the worker lets be in flight before it waits for the receiver (about three frames'
+/// worth at the default pace with two runs; ≈ 17 MB of coupled samples at most).
+pub const MAX_PENDING_CHUNKS: usize = 64;
+
 /// The caller's handle: sends commands, receives events, joins the thread on drop.
 pub struct Worker {
     commands: Sender<Cmd>,
     events: Receiver<Event>,
+    /// Chunks sent and not yet received.
+    pending: Arc<AtomicUsize>,
     thread: Option<JoinHandle<()>>,
     generation: u64,
     sweep_generation: u64,
@@ -173,9 +182,11 @@ impl Worker {
         let (commands, command_rx) = mpsc::channel();
         let (event_tx, events) = mpsc::channel();
         let wake: Wake = Arc::new(wake);
+        let pending = Arc::new(AtomicUsize::new(0));
         let outbox = Outbox {
             events: event_tx,
             wake,
+            pending: pending.clone(),
         };
         let thread = std::thread::Builder::new()
             .name("geardyn-worker".into())
@@ -184,6 +195,7 @@ impl Worker {
         Self {
             commands,
             events,
+            pending,
             thread,
             generation: 0,
             sweep_generation: 0,
@@ -233,13 +245,29 @@ impl Worker {
     /// The next event, if one is waiting (never blocks).
     #[must_use]
     pub fn try_recv(&self) -> Option<Event> {
-        self.events.try_recv().ok()
+        self.events.try_recv().ok().map(|e| self.received(e))
     }
 
     /// The next event, waiting at most `timeout` (for tests and the command line).
     #[must_use]
     pub fn recv_timeout(&self, timeout: Duration) -> Option<Event> {
-        self.events.recv_timeout(timeout).ok()
+        self.events
+            .recv_timeout(timeout)
+            .ok()
+            .map(|e| self.received(e))
+    }
+
+    /// Chunks sent by the worker and not yet received.
+    #[must_use]
+    pub fn pending_chunks(&self) -> usize {
+        self.pending.load(Ordering::Acquire)
+    }
+
+    fn received(&self, event: Event) -> Event {
+        if matches!(event, Event::Chunk { .. }) {
+            self.pending.fetch_sub(1, Ordering::AcqRel);
+        }
+        event
     }
 }
 
@@ -257,12 +285,25 @@ impl Drop for Worker {
 struct Outbox {
     events: Sender<Event>,
     wake: Wake,
+    /// Chunks sent and not yet received (shared with [`Worker`]).
+    pending: Arc<AtomicUsize>,
 }
 
 impl Outbox {
     fn send(&self, event: Event) {
-        let _ = self.events.send(event);
+        let chunk = matches!(event, Event::Chunk { .. });
+        if chunk {
+            self.pending.fetch_add(1, Ordering::AcqRel);
+        }
+        if self.events.send(event).is_err() && chunk {
+            self.pending.fetch_sub(1, Ordering::AcqRel);
+        }
         (self.wake)();
+    }
+
+    /// Whether the receiver has fallen [`MAX_PENDING_CHUNKS`] behind.
+    fn backlogged(&self) -> bool {
+        self.pending.load(Ordering::Acquire) >= MAX_PENDING_CHUNKS
     }
 }
 
@@ -325,6 +366,9 @@ struct Live {
     helpers: Arc<Mutex<()>>,
 }
 
+/// Wait between checks while the receiver is [`MAX_PENDING_CHUNKS`] behind.
+const BACKLOG_WAIT: Duration = Duration::from_millis(2);
+
 /// Default pace: mesh periods per second of wall time.
 pub const DEFAULT_PACE: f64 = 5000.0;
 
@@ -353,7 +397,15 @@ impl Live {
     fn serve(mut self, commands: &Receiver<Cmd>) {
         loop {
             let next = if self.running() {
-                match self.pace_delay() {
+                let backlogged = self.outbox.backlogged();
+                let wait = if backlogged {
+                    // No catching up afterwards: the pace counts from the end of the wait.
+                    self.restart_pace();
+                    Some(BACKLOG_WAIT)
+                } else {
+                    self.pace_delay()
+                };
+                let received = match wait {
                     Some(delay) => match commands.recv_timeout(delay) {
                         Ok(cmd) => Some(cmd),
                         Err(RecvTimeoutError::Timeout) => None,
@@ -364,7 +416,11 @@ impl Live {
                         Err(TryRecvError::Empty) => None,
                         Err(TryRecvError::Disconnected) => return,
                     },
+                };
+                if received.is_none() && backlogged {
+                    continue;
                 }
+                received
             } else {
                 match commands.recv() {
                     Ok(cmd) => Some(cmd),
@@ -623,20 +679,19 @@ impl Live {
                 .max(per_period);
             // At least 8 mesh periods and one common period per chunk.
             let steps = common.max(8 * per_period);
-            if stream.transient_left > 0 {
-                let n = stream.transient_left.min(steps * 16);
-                if let Err(e) = stream.session.advance(n) {
-                    stream.stopped = true;
-                    self.outbox.send(Event::Diverged {
-                        generation,
-                        run,
-                        message: e.to_string(),
-                    });
-                }
-                stream.transient_left -= n;
-                continue;
+            // The transient streams too, so new data shows within a chunk of any change; its
+            // strobes are left out, so the Poincaré map shows the settled motion only.
+            let transient = stream.transient_left > 0;
+            let steps = if transient {
+                stream.transient_left.min(steps)
+            } else {
+                steps
+            };
+            let mut chunk = stream.session.record(steps, 1);
+            if transient {
+                stream.transient_left -= steps;
+                chunk.strobes.clear();
             }
-            let chunk = stream.session.record(steps, 1);
             periods = periods.max(steps as f64 / per_period as f64);
             let diverged = chunk.diverged.as_ref().map(ToString::to_string);
             self.outbox.send(Event::Chunk {
@@ -700,6 +755,30 @@ mod tests {
         assert_eq!(runs[0].observables.len(), 15);
         let chunk = next_matching(&worker, |e| matches!(e, Event::Chunk { .. }));
         assert!(matches!(chunk, Some(Event::Chunk { generation: g, .. }) if g == generation));
+    }
+
+    #[test]
+    fn a_receiver_that_falls_behind_holds_the_stream_bounded() {
+        let mut worker = Worker::spawn(|| {});
+        worker.send(Cmd::Pace(None));
+        let _ = worker.start(&quick(true), true, StartFrom::Equilibrium);
+        // Nobody receives for a while: at full pace the worker would send thousands of chunks.
+        std::thread::sleep(Duration::from_millis(800));
+        let pending = worker.pending_chunks();
+        assert!(pending <= MAX_PENDING_CHUNKS, "{pending}");
+        assert!(
+            pending >= MAX_PENDING_CHUNKS / 2,
+            "the worker stalled early: {pending}"
+        );
+        let mut chunks = 0;
+        while let Some(event) = worker.try_recv() {
+            chunks += usize::from(matches!(event, Event::Chunk { .. }));
+        }
+        assert!(chunks <= MAX_PENDING_CHUNKS, "{chunks}");
+        assert_eq!(worker.pending_chunks(), 0);
+        // Receiving again lets it go on.
+        let next = next_matching(&worker, |e| matches!(e, Event::Chunk { .. }));
+        assert!(next.is_some());
     }
 
     #[test]
