@@ -202,6 +202,17 @@ fn decimate(c: &mut Criterion) {
     group.bench_function("500k_to_1000_columns", |b| {
         b.iter(|| black_box(per_column(&x, &y, 0.0, 5000.0, 1000)))
     });
+    // Baseline: one plain pass for the minimum and maximum of the same samples.
+    group.bench_function("baseline_one_min_max_pass", |b| {
+        b.iter(|| {
+            black_box(
+                y.iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                        (if v < lo { v } else { lo }, if v > hi { v } else { hi })
+                    }),
+            )
+        })
+    });
     group.finish();
 }
 

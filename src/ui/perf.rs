@@ -230,13 +230,22 @@ impl Perf {
     #[must_use]
     pub fn report(&self) -> String {
         let ms = |d: Duration| format!("{:.0} ms", d.as_secs_f64() * 1e3);
-        let mut line = format!(
-            "geardyn perf: first plot {} after launch; slider-to-new-data {}; {}; samples in view {}",
-            self.first_plot.map_or("n/a".into(), ms),
-            stats(&self.latencies),
-            self.timings.summary(),
-            self.points
-        );
+        // A fill measurement starts with the baseline, so its launch and change times say nothing.
+        let mut line = if self.fills() {
+            format!(
+                "geardyn perf: {}; samples in view {}",
+                self.timings.summary(),
+                self.points
+            )
+        } else {
+            format!(
+                "geardyn perf: first plot {} after launch; slider-to-new-data {}; {}; samples in view {}",
+                self.first_plot.map_or("n/a".into(), ms),
+                stats(&self.latencies),
+                self.timings.summary(),
+                self.points
+            )
+        };
         if let Some(baseline) = &self.baseline {
             let ratio = |full: &[Duration], empty: &[Duration]| mean_ms(full) / mean_ms(empty);
             line.push_str(&format!(

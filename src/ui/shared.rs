@@ -397,7 +397,7 @@ pub fn run_lines<'a>(
     }
 }
 
-/// A plot with geardyn's axes: 1–2–5 grids, tick labels with the decimals their step needs, a
+/// A plot with geardyn's axes: nested 1–5 grids, tick labels with the decimals their step needs, a
 /// legend, and axis labels (with units).
 #[must_use]
 pub fn labelled_plot<'a>(
@@ -410,8 +410,8 @@ pub fn labelled_plot<'a>(
         // show, and each costs a full-width feathered line on a software renderer.
         .grid_spacing(20.0..=300.0)
         .y_axis_min_width(44.0)
-        .x_grid_spacer(grid_1_2_5)
-        .y_grid_spacer(grid_1_2_5)
+        .x_grid_spacer(grid_1_5)
+        .y_grid_spacer(grid_1_5)
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
         .legend(egui_plot::Legend::default())
@@ -419,19 +419,20 @@ pub fn labelled_plot<'a>(
         .y_axis_label(y_label)
 }
 
-/// Grid marks on a nested 1–2–5 sequence: the finest step is the first of 1, 2, 5 × 10^k at or
-/// above egui_plot's base step, and each coarser level is a multiple of the one below (× 5 after
-/// a 1 or a 2, × 2 after a 5: 1, 5, 10, 50 or 2, 10, 50, 100 or 5, 10, 50, 100). Coarser lines and
-/// their labels therefore land on finer ones and never crowd them (0.5 next to 0.6).
+/// Grid marks on a nested 1–5 sequence: the finest step is the first of 1 or 5 × 10^k at or
+/// above egui_plot's base step, and each coarser level is 5 or 2 times the one below (1, 5, 10,
+/// 50 or 5, 10, 50, 100). Coarser lines and their labels land on finer ones and never crowd
+/// them (a 2-level would put 0.6 next to 0.5), and a range such as ±90 µm still gets labels
+/// every 50 (egui_plot's default, powers of ten only, leaves it a single labelled tick).
 #[must_use]
-pub fn grid_1_2_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+pub fn grid_1_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     let (low, high) = input.bounds;
     let smallest = input.base_step_size.max(f64::MIN_POSITIVE);
     if !(high > low) || !smallest.is_finite() {
         return Vec::new();
     }
     let mut decade = 10f64.powf(smallest.log10().floor());
-    let mut mantissa = [1.0, 2.0, 5.0]
+    let mut mantissa = [1.0, 5.0]
         .into_iter()
         .find(|m| m * decade >= smallest * (1.0 - 1e-9))
         .unwrap_or_else(|| {
@@ -444,7 +445,7 @@ pub fn grid_1_2_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     let mut step = finest;
     while ratios.len() < 4 {
         let factor = if mantissa == 5.0 { 2.0 } else { 5.0 };
-        mantissa = if mantissa == 1.0 { 5.0 } else { 1.0 };
+        mantissa = if mantissa == 5.0 { 1.0 } else { 5.0 };
         step *= factor;
         ratios.push((step / finest).round() as i64);
     }
@@ -481,7 +482,7 @@ mod tests {
     use super::*;
 
     fn marks(low: f64, high: f64, base: f64) -> Vec<egui_plot::GridMark> {
-        grid_1_2_5(egui_plot::GridInput {
+        grid_1_5(egui_plot::GridInput {
             bounds: (low, high),
             base_step_size: base,
         })
@@ -526,13 +527,16 @@ mod tests {
     }
 
     #[test]
-    fn a_1_2_5_step_is_chosen_at_or_above_the_base() {
+    fn a_1_5_step_is_chosen_at_or_above_the_base() {
         let all = marks(0.0, 10.0, 0.15);
         let finest = all
             .iter()
             .map(|m| m.step_size)
             .fold(f64::INFINITY, f64::min);
-        assert!((finest - 0.2).abs() < 1e-12, "{finest}");
-        assert_eq!(all.len(), 51);
+        assert!((finest - 0.5).abs() < 1e-12, "{finest}");
+        assert_eq!(all.len(), 21);
+        // ±90 with a base of 14 (the phase portrait's x axis): lines every 50, labels at ±50.
+        let phase: Vec<f64> = marks(-90.0, 90.0, 14.0).iter().map(|m| m.value).collect();
+        assert_eq!(phase, vec![-50.0, 0.0, 50.0]);
     }
 }

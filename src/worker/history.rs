@@ -7,7 +7,8 @@
 //! contiguous slice (plots borrow it without copying) and each value is moved at most once
 //! (the live view streams over a million samples a second). A coupled run (15 observables plus
 //! τ) therefore stays below 16 · 2 · 2^18 · 8 B = 64 MiB of samples however long it runs, plus
-//! 2 · 2^16 strobe rows of ≈ 0.2 kB; the overlay mode (two runs) below ≈ 130 MiB in all.
+//! 2 · 2^16 strobe rows of ≈ 0.18 kB (23 MiB); the overlay mode (a coupled run and an
+//! uncoupled one of 11 series) below ≈ 150 MiB in all.
 
 use std::time::Duration;
 

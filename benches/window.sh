@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Instrumented runs of the real window under Xvfb (the numbers in the README's Performance).
+# Needs a release build (cargo build --release), Xvfb and, for drag and soak, xdotool.
+#
+#   benches/window.sh fill            empty-window baseline, then 524 288 samples in view
+#   benches/window.sh drag [PRESET]   drag the speed slider, then click along it; latencies
+#   benches/window.sh soak [MINUTES]  both models streaming; RSS every 10 s to soak-rss.csv
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=target/release/geardyn
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/geardyn-xdg}"
+mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+# A fresh settings directory: the default layout (controls 340 px wide) the clicks below assume.
+export HOME
+HOME=$(mktemp -d)
+display=:$((90 + RANDOM % 100))
+Xvfb "$display" -screen 0 1600x1000x24 >/dev/null 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null || true' EXIT
+export DISPLAY=$display
+sleep 1.5
+
+case "${1:-fill}" in
+  fill)
+    GEARDYN_PERF_FILL=1 timeout 120 "$bin" gui --preset paper-fig4 2>&1 | grep "geardyn perf"
+    ;;
+  drag)
+    GEARDYN_PERF=1 "$bin" gui --preset "${2:-paper-fig4}" >"$HOME/perf.log" 2>&1 &
+    app=$!
+    sleep 4
+    # Speed slider of the default layout: y = 209, x from 110.
+    xdotool mousemove 110 209 mousedown 1
+    for i in $(seq 0 60); do xdotool mousemove $((110 + i)) 209; sleep 0.05; done
+    xdotool mouseup 1
+    sleep 1
+    for x in 150 120 170 130 160 140; do xdotool mousemove "$x" 209 click 1; sleep 0.6; done
+    sleep 8
+    kill "$app"
+    grep "geardyn perf" "$HOME/perf.log" | tail -1
+    ;;
+  soak)
+    minutes=${2:-60}
+    GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 >"$HOME/perf.log" 2>&1 &
+    app=$!
+    sleep 4
+    xdotool mousemove 20 186 click 1 # Overlay coupled + uncoupled
+    sleep 0.5
+    xdotool mousemove 355 66 click 1 # Whole buffer
+    echo "seconds,rss_kib" >soak-rss.csv
+    start=$(date +%s)
+    while kill -0 "$app" 2>/dev/null && [ $(($(date +%s) - start)) -lt $((minutes * 60)) ]; do
+      echo "$(($(date +%s) - start)),$(awk '/VmRSS/{print $2}' "/proc/$app/status")" >>soak-rss.csv
+      sleep 10
+    done
+    kill "$app"
+    awk -F, 'NR > 2 { if (min == "" || $2 < min) min = $2; if ($2 > max) max = $2 }
+             END { print "RSS from 10 s on: min " min " KiB, max " max " KiB (" NR - 1 " samples)" }' soak-rss.csv
+    ;;
+  *)
+    echo "usage: benches/window.sh fill | drag [PRESET] | soak [MINUTES]" >&2
+    exit 2
+    ;;
+esac
