@@ -383,6 +383,25 @@ mod simplify_tests {
         assert!(kept.len() < walk.len());
     }
 
+    proptest::proptest! {
+        #[test]
+        fn any_polyline_stays_within_the_tolerance(
+            points in proptest::collection::vec((-100.0..100.0f64, -100.0..100.0f64), 2..400),
+            cell in (0.05..5.0f64, 0.05..5.0f64),
+            tolerance in 0.1..2.0f64,
+        ) {
+            let line: Vec<[f64; 2]> = points.iter().map(|&(x, y)| [x, y]).collect();
+            let kept = simplify_polyline(&line, [cell.0, cell.1], tolerance);
+            let px = |p: &[f64; 2]| [p[0] / cell.0, p[1] / cell.1];
+            let (line_px, kept_px): (Vec<_>, Vec<_>) =
+                (line.iter().map(px).collect(), kept.iter().map(px).collect());
+            let worst = worst_deviation(&line_px, &kept_px);
+            proptest::prop_assert!(worst <= tolerance * 2f64.sqrt() + 1e-9, "{worst}");
+            proptest::prop_assert_eq!(kept.first(), line.first());
+            proptest::prop_assert_eq!(kept.last(), line.last());
+        }
+    }
+
     #[test]
     fn a_reversal_keeps_its_turning_point() {
         let there_and_back = [[0.0, 0.0], [5.0, 0.0], [10.0, 0.0], [5.0, 0.0], [2.0, 0.0]];

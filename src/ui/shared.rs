@@ -368,7 +368,7 @@ pub fn panel_header(ui: &mut egui::Ui, title: &str, panel: PanelId) -> Command {
     command
 }
 
-/// Data units per screen pixel along x and y of a plot (for thinning to one point per pixel).
+/// Data units per screen pixel along x and y of a plot (the phase portrait simplifies in pixels).
 #[must_use]
 pub fn data_per_pixel(transform: &egui_plot::PlotTransform) -> [f64; 2] {
     let (bounds, frame) = (transform.bounds(), transform.frame());

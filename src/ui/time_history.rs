@@ -1,5 +1,5 @@
 //! Time history of the analysed observable: the newest mesh periods (follow mode) or the whole
-//! buffer, decimated to one min/max pair per pixel column.
+//! buffer, decimated per pixel column (a min/max band where the samples are dense).
 
 use egui::Ui;
 
