@@ -4,7 +4,7 @@
 #
 #   benches/window.sh fill            empty-window baseline, then 524 288 samples in view
 #   benches/window.sh drag [PRESET]   drag the speed slider, then click along it; latencies
-#   benches/window.sh soak [MINUTES]  both models streaming; RSS every 10 s to soak-rss.csv
+#   benches/window.sh soak [MINUTES]  both models streaming; RSS every 10 s to target/soak-rss.csv
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=target/release/geardyn
@@ -46,15 +46,15 @@ case "${1:-fill}" in
     xdotool mousemove 20 186 click 1 # Overlay coupled + uncoupled
     sleep 0.5
     xdotool mousemove 355 66 click 1 # Whole buffer
-    echo "seconds,rss_kib" >soak-rss.csv
+    echo "seconds,rss_kib" >target/soak-rss.csv
     start=$(date +%s)
     while kill -0 "$app" 2>/dev/null && [ $(($(date +%s) - start)) -lt $((minutes * 60)) ]; do
-      echo "$(($(date +%s) - start)),$(awk '/VmRSS/{print $2}' "/proc/$app/status")" >>soak-rss.csv
+      echo "$(($(date +%s) - start)),$(awk '/VmRSS/{print $2}' "/proc/$app/status")" >>target/soak-rss.csv
       sleep 10
     done
     kill "$app"
     awk -F, 'NR > 2 { if (min == "" || $2 < min) min = $2; if ($2 > max) max = $2 }
-             END { print "RSS from 10 s on: min " min " KiB, max " max " KiB (" NR - 1 " samples)" }' soak-rss.csv
+             END { print "RSS from 10 s on: min " min " KiB, max " max " KiB (" NR - 1 " samples)" }' target/soak-rss.csv
     ;;
   *)
     echo "usage: benches/window.sh fill | drag [PRESET] | soak [MINUTES]" >&2
