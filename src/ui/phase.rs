@@ -6,9 +6,7 @@ use egui_plot::PlotPoint;
 use crate::analysis::decimate::simplify_polyline;
 
 use super::raster::{RasterTextures, Style};
-use super::shared::{
-    Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, run_color,
-};
+use super::shared::{Command, PanelId, PhaseAxes, Snapshot, data_per_pixel, panel_header, per_run};
 
 /// Most points of one phase-portrait line (older samples are strided).
 pub const MAX_PHASE_POINTS: usize = 20_000;
@@ -81,11 +79,8 @@ impl Phase {
         let lines = &*lines;
         axes.plot("phase").show(ui, |plot_ui| {
             *cell = data_per_pixel(plot_ui.transform());
-            let series = lines
-                .iter()
-                .zip(snap.runs)
-                .enumerate()
-                .map(|(k, (line, run))| (run.info.label.clone(), run_color(k), line.as_slice()));
+            let series =
+                per_run(lines, snap.runs).map(|(name, color, line)| (name, color, line.as_slice()));
             textures.show(plot_ui, series, Style::Line(width));
         });
         command

@@ -4,7 +4,7 @@ use egui::Ui;
 use egui_plot::PlotPoint;
 
 use super::raster::{RasterTextures, Style};
-use super::shared::{Command, PanelId, PhaseAxes, Snapshot, panel_header, run_color};
+use super::shared::{Command, PanelId, PhaseAxes, Snapshot, panel_header, per_run};
 
 /// The Poincaré panel: every kept strobe sample (up to the history's strobe cap), painted as one
 /// image per run (see [`super::raster`]).
@@ -53,13 +53,8 @@ impl Poincare {
         let radius = 1.5 * snap.line_scale;
         let points = &*points;
         axes.plot("poincare").show(ui, |plot_ui| {
-            let series = points
-                .iter()
-                .zip(snap.runs)
-                .enumerate()
-                .map(|(k, (series, run))| {
-                    (run.info.label.clone(), run_color(k), series.as_slice())
-                });
+            let series = per_run(points, snap.runs)
+                .map(|(name, color, series)| (name, color, series.as_slice()));
             textures.show(plot_ui, series, Style::Markers(radius));
         });
         command

@@ -257,8 +257,7 @@ pub fn run_traces<'a>(
     runs: &[RunHistory],
     width: f32,
 ) {
-    for (k, (trace, run)) in traces.iter().zip(runs).enumerate() {
-        let (name, color) = (run.info.label.clone(), run_color(k));
+    for (name, color, trace) in per_run(traces, runs) {
         match trace {
             Trace::Line(points) => plot_ui.line(
                 egui_plot::Line::new(name, egui_plot::PlotPoints::Borrowed(points))
@@ -385,16 +384,25 @@ pub fn run_lines<'a>(
     runs: &[RunHistory],
     width: f32,
 ) {
-    for (k, (line, run)) in lines.iter().zip(runs).enumerate() {
+    for (name, color, line) in per_run(lines, runs) {
         plot_ui.line(
-            egui_plot::Line::new(
-                run.info.label.clone(),
-                egui_plot::PlotPoints::Borrowed(line),
-            )
-            .color(run_color(k))
-            .width(width),
+            egui_plot::Line::new(name, egui_plot::PlotPoints::Borrowed(line))
+                .color(color)
+                .width(width),
         );
     }
+}
+
+/// Each run's item with the run's legend label and colour, in run order.
+pub fn per_run<'a, T>(
+    items: &'a [T],
+    runs: &[RunHistory],
+) -> impl Iterator<Item = (String, Color32, &'a T)> {
+    items
+        .iter()
+        .zip(runs)
+        .enumerate()
+        .map(|(k, (item, run))| (run.info.label.clone(), run_color(k), item))
 }
 
 /// A plot with geardyn's axes: nested 1–5 grids, tick labels with the decimals their step needs, a
