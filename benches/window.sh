@@ -4,6 +4,7 @@
 #
 #   benches/window.sh fill            empty-window baseline, then 524 288 samples in view
 #   benches/window.sh drag [PRESET]   drag the speed slider, then click along it; latencies
+#   benches/window.sh live [SECONDS]  both models streaming into the whole-buffer view; frame times
 #   benches/window.sh soak [MINUTES]  both models streaming; RSS every 10 s to target/soak-rss.csv
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,14 +39,21 @@ case "${1:-fill}" in
     kill "$app"
     grep "geardyn perf" "$HOME/perf.log" | tail -1
     ;;
-  soak)
-    minutes=${2:-60}
+  live | soak)
     GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 >"$HOME/perf.log" 2>&1 &
     app=$!
     sleep 4
     xdotool mousemove 20 186 click 1 # Overlay coupled + uncoupled
     sleep 0.5
     xdotool mousemove 355 66 click 1 # Whole buffer
+    ;;&
+  live)
+    sleep "${2:-30}"
+    kill "$app"
+    grep "geardyn perf" "$HOME/perf.log"
+    ;;
+  soak)
+    minutes=${2:-60}
     echo "seconds,rss_kib" >target/soak-rss.csv
     start=$(date +%s)
     while kill -0 "$app" 2>/dev/null && [ $(($(date +%s) - start)) -lt $((minutes * 60)) ]; do
@@ -57,7 +65,7 @@ case "${1:-fill}" in
              END { print "RSS from 10 s on: min " min " KiB, max " max " KiB (" NR - 1 " samples)" }' target/soak-rss.csv
     ;;
   *)
-    echo "usage: benches/window.sh fill | drag [PRESET] | soak [MINUTES]" >&2
+    echo "usage: benches/window.sh fill | drag [PRESET] | live [SECONDS] | soak [MINUTES]" >&2
     exit 2
     ;;
 esac

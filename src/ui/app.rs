@@ -22,7 +22,7 @@ use super::help::Help;
 use super::perf::{Perf, Step};
 use super::phase::Phase;
 use super::poincare::Poincare;
-use super::shared::{Command, Message, PanelId, Snapshot, SweepView, phase_pair, value_unit};
+use super::shared::{Command, Message, PanelId, Snapshot, SweepView, value_unit};
 use super::spectrum::{SPECTRUM_SAMPLES, SpectrumPanel};
 use super::status::StatusStrip;
 use super::teaching::Teaching;
@@ -680,7 +680,7 @@ impl App {
             PanelId::Poincare => export::poincare_csv(&report, units),
             PanelId::Spectrum => export::spectrum_csv(&report, units),
             PanelId::Phase => {
-                let (xi, yi) = phase_pair(run, &self.scenario.run.observable)?;
+                let (xi, yi) = run.info.phase_pair(&self.scenario.run.observable)?;
                 let scales = run.info.scales();
                 let (tf, tu) = scales.time(units);
                 let o = &run.info.observables;
@@ -956,8 +956,8 @@ impl eframe::App for App {
         if self.screenshot.is_some() {
             self.drive_screenshot(ctx);
         }
-        if self.perf.report_due() {
-            eprintln!("{}", self.perf.report());
+        if let Some(line) = self.perf.periodic_report() {
+            eprintln!("{line}");
         }
     }
 
@@ -980,6 +980,7 @@ impl eframe::App for App {
         let snap = Snapshot {
             scenario: &self.scenario,
             runs: &self.runs,
+            generation: self.worker.generation(),
             spectra: &self.spectra,
             units: self.settings.units,
             line_scale,

@@ -1,9 +1,10 @@
 //! The instrumented run: timings printed to stderr, for measuring the window, not for users.
 //!
-//! - `GEARDYN_PERF=1`: every 300 frames (and at a screenshot's exit) one line with the time
-//!   from launch to the first plot, each parameter change to the first frame with its new data,
-//!   the app's `ui()` time, eframe's frame time (app, tessellation and painting; what egui
-//!   calls frame time, without the buffer swap) and the interval between frames.
+//! - `GEARDYN_PERF=1`: every [`REPORT_FRAMES`] frames (and at a screenshot's exit) one line
+//!   with the time from launch to the first plot, each parameter change to the first frame with
+//!   its new data (both since launch), and, over the frames since the previous line, the app's
+//!   `ui()` time, eframe's frame time (app, tessellation and painting; what egui calls frame
+//!   time, without the buffer swap) and the interval between frames.
 //! - `GEARDYN_PERF_FILL=1`: a measurement of the full view in three steps of one run. First
 //!   [`BASELINE_FRAMES`] frames of an empty window of the same size on the same renderer (the
 //!   baseline), then the worker fills the buffers at full speed with both models (overlay, whole
@@ -11,6 +12,9 @@
 //!   [`STATIC_FRAMES`] frames of the full view. It prints both and their ratio, then exits.
 
 use std::time::{Duration, Instant};
+
+/// Frames per line of a live report.
+pub const REPORT_FRAMES: usize = 300;
 
 /// Frames of the empty-window baseline.
 pub const BASELINE_FRAMES: usize = 120;
@@ -220,10 +224,17 @@ impl Perf {
         step
     }
 
-    /// Whether a periodic report is due (every 300 frames of a live run).
-    #[must_use]
-    pub fn report_due(&self) -> bool {
-        self.enabled && self.stage == Stage::Live && self.timings.interval.len() % 300 == 299
+    /// The periodic line of a live run once [`REPORT_FRAMES`] frames are timed, which starts
+    /// the next window of frames.
+    pub fn periodic_report(&mut self) -> Option<String> {
+        let due = self.enabled
+            && self.stage == Stage::Live
+            && self.timings.interval.len() >= REPORT_FRAMES;
+        due.then(|| {
+            let line = self.report();
+            self.timings.clear();
+            line
+        })
     }
 
     /// The report line.
@@ -303,5 +314,23 @@ mod tests {
         assert!(perf.latencies.is_empty());
         perf.frame_end(10, Some(7));
         assert_eq!(perf.latencies.len(), 1);
+    }
+
+    #[test]
+    fn live_lines_cover_the_frames_since_the_previous_line() {
+        let mut perf = Perf::from_env();
+        perf.enabled = true;
+        perf.stage = Stage::Live;
+        let mut lines = Vec::new();
+        for k in 0..=2 * REPORT_FRAMES {
+            // 1 ms frames for the first window, 3 ms ones after.
+            let ms = if k <= REPORT_FRAMES { 0.001 } else { 0.003 };
+            perf.frame_start(Some(ms));
+            perf.frame_end(10, Some(1));
+            lines.extend(perf.periodic_report());
+        }
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        assert!(lines[0].contains("frame time (app + tessellation + paint) mean 1.00 ms"));
+        assert!(lines[1].contains("frame time (app + tessellation + paint) mean 3.00 ms"));
     }
 }

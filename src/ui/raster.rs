@@ -8,10 +8,18 @@
 //! transform for that frame, so zoom and pan stay exact): a disk stamped per point, or the
 //! polyline stroked with anti-aliasing by tiny-skia. The image is drawn as one textured quad,
 //! so the renderer's cost no longer grows with the number of points.
+//!
+//! Each series keeps what its texture shows ([`Layer`]): a frame whose points, transform and
+//! style are those of the last one draws the texture again without drawing or uploading it
+//! (a paused view, a finished bifurcation diagram); markers whose points are the last ones with
+//! some dropped from the front and some appended (a streaming Poincaré map) update a count of
+//! the disks over each pixel for just those points.
 
+use std::cell::{OnceCell, RefCell};
 use std::ops::RangeInclusive;
+use std::rc::Rc;
 
-use egui::{Color32, ColorImage, Rect, Shape, TextureHandle, TextureId, TextureOptions, Ui};
+use egui::{Color32, ColorImage, Rect, Shape, TextureHandle, TextureOptions, Ui};
 use egui_plot::{
     PlotBounds, PlotGeometry, PlotItem, PlotItemBase, PlotPoint, PlotTransform, PlotUi,
 };
@@ -19,10 +27,10 @@ use egui_plot::{
 /// Largest image side in pixels (a plot frame larger than this is drawn scaled).
 const MAX_SIDE: usize = 4096;
 
-/// Textures owned by a panel, one per scatter series, allocated on first use and reused.
+/// Textures owned by a panel, one per series, allocated on first use and reused.
 #[derive(Default)]
 pub struct RasterTextures {
-    handles: Vec<TextureHandle>,
+    layers: Vec<Rc<RefCell<Layer>>>,
 }
 
 impl RasterTextures {
@@ -34,20 +42,111 @@ impl RasterTextures {
         style: Style,
     ) {
         for (k, (name, color, points)) in series.into_iter().enumerate() {
-            let texture = self.texture(plot_ui.ctx(), k);
-            plot_ui.add(Raster::new(name, points, color, style, texture));
+            let layer = self.layer(plot_ui.ctx(), k);
+            plot_ui.add(Raster::new(name, points, color, style, layer));
         }
     }
 
-    fn texture(&mut self, ctx: &egui::Context, k: usize) -> TextureId {
-        while self.handles.len() <= k {
-            let name = format!("scatter-{}", self.handles.len());
+    fn layer(&mut self, ctx: &egui::Context, k: usize) -> Rc<RefCell<Layer>> {
+        while self.layers.len() <= k {
+            let name = format!("raster-{}", self.layers.len());
             let blank = ColorImage::filled([1, 1], Color32::TRANSPARENT);
-            self.handles
-                .push(ctx.load_texture(name, blank, TextureOptions::NEAREST));
+            let texture = ctx.load_texture(name, blank, TextureOptions::NEAREST);
+            self.layers.push(Rc::new(RefCell::new(Layer::new(texture))));
         }
-        self.handles[k].id()
+        Rc::clone(&self.layers[k])
     }
+}
+
+/// Where and how a series is drawn: image size, the transform (its frame, bounds and the
+/// pixels of the bounds' corners, which show an inverted axis), the style in pixels and the
+/// colour.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct View {
+    size: [usize; 2],
+    frame: Rect,
+    bounds: PlotBounds,
+    corners: [[f32; 2]; 2],
+    style: Style,
+    color: Color32,
+}
+
+/// One series' texture and what it shows.
+pub struct Layer {
+    texture: TextureHandle,
+    view: Option<View>,
+    /// The points the texture shows.
+    points: Vec<PlotPoint>,
+    /// Markers: how many disks cover each pixel (row-major, `view.size`).
+    coverage: Vec<u32>,
+}
+
+impl Layer {
+    fn new(texture: TextureHandle) -> Self {
+        Self {
+            texture,
+            view: None,
+            points: Vec::new(),
+            coverage: Vec::new(),
+        }
+    }
+
+    /// Brings the texture to `points` drawn in `view`: nothing if it shows them already, the
+    /// changed markers only if `points` are the shown ones shifted, else a full drawing.
+    fn update(&mut self, view: View, points: &[PlotPoint], pixel: impl Fn(&PlotPoint) -> [f32; 2]) {
+        let same_view = self.view == Some(view);
+        if same_view && self.points.as_slice() == points {
+            return;
+        }
+        let image = match view.style {
+            Style::Markers(radius) => {
+                let stamp = disk(radius);
+                match shift(&self.points, points).filter(|_| same_view) {
+                    Some((dropped, kept)) => {
+                        let old = self.points[..dropped].iter().map(&pixel);
+                        cover(&mut self.coverage, view.size, old, &stamp, -1);
+                        cover(
+                            &mut self.coverage,
+                            view.size,
+                            points[kept..].iter().map(&pixel),
+                            &stamp,
+                            1,
+                        );
+                    }
+                    None => {
+                        self.coverage.clear();
+                        self.coverage.resize(view.size[0] * view.size[1], 0);
+                        cover(
+                            &mut self.coverage,
+                            view.size,
+                            points.iter().map(&pixel),
+                            &stamp,
+                            1,
+                        );
+                    }
+                }
+                paint(&self.coverage, view.size, view.color)
+            }
+            Style::Line(width) => stroke(view.size, points.iter().map(&pixel), width, view.color),
+        };
+        self.texture.set(image, TextureOptions::NEAREST);
+        self.view = Some(view);
+        self.points.clear();
+        self.points.extend_from_slice(points);
+    }
+}
+
+/// If `new` is `old` with some points dropped from the front and some appended, the number
+/// dropped and the number of `new` points kept from `old` (appended ones follow them).
+/// Tries the first few positions of `new[0]` in `old` (a periodic cloud repeats its points).
+fn shift(old: &[PlotPoint], new: &[PlotPoint]) -> Option<(usize, usize)> {
+    let first = new.first()?;
+    old.iter()
+        .enumerate()
+        .filter(|(_, p)| *p == first)
+        .take(4)
+        .map(|(dropped, _)| (dropped, old.len() - dropped))
+        .find(|&(dropped, kept)| kept <= new.len() && old[dropped..] == new[..kept])
 }
 
 /// How a [`Raster`] series is drawn (sizes in ui points).
@@ -65,32 +164,43 @@ pub struct Raster<'a> {
     points: &'a [PlotPoint],
     color: Color32,
     style: Style,
-    texture: TextureId,
-    bounds: PlotBounds,
+    layer: Rc<RefCell<Layer>>,
+    /// The finite points' bounds, computed when the plot asks (only for automatic bounds).
+    bounds: OnceCell<PlotBounds>,
 }
 
 impl<'a> Raster<'a> {
-    /// A series of `points` in `color`, painted into `texture` (a texture the caller keeps alive).
+    /// A series of `points` in `color`, painted into `layer`'s texture.
     #[must_use]
-    pub fn new(
+    fn new(
         name: impl Into<String>,
         points: &'a [PlotPoint],
         color: Color32,
         style: Style,
-        texture: TextureId,
+        layer: Rc<RefCell<Layer>>,
     ) -> Self {
-        let mut bounds = PlotBounds::NOTHING;
-        for p in points.iter().filter(|p| p.x.is_finite() && p.y.is_finite()) {
-            bounds.extend_with(p);
-        }
         Self {
             base: PlotItemBase::new(name.into()),
             points,
             color,
             style,
-            texture,
-            bounds,
+            layer,
+            bounds: OnceCell::new(),
         }
+    }
+}
+
+/// The bounds of the points whose coordinates are both finite ([`PlotBounds::NOTHING`] if none).
+fn finite_bounds(points: &[PlotPoint]) -> PlotBounds {
+    let (mut low, mut high) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in points.iter().filter(|p| p.x.is_finite() && p.y.is_finite()) {
+        low = [low[0].min(p.x), low[1].min(p.y)];
+        high = [high[0].max(p.x), high[1].max(p.y)];
+    }
+    if low[0] <= high[0] {
+        PlotBounds::from_min_max(low, high)
+    } else {
+        PlotBounds::NOTHING
     }
 }
 
@@ -108,16 +218,16 @@ fn disk(radius: f32) -> Vec<(i64, i64)> {
     offsets
 }
 
-/// Stamps `stamp` around each of `pixels` (fractional pixel positions) into a `size` image.
-#[must_use]
-pub fn rasterize(
+/// Adds `delta` to the coverage of every pixel of `stamp` around each of `pixels` (fractional
+/// pixel positions) in a `size` image; points outside it or not finite are skipped.
+fn cover(
+    coverage: &mut [u32],
     size: [usize; 2],
     pixels: impl Iterator<Item = [f32; 2]>,
     stamp: &[(i64, i64)],
-    color: Color32,
-) -> ColorImage {
+    delta: i32,
+) {
     let [w, h] = size;
-    let mut image = ColorImage::filled(size, Color32::TRANSPARENT);
     for [x, y] in pixels {
         if !(x.is_finite() && y.is_finite()) {
             continue;
@@ -126,11 +236,20 @@ pub fn rasterize(
         for &(dx, dy) in stamp {
             let (px, py) = (cx + dx, cy + dy);
             if (0..w as i64).contains(&px) && (0..h as i64).contains(&py) {
-                image.pixels[py as usize * w + px as usize] = color;
+                let count = &mut coverage[py as usize * w + px as usize];
+                *count = count.wrapping_add_signed(delta);
             }
         }
     }
-    image
+}
+
+/// The image of a coverage: `color` where any disk covers the pixel, transparent elsewhere.
+fn paint(coverage: &[u32], size: [usize; 2], color: Color32) -> ColorImage {
+    let pixels = coverage
+        .iter()
+        .map(|&c| if c > 0 { color } else { Color32::TRANSPARENT })
+        .collect();
+    ColorImage::new(size, pixels)
 }
 
 /// Strokes the polyline through `pixels` (fractional pixel positions) into a `size` image,
@@ -184,24 +303,32 @@ impl PlotItem for Raster<'_> {
             size[0] as f32 / frame.width().max(1.0),
             size[1] as f32 / frame.height().max(1.0),
         ];
-        let pixels = self.points.iter().map(|p| {
+        let pixel = |p: &PlotPoint| {
             let at = transform.position_from_point(p) - frame.min;
             [at.x * scale[0], at.y * scale[1]]
-        });
+        };
         // A highlighted series (legend hover) draws larger, as egui_plot's own do.
         let grow = if self.highlighted() { 1.0 } else { 0.0 };
-        let image = match self.style {
-            Style::Markers(radius) => {
-                rasterize(size, pixels, &disk((radius + grow) * ppp), self.color)
-            }
-            Style::Line(width) => stroke(size, pixels, (width + grow) * ppp, self.color),
+        let style = match self.style {
+            Style::Markers(radius) => Style::Markers((radius + grow) * ppp),
+            Style::Line(width) => Style::Line((width + grow) * ppp),
         };
-        ui.ctx().tex_manager().write().set(
-            self.texture,
-            egui::epaint::ImageDelta::full(image, TextureOptions::NEAREST),
-        );
+        let bounds = *transform.bounds();
+        let view = View {
+            size,
+            frame,
+            bounds,
+            corners: [
+                pixel(&PlotPoint::from(bounds.min())),
+                pixel(&PlotPoint::from(bounds.max())),
+            ],
+            style,
+            color: self.color,
+        };
+        let mut layer = self.layer.borrow_mut();
+        layer.update(view, self.points, pixel);
         let uv = Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-        shapes.push(Shape::image(self.texture, frame, uv, Color32::WHITE));
+        shapes.push(Shape::image(layer.texture.id(), frame, uv, Color32::WHITE));
     }
 
     fn initialize(&mut self, _x_range: RangeInclusive<f64>) {}
@@ -215,7 +342,7 @@ impl PlotItem for Raster<'_> {
     }
 
     fn bounds(&self) -> PlotBounds {
-        self.bounds
+        *self.bounds.get_or_init(|| finite_bounds(self.points))
     }
 
     fn base(&self) -> &PlotItemBase {
@@ -230,6 +357,18 @@ impl PlotItem for Raster<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Stamps `stamp` around each of `pixels` (fractional pixel positions) into a `size` image.
+    fn rasterize(
+        size: [usize; 2],
+        pixels: impl Iterator<Item = [f32; 2]>,
+        stamp: &[(i64, i64)],
+        color: Color32,
+    ) -> ColorImage {
+        let mut coverage = vec![0; size[0] * size[1]];
+        cover(&mut coverage, size, pixels, stamp, 1);
+        paint(&coverage, size, color)
+    }
 
     #[test]
     fn a_point_colours_its_disk_and_nothing_else() {
@@ -275,5 +414,115 @@ mod tests {
         assert!(at(5, 4).a() > 0 && at(5, 6).a() > 0);
         assert_eq!(at(5, 1), Color32::TRANSPARENT);
         assert_eq!(at(11, 5), Color32::TRANSPARENT);
+    }
+
+    fn cloud(from: usize, to: usize) -> Vec<PlotPoint> {
+        (from..to)
+            .map(|k| {
+                let a = k as f64 * 0.7;
+                PlotPoint::new(a.cos() * (1.0 + 0.1 * a.sin()), a.sin())
+            })
+            .collect()
+    }
+
+    fn view(size: [usize; 2], style: Style) -> View {
+        View {
+            size,
+            frame: Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(40.0, 30.0)),
+            bounds: PlotBounds::from_min_max([-1.2, -1.2], [1.2, 1.2]),
+            corners: [[0.0, 30.0], [40.0, 0.0]],
+            style,
+            color: Color32::RED,
+        }
+    }
+
+    /// Data to pixels of [`view`]'s 40 × 30 frame.
+    fn pixel(p: &PlotPoint) -> [f32; 2] {
+        [
+            ((p.x + 1.2) / 2.4 * 40.0) as f32,
+            ((1.2 - p.y) / 2.4 * 30.0) as f32,
+        ]
+    }
+
+    /// Textures set since the last call.
+    fn uploads(ctx: &egui::Context) -> usize {
+        ctx.tex_manager().write().take_delta().set.len()
+    }
+
+    fn layer(ctx: &egui::Context) -> Layer {
+        let blank = ColorImage::filled([1, 1], Color32::TRANSPARENT);
+        Layer::new(ctx.load_texture("test", blank, TextureOptions::NEAREST))
+    }
+
+    #[test]
+    fn shift_finds_dropped_and_appended_points() {
+        let old = cloud(0, 50);
+        assert_eq!(shift(&old, &old), Some((0, 50)));
+        assert_eq!(shift(&old, &cloud(7, 60)), Some((7, 43)));
+        assert_eq!(shift(&old, &cloud(0, 80)), Some((0, 50)));
+        assert_eq!(shift(&old, &cloud(60, 90)), None);
+        assert_eq!(shift(&old, &[]), None);
+        // A repeating cloud: the first candidate position that fits wins.
+        let repeating: Vec<PlotPoint> = cloud(0, 3).into_iter().cycle().take(12).collect();
+        let shifted: Vec<PlotPoint> = repeating[4..].iter().chain(&cloud(0, 3)).copied().collect();
+        assert_eq!(shift(&repeating, &shifted), Some((1, 11)));
+    }
+
+    #[test]
+    fn a_streaming_cloud_updates_to_exactly_its_full_drawing() {
+        let ctx = egui::Context::default();
+        let markers = view([40, 30], Style::Markers(1.5));
+        let mut streamed = layer(&ctx);
+        streamed.update(markers, &cloud(0, 400), pixel);
+        // Ten frames of a ring: 37 points drop off the front, 37 come at the back.
+        for frame in 1..=10 {
+            let points = cloud(37 * frame, 400 + 37 * frame);
+            streamed.update(markers, &points, pixel);
+            let mut fresh = layer(&ctx);
+            fresh.update(markers, &points, pixel);
+            assert_eq!(streamed.coverage, fresh.coverage, "frame {frame}");
+        }
+        let points = cloud(370, 770);
+        assert_eq!(
+            paint(&streamed.coverage, [40, 30], Color32::RED),
+            rasterize([40, 30], points.iter().map(pixel), &disk(1.5), Color32::RED)
+        );
+    }
+
+    #[test]
+    fn an_unchanged_frame_is_not_drawn_or_uploaded_again() {
+        let ctx = egui::Context::default();
+        for style in [Style::Markers(1.5), Style::Line(1.0)] {
+            let mut layer = layer(&ctx);
+            uploads(&ctx);
+            let points = cloud(0, 300);
+            layer.update(view([40, 30], style), &points, pixel);
+            assert_eq!(uploads(&ctx), 1);
+            layer.update(view([40, 30], style), &points, pixel);
+            assert_eq!(uploads(&ctx), 0, "{style:?}");
+            // Anything else is drawn again: other points, a zoom, a new colour.
+            layer.update(view([40, 30], style), &cloud(1, 300), pixel);
+            assert_eq!(uploads(&ctx), 1, "{style:?}");
+            let mut zoomed = view([40, 30], style);
+            zoomed.bounds = PlotBounds::from_min_max([-1.0, -1.2], [1.2, 1.2]);
+            layer.update(zoomed, &cloud(1, 300), pixel);
+            assert_eq!(uploads(&ctx), 1, "{style:?}");
+            zoomed.color = Color32::BLUE;
+            layer.update(zoomed, &cloud(1, 300), pixel);
+            assert_eq!(uploads(&ctx), 1, "{style:?}");
+        }
+    }
+
+    #[test]
+    fn bounds_cover_the_finite_points_only() {
+        let points = [
+            PlotPoint::new(1.0, -2.0),
+            PlotPoint::new(f64::NAN, 50.0),
+            PlotPoint::new(-3.0, f64::INFINITY),
+            PlotPoint::new(0.5, 4.0),
+        ];
+        let bounds = finite_bounds(&points);
+        assert_eq!((bounds.min(), bounds.max()), ([0.5, -2.0], [1.0, 4.0]));
+        assert_eq!(finite_bounds(&points[1..3]), PlotBounds::NOTHING);
     }
 }

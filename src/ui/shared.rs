@@ -130,6 +130,8 @@ pub struct Snapshot<'a> {
     pub scenario: &'a Scenario,
     /// The live runs (one, or coupled and uncoupled in overlay mode).
     pub runs: &'a [RunHistory],
+    /// Their generation (a restart makes new runs with a new one).
+    pub generation: u64,
     /// Their spectra of the analysed observable (aligned with `runs`).
     pub spectra: &'a [Spectrum],
     /// Display units.
@@ -273,23 +275,6 @@ pub fn run_traces<'a>(
     }
 }
 
-/// The phase-portrait pair of an observable: itself and its derivative, or δ1 and δ1'.
-#[must_use]
-pub fn phase_pair(run: &RunHistory, key: &str) -> Option<(usize, usize)> {
-    let observables = &run.info.observables;
-    let find = |q: Quantity| observables.iter().position(|o| o.quantity == q);
-    let primary = run.info.observable_index(key)?;
-    if let Some(derivative) = observables[primary].quantity.derivative()
-        && let Some(d) = find(derivative)
-    {
-        return Some((primary, d));
-    }
-    Some((
-        find(Quantity::Deflection(0))?,
-        find(Quantity::DeflectionRate(0))?,
-    ))
-}
-
 /// The axes shared by the phase portrait and the Poincaré map: the observable and its rate,
 /// with their display factors and labels.
 pub struct PhaseAxes {
@@ -306,7 +291,7 @@ impl PhaseAxes {
     #[must_use]
     pub fn of(snap: &Snapshot<'_>) -> Option<Self> {
         let first = snap.runs.first()?;
-        let (x, y) = phase_pair(first, &snap.scenario.run.observable)?;
+        let (x, y) = first.info.phase_pair(&snap.scenario.run.observable)?;
         let scales = first.info.scales();
         let observables = &first.info.observables;
         let axis = |i: usize| {

@@ -1,20 +1,25 @@
-//! The samples a live run has streamed so far, in bounded ring buffers, and what the panels and
+//! The samples a live run has streamed so far, in bounded buffers, and what the panels and
 //! the exports derive from them.
 //!
-//! Memory bound: every series (τ and each observable) shows the last [`HISTORY_CAP`] samples;
-//! the strobe list the last [`STROBE_CAP`] Poincaré samples. A buffer stores at most twice its
-//! cap and, when full, moves its newest `cap` values to the front, so the shown values stay one
-//! contiguous slice (plots borrow it without copying) and each value is moved at most once
-//! (the live view streams over a million samples a second). A coupled run (15 observables plus
+//! Memory bound: every series (τ and each observable) keeps the last [`HISTORY_CAP`] samples;
+//! the strobe list the last [`STROBE_CAP`] Poincaré samples. The series the panels draw (τ, the
+//! run's observable and its phase-portrait pair, see [`RunInfo::shown_columns`]) are copied
+//! into a [`Ring`] as chunks come: it stores at most twice its cap and, when full, moves its
+//! newest `cap` values to the front, so the shown values stay one contiguous slice (plots borrow
+//! it without copying) and each value is moved at most once. The other observables keep the
+//! chunks' own buffers as they came (moved, not copied; ≤ cap + one chunk of samples) until an
+//! export gathers them: the live view streams millions of samples a second, and copying all
+//! 16 series of a coupled run was the larger part of a frame. A coupled run (15 observables plus
 //! τ) therefore stays below 16 · 2 · 2^18 · 8 B = 64 MiB of samples however long it runs, plus
 //! 2 · 2^16 strobe rows of ≈ 0.18 kB (23 MiB); the overlay mode (a coupled run and an
 //! uncoupled one of 11 series) below ≈ 150 MiB in all.
 
+use std::collections::VecDeque;
 use std::time::Duration;
 
 use crate::analysis::{Classification, Spectrum, amplitude_spectrum};
 use crate::export;
-use crate::model::observables::Scales;
+use crate::model::observables::{Quantity, Scales};
 use crate::model::{Coefficients, Observable};
 use crate::scenario::Scenario;
 use crate::simulation::{Chunk, RunReport, Session};
@@ -79,6 +84,12 @@ impl<T: Clone> Ring<T> {
         self.data.is_empty()
     }
 
+    /// Values appended so far.
+    #[must_use]
+    pub fn pushed(&self) -> u64 {
+        self.pushed
+    }
+
     /// Values dropped so far to respect the cap.
     #[must_use]
     pub fn dropped(&self) -> u64 {
@@ -92,15 +103,89 @@ impl<T: Clone> Ring<T> {
     }
 
     /// The most values this buffer stores at once: twice the cap.
-    #[must_use]
-    pub fn max_len(&self) -> usize {
+    fn max_len(&self) -> usize {
         2 * self.cap
     }
 
     /// Values stored now (shown ones and the ones waiting to be moved out).
-    #[must_use]
-    pub fn stored(&self) -> usize {
+    #[cfg(test)]
+    fn stored(&self) -> usize {
         self.data.len()
+    }
+}
+
+/// The newest `cap` values of a series as the chunks that brought them (moved in, never
+/// copied); at most `cap` plus one chunk's values are stored.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChunkQueue {
+    chunks: VecDeque<Vec<f64>>,
+    stored: usize,
+    cap: usize,
+}
+
+impl ChunkQueue {
+    /// An empty queue keeping the last `cap` values (at least 1).
+    #[must_use]
+    pub fn with_cap(cap: usize) -> Self {
+        Self {
+            chunks: VecDeque::new(),
+            stored: 0,
+            cap: cap.max(1),
+        }
+    }
+
+    /// Appends a chunk's values, dropping whole chunks no longer among the newest `cap`.
+    pub fn push(&mut self, values: Vec<f64>) {
+        self.stored += values.len();
+        self.chunks.push_back(values);
+        while let Some(front) = self.chunks.front()
+            && self.stored - front.len() >= self.cap
+        {
+            self.stored -= front.len();
+            self.chunks.pop_front();
+        }
+    }
+
+    /// The newest `count` values (at most the cap and what came), oldest first.
+    #[must_use]
+    pub fn newest(&self, count: usize) -> Vec<f64> {
+        let count = count.min(self.cap).min(self.stored);
+        let mut skip = self.stored - count;
+        let mut out = Vec::with_capacity(count);
+        for chunk in &self.chunks {
+            let start = skip.min(chunk.len());
+            skip -= start;
+            out.extend_from_slice(&chunk[start..]);
+        }
+        out
+    }
+}
+
+/// One observable's kept samples: in a ring when a panel draws it, as chunks otherwise (see
+/// the module docs).
+#[derive(Debug, Clone, PartialEq)]
+enum Column {
+    Shown(Ring<f64>),
+    Queued(ChunkQueue),
+}
+
+impl Column {
+    fn push(&mut self, values: Vec<f64>) {
+        match self {
+            Self::Shown(ring) => ring.extend_from_slice(&values),
+            Self::Queued(queue) => queue.push(values),
+        }
+    }
+
+    /// The newest `count` values.
+    fn newest(&self, count: usize) -> Vec<f64> {
+        match self {
+            Self::Shown(ring) => {
+                let kept = ring.as_slice();
+                kept[kept.len().saturating_sub(count)..].to_vec()
+            }
+            Self::Queued(queue) => queue.newest(count),
+        }
     }
 }
 
@@ -153,6 +238,40 @@ impl RunInfo {
     #[must_use]
     pub fn observable_index(&self, key: &str) -> Option<usize> {
         self.observables.iter().position(|o| o.key == key)
+    }
+
+    /// The phase-portrait pair of the observable `key`: itself and its time derivative, or
+    /// δ1 and δ1' when it has none among the observables.
+    #[must_use]
+    pub fn phase_pair(&self, key: &str) -> Option<(usize, usize)> {
+        let find = |q: Quantity| self.observables.iter().position(|o| o.quantity == q);
+        let primary = self.observable_index(key)?;
+        if let Some(derivative) = self.observables[primary].quantity.derivative()
+            && let Some(d) = find(derivative)
+        {
+            return Some((primary, d));
+        }
+        Some((
+            find(Quantity::Deflection(0))?,
+            find(Quantity::DeflectionRate(0))?,
+        ))
+    }
+
+    /// Columns the panels draw: the scenario's observable (time history, spectrum) and its
+    /// phase pair (phase portrait). A change of observable restarts the run, so they are fixed.
+    #[must_use]
+    pub fn shown_columns(&self) -> Vec<usize> {
+        let key = &self.scenario.run.observable;
+        let pair = self.phase_pair(key);
+        let mut shown: Vec<usize> = self
+            .observable_index(key)
+            .into_iter()
+            .chain(pair.map(|p| p.0))
+            .chain(pair.map(|p| p.1))
+            .collect();
+        shown.sort_unstable();
+        shown.dedup();
+        shown
     }
 }
 
@@ -207,7 +326,7 @@ pub struct RunHistory {
     /// τ of each kept sample.
     pub tau: Ring<f64>,
     /// One buffer per observable, aligned with `tau`.
-    pub columns: Vec<Ring<f64>>,
+    columns: Vec<Column>,
     /// Poincaré samples.
     pub strobes: Ring<StrobeSample>,
     /// Why the run stopped, if it diverged.
@@ -228,7 +347,16 @@ impl RunHistory {
     /// An empty history with other caps (tests).
     #[must_use]
     pub fn with_caps(info: RunInfo, history_cap: usize, strobe_cap: usize) -> Self {
-        let columns = vec![Ring::with_cap(history_cap); info.observables.len()];
+        let shown = info.shown_columns();
+        let columns = (0..info.observables.len())
+            .map(|i| {
+                if shown.contains(&i) {
+                    Column::Shown(Ring::with_cap(history_cap))
+                } else {
+                    Column::Queued(ChunkQueue::with_cap(history_cap))
+                }
+            })
+            .collect();
         Self {
             info,
             tau: Ring::with_cap(history_cap),
@@ -251,8 +379,8 @@ impl RunHistory {
         } = chunk;
         self.samples_received += tau.len() as u64;
         self.tau.extend_from_slice(&tau);
-        for (ring, column) in self.columns.iter_mut().zip(&values) {
-            ring.extend_from_slice(column);
+        for (column, values) in self.columns.iter_mut().zip(values) {
+            column.push(values);
         }
         for strobe in strobes {
             self.strobes.push(strobe);
@@ -262,10 +390,14 @@ impl RunHistory {
         }
     }
 
-    /// The kept samples of one observable.
+    /// The kept samples of one observable the panels draw ([`RunInfo::shown_columns`]),
+    /// aligned with `tau`; empty for the others (read them through [`Self::chunk`]).
     #[must_use]
     pub fn column(&self, index: usize) -> &[f64] {
-        self.columns.get(index).map_or(&[], Ring::as_slice)
+        match self.columns.get(index) {
+            Some(Column::Shown(ring)) => ring.as_slice(),
+            _ => &[],
+        }
     }
 
     /// The kept samples as an engine chunk (what [`export::history_csv`] and
@@ -274,7 +406,11 @@ impl RunHistory {
     pub fn chunk(&self) -> Chunk {
         Chunk {
             tau: self.tau.as_slice().to_vec(),
-            values: self.columns.iter().map(|c| c.as_slice().to_vec()).collect(),
+            values: self
+                .columns
+                .iter()
+                .map(|c| c.newest(self.tau.len()))
+                .collect(),
             strobes: self.strobes.as_slice().to_vec(),
             ..Chunk::default()
         }
@@ -373,5 +509,71 @@ mod tests {
             assert_eq!(ring.as_slice().last(), Some(&(3 * k + 2)));
         }
         assert!(compactions <= 30_000 / 60, "{compactions}");
+    }
+
+    #[test]
+    fn chunk_queue_keeps_the_newest_values_in_whole_chunks() {
+        let mut queue = ChunkQueue::with_cap(10);
+        let mut next = 0.0;
+        for len in [3, 4, 5, 1, 7, 2, 6, 3] {
+            queue.push((0..len).map(|k| next + f64::from(k)).collect());
+            next += f64::from(len);
+            // Never more than the cap plus one chunk.
+            assert!(queue.stored < 10 + len as usize, "{}", queue.stored);
+            let kept = queue.newest(usize::MAX);
+            assert_eq!(kept.len(), (next as usize).min(10));
+            assert_eq!(kept.last(), Some(&(next - 1.0)));
+            assert!(kept.windows(2).all(|w| w[1] == w[0] + 1.0));
+        }
+        assert_eq!(queue.newest(4), vec![27.0, 28.0, 29.0, 30.0]);
+        assert!(ChunkQueue::with_cap(3).newest(5).is_empty());
+    }
+
+    fn streamed(history_cap: usize, chunks: usize) -> RunHistory {
+        let scenario = crate::scenario::preset("paper-fig4").expect("preset");
+        let session = Session::new(&scenario).expect("session");
+        let info = RunInfo::of_session("coupled".into(), &scenario, &session);
+        let columns = info.observables.len();
+        let mut history = RunHistory::with_caps(info, history_cap, 8);
+        let mut tau = 0.0;
+        for k in 0..chunks {
+            let len = 5 + k % 7;
+            let taus: Vec<f64> = (0..len).map(|i| tau + i as f64).collect();
+            tau += len as f64;
+            // Column j holds τ + 1000 j, so any misalignment shows.
+            let values = (0..columns)
+                .map(|j| taus.iter().map(|t| t + 1000.0 * j as f64).collect())
+                .collect();
+            history.absorb(Chunk {
+                tau: taus,
+                values,
+                ..Chunk::default()
+            });
+        }
+        history
+    }
+
+    #[test]
+    fn only_the_shown_columns_are_copied_and_every_column_exports_aligned() {
+        let history = streamed(50, 40);
+        let shown = history.info.shown_columns();
+        let key = &history.info.scenario.run.observable;
+        let (x, v) = history.info.phase_pair(key).expect("pair");
+        assert!(shown.contains(&x) && shown.contains(&v));
+        assert!(shown.contains(&history.info.observable_index(key).expect("observable")));
+        assert!(shown.len() < history.info.observables.len());
+        let tau = history.tau.as_slice();
+        assert_eq!(tau.len(), 50);
+        let chunk = history.chunk();
+        assert_eq!(chunk.tau, tau);
+        for (j, values) in chunk.values.iter().enumerate() {
+            let expected: Vec<f64> = tau.iter().map(|t| t + 1000.0 * j as f64).collect();
+            assert_eq!(values, &expected, "column {j}");
+            if shown.contains(&j) {
+                assert_eq!(history.column(j), expected.as_slice());
+            } else {
+                assert!(history.column(j).is_empty());
+            }
+        }
     }
 }
