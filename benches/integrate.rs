@@ -4,6 +4,8 @@
 //! same run with `hand_written`, a plain scalar RK4 of the same equations with the excitation
 //! tabulated per step grid (the shape of the C reference), and with `rk4_sin_cos`, the generic
 //! RK4 that evaluates sin/cos at every stage. Criterion reports steps per second for each.
+//! `record` is what the live view streams: a session's chunk with every observable at every
+//! step, against `advance` (the same steps with nothing recorded) in the same run.
 
 use std::hint::black_box;
 
@@ -11,7 +13,7 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use geardyn::analysis::decimate::per_column;
 use geardyn::model::{Coefficients, GearTrain, Model, Params, build};
 use geardyn::scenario::preset;
-use geardyn::simulation::Quiet;
+use geardyn::simulation::{Quiet, Session};
 use geardyn::solver::rk4::{Rk4Grid, rk4_step};
 use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 
@@ -216,5 +218,21 @@ fn decimate(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rk4, speed_sweep, decimate);
+fn record(c: &mut Criterion) {
+    const CHUNK: u64 = 256 * 8;
+    let scenario = preset("paper-fig4").expect("preset");
+    let mut group = c.benchmark_group("session_chunk");
+    group.throughput(Throughput::Elements(CHUNK));
+    let mut session = Session::new(&scenario).expect("session");
+    group.bench_function("record", |b| {
+        b.iter(|| black_box(session.record(CHUNK, 1).tau.len()))
+    });
+    let mut session = Session::new(&scenario).expect("session");
+    group.bench_function("advance", |b| {
+        b.iter(|| black_box(session.advance(CHUNK).is_ok()))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, rk4, speed_sweep, decimate, record);
 criterion_main!(benches);

@@ -4,7 +4,9 @@
 #
 #   benches/window.sh fill            empty-window baseline, then 524 288 samples in view
 #   benches/window.sh drag [PRESET]   drag the speed slider, then click along it; latencies
-#   benches/window.sh live [SECONDS]  both models streaming into the whole-buffer view; frame times
+#   benches/window.sh live [SECONDS] [default]
+#                                     both models streaming into the whole-buffer view (or, with
+#                                     `default`, the default view: one run, 16 periods); frame times
 #   benches/window.sh soak [MINUTES]  both models streaming; RSS every 10 s to target/soak-rss.csv
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -43,9 +45,11 @@ case "${1:-fill}" in
     GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 >"$HOME/perf.log" 2>&1 &
     app=$!
     sleep 4
-    xdotool mousemove 20 186 click 1 # Overlay coupled + uncoupled
-    sleep 0.5
-    xdotool mousemove 355 66 click 1 # Whole buffer
+    if [ "${3:-full}" != default ]; then
+      xdotool mousemove 20 186 click 1 # Overlay coupled + uncoupled
+      sleep 0.5
+      xdotool mousemove 355 66 click 1 # Whole buffer
+    fi
     ;;&
   live)
     sleep "${2:-30}"

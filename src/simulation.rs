@@ -132,6 +132,19 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
         steps: u64,
         mut visit: impl FnMut(u64, &[f64; N]),
     ) -> Result<(), SolverError> {
+        self.advance_forced(steps, |n, y, _| visit(n, y))
+    }
+
+    /// [`Self::advance`], also handing `visit` the excitation at each grid point ([`Self::forcing`]:
+    /// RK4's table, so observing a step costs no sin or cos).
+    ///
+    /// # Errors
+    /// As [`Self::advance`].
+    pub fn advance_forced(
+        &mut self,
+        steps: u64,
+        mut visit: impl FnMut(u64, &[f64; N], &[MeshForcing; NM]),
+    ) -> Result<(), SolverError> {
         let step = self.step;
         let bound = self.bound;
         let Self {
@@ -146,21 +159,17 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
                 grid.run(*index, steps, &mut y, bound, |n, y| {
                     *index = n;
                     *state = *y;
-                    visit(n, y);
+                    visit(n, y, grid.forcing_at(n));
                 })
             }
             Method::Dopri5 { system, solver } => {
                 for _ in 0..steps {
-                    let y = solver.advance_to(
-                        system,
-                        (*index + 1) as f64 * step,
-                        bound,
-                        MAX_STEPS_PER_GRID_POINT,
-                    )?;
-                    check_bounded((*index + 1) as f64 * step, &y, bound)?;
+                    let t = (*index + 1) as f64 * step;
+                    let y = solver.advance_to(system, t, bound, MAX_STEPS_PER_GRID_POINT)?;
+                    check_bounded(t, &y, bound)?;
                     *index += 1;
                     *state = y;
-                    visit(*index, state);
+                    visit(*index, state, &system.mesh_forcing(t));
                 }
                 Ok(())
             }
@@ -210,10 +219,11 @@ impl<const N: usize, const NM: usize> Stepper for Integration<N, NM> {
         };
         let step = self.step;
         let system = self.system().clone();
+        let static_force = system.static_mesh_force();
         let mut row = vec![0.0; observables];
-        let result = self.advance(steps, |n, y| {
+        let result = self.advance_forced(steps, |n, y, forcing| {
             let tau = n as f64 * step;
-            system.observe(tau, y, &mut row);
+            system.observe_forced(y, forcing, static_force, &mut row);
             for (s, v) in chunk.stats.iter_mut().zip(&row) {
                 s.push(*v);
             }
@@ -670,4 +680,31 @@ fn warnings(session: &Session, settings: &RunSettings) -> Vec<String> {
         ));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The recording path takes the excitation from RK4's table and F̃ once per chunk; each
+    /// recorded row must still be the model's observables at that time and state.
+    #[test]
+    fn recorded_observables_are_the_models_at_each_state() {
+        let scenario = crate::scenario::preset("paper-fig4").expect("preset");
+        let mut session = Session::new(&scenario).expect("session");
+        // Three and a bit mesh periods, so the table wraps.
+        let chunk = session.record(3 * 256 + 17, 1);
+        with_model!(session.model(), system => {
+            let width = chunk.values.len();
+            for k in [0, 1, 255, 256, 600, chunk.tau.len() - 1] {
+                let y = std::array::from_fn(|j| chunk.values[j][k]);
+                let mut expected = vec![0.0; width];
+                system.observe(chunk.tau[k], &y, &mut expected);
+                for (j, want) in expected.iter().enumerate() {
+                    let got = chunk.values[j][k];
+                    assert!((got - want).abs() <= 1e-12 * (1.0 + want.abs()), "sample {k}, column {j}: {got} vs {want}");
+                }
+            }
+        });
+    }
 }

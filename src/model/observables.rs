@@ -2,7 +2,7 @@
 //! (the dynamic transmission error) and their rates, the mesh forces F_i and the dynamic factor
 //! F1/F̃, in dimensionless units (MODEL.md §3) or physical ones (µm, m/s, N, s, Hz).
 
-use super::{GearTrain, Model};
+use super::{GearTrain, MeshForcing, Model};
 
 /// A physical kind of quantity, which fixes its unit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -166,8 +166,19 @@ impl<const N: usize, const NM: usize> GearTrain<N, NM> {
     /// Writes every observable (dimensionless, in [`Model::observables`] order) at time `tau`
     /// and state `y` into `out`, which must hold `N + 3·NM + 1` values.
     pub fn observe(&self, tau: f64, y: &[f64; N], out: &mut [f64]) {
+        self.observe_forced(y, &self.mesh_forcing(tau), self.static_mesh_force(), out);
+    }
+
+    /// [`Self::observe`] given the excitation at that time and F̃ ([`Self::static_mesh_force`]),
+    /// for a caller that has both at hand (a recording integrator tabulates the excitation).
+    pub fn observe_forced(
+        &self,
+        y: &[f64; N],
+        forcing: &[MeshForcing; NM],
+        static_force: f64,
+        out: &mut [f64],
+    ) {
         out[..N].copy_from_slice(y);
-        let forcing = self.mesh_forcing(tau);
         for i in 0..NM {
             let mesh = self.mesh_state(i, y, &forcing[i]);
             out[N + 3 * i..N + 3 * i + 3].copy_from_slice(&[
@@ -176,7 +187,7 @@ impl<const N: usize, const NM: usize> GearTrain<N, NM> {
                 mesh.force,
             ]);
         }
-        out[N + 3 * NM] = out[N + 2] / self.static_mesh_force();
+        out[N + 3 * NM] = out[N + 2] / static_force;
     }
 
     /// F̃, the force on mesh 1 in the static equilibrium.

@@ -98,41 +98,66 @@ impl Layer {
         if same_view && self.points.as_slice() == points {
             return;
         }
-        let image = match view.style {
+        let resized = self.view.is_none_or(|v| v.size != view.size);
+        let whole = [0, 0, view.size[0], view.size[1]];
+        let (rect, image) = match view.style {
             Style::Markers(radius) => {
                 let stamp = disk(radius);
-                match shift(&self.points, points).filter(|_| same_view) {
+                let size = view.size;
+                let dirty = match shift(&self.points, points).filter(|_| same_view) {
                     Some((dropped, kept)) => {
                         let old = self.points[..dropped].iter().map(&pixel);
-                        cover(&mut self.coverage, view.size, old, &stamp, -1);
-                        cover(
-                            &mut self.coverage,
-                            view.size,
-                            points[kept..].iter().map(&pixel),
-                            &stamp,
-                            1,
-                        );
+                        let gone = cover(&mut self.coverage, size, old, &stamp, -1);
+                        let new = points[kept..].iter().map(&pixel);
+                        union(gone, cover(&mut self.coverage, size, new, &stamp, 1))
                     }
                     None => {
                         self.coverage.clear();
-                        self.coverage.resize(view.size[0] * view.size[1], 0);
+                        self.coverage.resize(size[0] * size[1], 0);
                         cover(
                             &mut self.coverage,
-                            view.size,
+                            size,
                             points.iter().map(&pixel),
                             &stamp,
                             1,
                         );
+                        Some(whole)
                     }
-                }
-                paint(&self.coverage, view.size, view.color)
+                };
+                let rect = dirty.unwrap_or([0, 0, 0, 0]);
+                (rect, paint(&self.coverage, size, rect, view.color))
             }
-            Style::Line(width) => stroke(view.size, points.iter().map(&pixel), width, view.color),
+            Style::Line(width) => (
+                whole,
+                stroke(view.size, points.iter().map(&pixel), width, view.color),
+            ),
         };
-        self.texture.set(image, TextureOptions::NEAREST);
+        if resized {
+            self.texture.set(image, TextureOptions::NEAREST);
+        } else if rect[2] > rect[0] && rect[3] > rect[1] {
+            // Same storage: only the changed pixels go to the renderer.
+            self.texture
+                .set_partial([rect[0], rect[1]], image, TextureOptions::NEAREST);
+        }
         self.view = Some(view);
         self.points.clear();
         self.points.extend_from_slice(points);
+    }
+}
+
+/// A rectangle of pixels `[x_min, y_min, x_max, y_max]`, maxima exclusive.
+type PixelRect = [usize; 4];
+
+/// The smallest rectangle holding both (either may be empty).
+fn union(a: Option<PixelRect>, b: Option<PixelRect>) -> Option<PixelRect> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some([
+            a[0].min(b[0]),
+            a[1].min(b[1]),
+            a[2].max(b[2]),
+            a[3].max(b[3]),
+        ]),
+        (a, b) => a.or(b),
     }
 }
 
@@ -219,15 +244,17 @@ fn disk(radius: f32) -> Vec<(i64, i64)> {
 }
 
 /// Adds `delta` to the coverage of every pixel of `stamp` around each of `pixels` (fractional
-/// pixel positions) in a `size` image; points outside it or not finite are skipped.
+/// pixel positions) in a `size` image; points outside it or not finite are skipped. Returns the
+/// rectangle of the pixels it turned on or off.
 fn cover(
     coverage: &mut [u32],
     size: [usize; 2],
     pixels: impl Iterator<Item = [f32; 2]>,
     stamp: &[(i64, i64)],
     delta: i32,
-) {
+) -> Option<PixelRect> {
     let [w, h] = size;
+    let mut changed: Option<PixelRect> = None;
     for [x, y] in pixels {
         if !(x.is_finite() && y.is_finite()) {
             continue;
@@ -236,20 +263,28 @@ fn cover(
         for &(dx, dy) in stamp {
             let (px, py) = (cx + dx, cy + dy);
             if (0..w as i64).contains(&px) && (0..h as i64).contains(&py) {
-                let count = &mut coverage[py as usize * w + px as usize];
+                let (px, py) = (px as usize, py as usize);
+                let count = &mut coverage[py * w + px];
+                let was_on = *count > 0;
                 *count = count.wrapping_add_signed(delta);
+                if was_on != (*count > 0) {
+                    changed = union(changed, Some([px, py, px + 1, py + 1]));
+                }
             }
         }
     }
+    changed
 }
 
-/// The image of a coverage: `color` where any disk covers the pixel, transparent elsewhere.
-fn paint(coverage: &[u32], size: [usize; 2], color: Color32) -> ColorImage {
-    let pixels = coverage
-        .iter()
+/// The image of `rect` of a `size` coverage: `color` where any disk covers the pixel,
+/// transparent elsewhere.
+fn paint(coverage: &[u32], size: [usize; 2], rect: PixelRect, color: Color32) -> ColorImage {
+    let [x0, y0, x1, y1] = rect;
+    let pixels = (y0..y1)
+        .flat_map(|y| &coverage[y * size[0] + x0..y * size[0] + x1])
         .map(|&c| if c > 0 { color } else { Color32::TRANSPARENT })
         .collect();
-    ColorImage::new(size, pixels)
+    ColorImage::new([x1 - x0, y1 - y0], pixels)
 }
 
 /// Strokes the polyline through `pixels` (fractional pixel positions) into a `size` image,
@@ -367,7 +402,7 @@ mod tests {
     ) -> ColorImage {
         let mut coverage = vec![0; size[0] * size[1]];
         cover(&mut coverage, size, pixels, stamp, 1);
-        paint(&coverage, size, color)
+        paint(&coverage, size, [0, 0, size[0], size[1]], color)
     }
 
     #[test]
@@ -449,6 +484,27 @@ mod tests {
         ctx.tex_manager().write().take_delta().set.len()
     }
 
+    /// Applies the texture updates since the last call to `shown`, as a renderer would; returns
+    /// the number of pixels sent.
+    fn apply_uploads(ctx: &egui::Context, shown: &mut ColorImage) -> usize {
+        let mut sent = 0;
+        let deltas = ctx.tex_manager().write().take_delta();
+        for delta in deltas.set.values().flatten() {
+            let egui::ImageData::Color(image) = &delta.image;
+            let [x0, y0] = delta.pos.unwrap_or([0, 0]);
+            if delta.pos.is_none() {
+                *shown = ColorImage::filled(image.size, Color32::TRANSPARENT);
+            }
+            for y in 0..image.size[1] {
+                for x in 0..image.size[0] {
+                    shown[(x0 + x, y0 + y)] = image[(x, y)];
+                }
+            }
+            sent += image.pixels.len();
+        }
+        sent
+    }
+
     fn layer(ctx: &egui::Context) -> Layer {
         let blank = ColorImage::filled([1, 1], Color32::TRANSPARENT);
         Layer::new(ctx.load_texture("test", blank, TextureOptions::NEAREST))
@@ -484,9 +540,40 @@ mod tests {
         }
         let points = cloud(370, 770);
         assert_eq!(
-            paint(&streamed.coverage, [40, 30], Color32::RED),
+            paint(&streamed.coverage, [40, 30], [0, 0, 40, 30], Color32::RED),
             rasterize([40, 30], points.iter().map(pixel), &disk(1.5), Color32::RED)
         );
+    }
+
+    #[test]
+    fn partial_uploads_keep_the_texture_equal_to_a_full_drawing() {
+        let ctx = egui::Context::default();
+        let markers = view([40, 30], Style::Markers(1.5));
+        let mut layer = layer(&ctx);
+        let mut shown = ColorImage::filled([1, 1], Color32::TRANSPARENT);
+        apply_uploads(&ctx, &mut shown);
+        // A period-3 orbit: its strobes repeat three points, so a frame changes few pixels.
+        let orbit = cloud(0, 3);
+        let strobes = |from: usize, to: usize| -> Vec<PlotPoint> {
+            (from..to).map(|k| orbit[k % 3]).collect()
+        };
+        layer.update(markers, &strobes(0, 30), pixel);
+        assert_eq!(apply_uploads(&ctx, &mut shown), 40 * 30);
+        // Streaming through a new point as well: only its rectangle is sent.
+        let mut points = strobes(5, 30);
+        points.push(PlotPoint::new(0.0, 0.0));
+        layer.update(markers, &points, pixel);
+        let sent = apply_uploads(&ctx, &mut shown);
+        assert!(0 < sent && sent <= 9, "{sent}");
+        let full = |points: &[PlotPoint]| {
+            rasterize([40, 30], points.iter().map(pixel), &disk(1.5), Color32::RED)
+        };
+        assert_eq!(shown, full(&points));
+        // The new point drops off again: the texture forgets it.
+        let later = strobes(9, 40);
+        layer.update(markers, &later, pixel);
+        apply_uploads(&ctx, &mut shown);
+        assert_eq!(shown, full(&later));
     }
 
     #[test]
@@ -501,14 +588,18 @@ mod tests {
             layer.update(view([40, 30], style), &points, pixel);
             assert_eq!(uploads(&ctx), 0, "{style:?}");
             // Anything else is drawn again: other points, a zoom, a new colour.
-            layer.update(view([40, 30], style), &cloud(1, 300), pixel);
+            let other: Vec<PlotPoint> = points
+                .iter()
+                .map(|p| PlotPoint::new(0.5 * p.x, p.y))
+                .collect();
+            layer.update(view([40, 30], style), &other, pixel);
             assert_eq!(uploads(&ctx), 1, "{style:?}");
             let mut zoomed = view([40, 30], style);
             zoomed.bounds = PlotBounds::from_min_max([-1.0, -1.2], [1.2, 1.2]);
-            layer.update(zoomed, &cloud(1, 300), pixel);
+            layer.update(zoomed, &other, pixel);
             assert_eq!(uploads(&ctx), 1, "{style:?}");
             zoomed.color = Color32::BLUE;
-            layer.update(zoomed, &cloud(1, 300), pixel);
+            layer.update(zoomed, &other, pixel);
             assert_eq!(uploads(&ctx), 1, "{style:?}");
         }
     }

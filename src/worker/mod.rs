@@ -770,13 +770,22 @@ mod tests {
             pending >= MAX_PENDING_CHUNKS / 2,
             "the worker stalled early: {pending}"
         );
+        // Paused (the worker reads commands while it waits), so the count can settle at zero.
+        worker.send(Cmd::Pause);
         let mut chunks = 0;
+        while let Some(event) = next_matching(&worker, |_| true) {
+            chunks += usize::from(matches!(event, Event::Chunk { .. }));
+            if matches!(event, Event::Paused(true)) {
+                break;
+            }
+        }
         while let Some(event) = worker.try_recv() {
             chunks += usize::from(matches!(event, Event::Chunk { .. }));
         }
         assert!(chunks <= MAX_PENDING_CHUNKS, "{chunks}");
         assert_eq!(worker.pending_chunks(), 0);
         // Receiving again lets it go on.
+        worker.send(Cmd::Resume);
         let next = next_matching(&worker, |e| matches!(e, Event::Chunk { .. }));
         assert!(next.is_some());
     }
