@@ -51,13 +51,21 @@ pub fn per_column(x: &[f64], y: &[f64], x_min: f64, x_max: f64, columns: usize) 
         );
     }
     let width = (x_max - x_min) / columns as f64;
+    // Mean sample spacing: for an evenly sampled x it says where each column ends, so the
+    // search reads one or two values of x rather than galloping over it.
+    let spacing = (x[end - 1] - x[start]) / (end - 1 - start) as f64;
     let mut band = Envelope::default();
     let mut i = start;
     while i < end {
         // This column's samples: those left of the next column's edge (x ascending).
         let column = ((x[i] - x_min) / width).floor();
         let edge = x_min + (column + 1.0) * width;
-        let stop = i + 1 + gallop(&x[i + 1..end], edge);
+        let guess = if spacing > 0.0 && spacing.is_finite() {
+            ((edge - x[i]) / spacing).max(0.0) as usize
+        } else {
+            0
+        };
+        let stop = i + 1 + partition_near(&x[i + 1..end], edge, guess);
         if let Some((low, high)) = extremes(&y[i..stop]) {
             band.x.push(0.5 * (x[i] + x[stop - 1]));
             band.low.push(low);
@@ -78,6 +86,23 @@ fn gallop(values: &[f64], edge: f64) -> usize {
     let from = bound / 2;
     let to = bound.min(values.len());
     from + values[from..to].partition_point(|v| *v < edge)
+}
+
+/// Number of leading values below `edge` in ascending `values`, searched outwards from `guess`
+/// with doubling steps (exact in one or two reads when the guess is right).
+fn partition_near(values: &[f64], edge: f64, guess: usize) -> usize {
+    let guess = guess.min(values.len());
+    if guess < values.len() && values[guess] < edge {
+        return guess + 1 + gallop(&values[guess + 1..], edge);
+    }
+    // The answer is at most `guess`: step back until a value below the edge (or the front).
+    let mut step = 1;
+    while step <= guess && values[guess - step] >= edge {
+        step *= 2;
+    }
+    let low = guess.saturating_sub(step);
+    let high = guess - step / 2;
+    low + values[low..high].partition_point(|v| *v < edge)
 }
 
 /// The smallest and the largest finite value, if any is finite.
@@ -168,6 +193,56 @@ mod tests {
                 assert_eq!(gallop(slice, edge), slice.partition_point(|v| *v < edge));
             }
         }
+    }
+
+    proptest::proptest! {
+        /// Unevenly spaced x (gaps, repeats): the columns are those of a plain linear scan.
+        #[test]
+        fn columns_of_any_sampling_are_those_of_a_linear_scan(
+            gaps in proptest::collection::vec(proptest::prop_oneof![proptest::strategy::Just(0.0), 0.0..1.0f64, 5.0..50.0f64], 50..3000),
+            window in (0.0..0.5f64, 0.5..1.0f64),
+            columns in 1usize..300,
+        ) {
+            let x: Vec<f64> = gaps.iter().scan(0.0, |t, g| { *t += g; Some(*t) }).collect();
+            let y: Vec<f64> = (0..x.len()).map(|k| (k as f64 * 0.37).sin()).collect();
+            let span = x[x.len() - 1];
+            let (x_min, x_max) = (window.0 * span, window.1 * span);
+            proptest::prop_assume!(x_max > x_min);
+            let Decimated::Envelope(band) = per_column(&x, &y, x_min, x_max, columns) else {
+                return Ok(());
+            };
+            // The reference: the same column rule, each column's end found by walking.
+            let start = x.partition_point(|v| *v < x_min).saturating_sub(1);
+            let end = (x.partition_point(|v| *v <= x_max) + 1).min(x.len());
+            let width = (x_max - x_min) / columns as f64;
+            let mut expected = Envelope::default();
+            let mut i = start;
+            while i < end {
+                let edge = x_min + (((x[i] - x_min) / width).floor() + 1.0) * width;
+                let stop = i + 1 + x[i + 1..end].iter().take_while(|v| **v < edge).count();
+                let (low, high) = extremes(&y[i..stop]).expect("finite");
+                expected.x.push(0.5 * (x[i] + x[stop - 1]));
+                expected.low.push(low);
+                expected.high.push(high);
+                i = stop;
+            }
+            proptest::prop_assert_eq!(band, expected);
+        }
+    }
+
+    #[test]
+    fn a_search_from_any_guess_agrees_with_a_binary_search() {
+        let values: Vec<f64> = (0..300).map(|k| f64::from(k / 3)).collect();
+        for edge in [-1.0, 0.0, 0.5, 1.0, 7.0, 50.0, 99.0, 99.5, 100.0, 400.0] {
+            for guess in [0, 1, 2, 3, 50, 149, 150, 151, 299, 300, 5000] {
+                assert_eq!(
+                    partition_near(&values, edge, guess),
+                    values.partition_point(|v| *v < edge),
+                    "edge {edge}, guess {guess}"
+                );
+            }
+        }
+        assert_eq!(partition_near(&[], 1.0, 3), 0);
     }
 
     #[test]
