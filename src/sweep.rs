@@ -104,19 +104,14 @@ fn sweep_value<const N: usize, const NM: usize>(
     let mut row = vec![0.0; N + 3 * NM + 1];
     let transient = integration.advance(per_period * u64::from(run.transient_periods), |_, _| {});
     let system = integration.system().clone();
-    let step = integration.step_size();
-    // e1 on one excitation period of the grid, so δ1 costs no sin per step.
-    let cycle = (system.excitation_period / step).round().max(1.0) as u64;
-    let error: Vec<f64> = (0..cycle)
-        .map(|n| integration.forcing(n)[0].error)
-        .collect();
+    let static_force = system.static_mesh_force();
     let result = transient.and_then(|()| {
-        integration.advance(per_period * u64::from(run.record_periods), |n, y| {
-            let deflection: f64 = (0..N / 2).map(|j| system.gap_map[0][j] * y[j]).sum::<f64>()
-                - error[(n % cycle) as usize];
-            dte.push(deflection);
+        // The integrator hands over its tabulated excitation: δ1 costs no sin per step.
+        let steps = per_period * u64::from(run.record_periods);
+        integration.advance_forced(steps, |n, y, forcing| {
+            dte.push(system.mesh_state(0, y, &forcing[0]).deflection);
             if n % strobe_steps == 0 {
-                system.observe(n as f64 * step, y, &mut row);
+                system.observe_forced(y, forcing, static_force, &mut row);
                 poincare.push(row[observable]);
             }
         })
