@@ -12,7 +12,7 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use geardyn::analysis::decimate::per_column;
 use geardyn::model::{Coefficients, GearTrain, Model, Params, build};
-use geardyn::scenario::preset;
+use geardyn::scenario::{Key, preset};
 use geardyn::simulation::{Quiet, Session};
 use geardyn::solver::rk4::{Rk4Grid, rk4_step};
 use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
@@ -175,7 +175,7 @@ fn speed_sweep(c: &mut Criterion) {
     group.sample_size(10);
     for start in [Start::Equilibrium, Start::Continuation] {
         let spec = SweepSpec {
-            key: "paper_speed".into(),
+            key: Key::named("paper_speed").expect("a key"),
             from: 0.5,
             to: 8.0,
             steps: 400,

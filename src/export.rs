@@ -1,62 +1,54 @@
-//! Files a run produces: CSV tables and the JSON summary, each written whole or not at all
-//! (to a temporary file in the same directory, then renamed over the target).
-
-use std::io::Write;
-use std::path::{Path, PathBuf};
+//! Files a run produces: CSV tables and the JSON summary. Each table takes only what it
+//! writes (the columns, their scales and units, the samples), so the command line's report and
+//! the window's live buffers go through the same functions. Files are written whole or not at
+//! all ([`crate::files::write_atomic`]).
 
 use serde::Serialize;
 
+use crate::analysis::Spectrum;
 use crate::model::derived::speed_from_paper;
 use crate::model::observables::Scales;
-use crate::model::{Coefficients, Observable, UnitSystem};
+use crate::model::{Observable, UnitSystem};
 use crate::simulation::RunReport;
 use crate::sweep::SweepPoint;
 
-/// Why a file could not be written.
-#[derive(Debug, thiserror::Error)]
-#[error("cannot write {path}: {source}")]
-pub struct ExportError {
-    /// The target.
-    pub path: PathBuf,
-    /// The cause.
-    #[source]
-    pub source: std::io::Error,
+/// One strobe sample: grid index, τ and every observable (dimensionless).
+pub type StrobeSample = (u64, f64, Vec<f64>);
+
+/// The columns of a table: which observables, their scales and the units written.
+#[derive(Debug, Clone, Copy)]
+pub struct Columns<'a> {
+    /// The observables, in column order.
+    pub observables: &'a [Observable],
+    /// Dimensionless-to-physical scales of the run.
+    pub scales: Scales,
+    /// Units of the file.
+    pub units: UnitSystem,
 }
 
-/// Writes `bytes` to `path` atomically: a temporary sibling file, flushed and synced, then
-/// renamed over `path`. On failure the target is untouched and the temporary file removed.
-///
-/// # Errors
-/// Any I/O failure, with the path.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ExportError> {
-    let fail = |source| ExportError {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut temp = tempfile::NamedTempFile::new_in(dir).map_err(fail)?;
-    temp.write_all(bytes).map_err(fail)?;
-    temp.as_file().sync_all().map_err(fail)?;
-    temp.persist(path).map_err(|e| fail(e.error))?;
-    Ok(())
-}
-
-/// Display scales of a run's coefficients.
-#[must_use]
-pub fn scales(c: &Coefficients, reference_length: f64, mesh_stiffness: f64) -> Scales {
-    Scales {
-        reference_length,
-        omega_n: c.omega_n,
-        force: mesh_stiffness * reference_length,
+impl Columns<'_> {
+    /// The columns of a run's report in `units`.
+    #[must_use]
+    pub fn of(report: &RunReport, units: UnitSystem) -> Columns<'_> {
+        Columns {
+            observables: &report.observables,
+            scales: Scales::new(&report.coefficients, &report.scenario.params),
+            units,
+        }
     }
-}
 
-fn report_scales(report: &RunReport) -> Scales {
-    let p = &report.scenario.params;
-    scales(&report.coefficients, p.reference_length, p.mesh_stiffness)
+    /// Headers with units and the display factor of each observable.
+    fn headers(&self) -> (Vec<String>, Vec<f64>) {
+        self.observables
+            .iter()
+            .map(|o| {
+                (
+                    o.header(&self.scales, self.units),
+                    self.scales.unit(o.quantity.dimension(), self.units).0,
+                )
+            })
+            .unzip()
+    }
 }
 
 /// A CSV table as text: a header row, then rows of numbers.
@@ -71,68 +63,43 @@ pub fn csv_text(headers: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Vec
     writer.into_inner().unwrap_or_default()
 }
 
-/// Headers and factors of the observables in `units`.
-fn columns(
-    observables: &[Observable],
-    scales: &Scales,
-    units: UnitSystem,
-) -> (Vec<String>, Vec<f64>) {
-    observables
-        .iter()
-        .map(|o| {
-            (
-                o.header(scales, units),
-                scales.unit(o.quantity.dimension(), units).0,
-            )
-        })
-        .unzip()
-}
-
-/// `history.csv`: τ (or t) and every observable at every kept sample.
+/// `history.csv`: τ (or t) and each observable of `columns` at every sample; `values[j]` is
+/// observable `j`'s column, aligned with `tau`.
 #[must_use]
-pub fn history_csv(report: &RunReport, units: UnitSystem) -> Vec<u8> {
-    let scales = report_scales(report);
-    let (time_factor, time_unit) = scales.time(units);
-    let (mut headers, factors) = columns(&report.observables, &scales, units);
-    headers.insert(
-        0,
-        if units == UnitSystem::Physical {
-            format!("t [{time_unit}]")
-        } else {
-            "tau".into()
-        },
-    );
-    let h = &report.history;
+pub fn history_csv(columns: &Columns<'_>, tau: &[f64], values: &[&[f64]]) -> Vec<u8> {
+    let (time_factor, _) = columns.scales.time(columns.units);
+    let (mut headers, factors) = columns.headers();
+    headers.insert(0, columns.scales.time_header(columns.units));
     csv_text(
         &headers,
-        (0..h.tau.len()).map(|k| {
-            std::iter::once(h.tau[k] * time_factor)
-                .chain(h.values.iter().zip(&factors).map(|(c, f)| c[k] * f))
+        (0..tau.len()).map(|k| {
+            std::iter::once(tau[k] * time_factor)
+                .chain(values.iter().zip(&factors).map(|(c, f)| c[k] * f))
                 .collect()
         }),
     )
 }
 
-/// `poincare.csv`: strobe number, τ and every observable at each strobe.
+/// `poincare.csv`: strobe number, τ (or t) and every observable at each strobe.
 #[must_use]
-pub fn poincare_csv(report: &RunReport, units: UnitSystem) -> Vec<u8> {
-    let scales = report_scales(report);
-    let (time_factor, time_unit) = scales.time(units);
-    let (observables, factors) = columns(&report.observables, &scales, units);
-    let time = if units == UnitSystem::Physical {
-        format!("t [{time_unit}]")
-    } else {
-        "tau".into()
-    };
-    let headers: Vec<String> = ["strobe".to_string(), time]
-        .into_iter()
-        .chain(observables)
-        .collect();
-    let period = report.strobe_period;
+pub fn poincare_csv(
+    columns: &Columns<'_>,
+    strobes: &[StrobeSample],
+    strobe_period: f64,
+) -> Vec<u8> {
+    let (time_factor, _) = columns.scales.time(columns.units);
+    let (observables, factors) = columns.headers();
+    let headers: Vec<String> = [
+        "strobe".to_string(),
+        columns.scales.time_header(columns.units),
+    ]
+    .into_iter()
+    .chain(observables)
+    .collect();
     csv_text(
         &headers,
-        report.history.strobes.iter().map(|(_, tau, row)| {
-            [(tau / period).round(), tau * time_factor]
+        strobes.iter().map(|(_, tau, row)| {
+            [(tau / strobe_period).round(), tau * time_factor]
                 .into_iter()
                 .chain(row.iter().zip(&factors).map(|(v, f)| v * f))
                 .collect()
@@ -140,31 +107,65 @@ pub fn poincare_csv(report: &RunReport, units: UnitSystem) -> Vec<u8> {
     )
 }
 
-/// `spectrum.csv`: frequency as ω/ω_n, in Hz and in mesh orders, and the amplitude.
+/// `spectrum.csv` of observable `observable` of `columns`: frequency as ω/ω_n, in Hz and in
+/// mesh orders of pair 1 (mesh frequency Ω = `speed`), and the amplitude.
 #[must_use]
-pub fn spectrum_csv(report: &RunReport, units: UnitSystem) -> Vec<u8> {
-    let scales = report_scales(report);
-    let observable = &report.observables[report.observable];
-    let (factor, unit) = scales.unit(observable.quantity.dimension(), units);
+pub fn spectrum_csv(
+    columns: &Columns<'_>,
+    observable: usize,
+    spectrum: &Spectrum,
+    speed: f64,
+) -> Vec<u8> {
+    let observable = &columns.observables[observable];
+    let (factor, unit) = columns
+        .scales
+        .unit(observable.quantity.dimension(), columns.units);
     let headers = vec![
         "omega [omega_n]".to_string(),
         "frequency [Hz]".to_string(),
         "order [mesh 1]".to_string(),
         format!("{} amplitude [{unit}]", observable.key),
     ];
-    let c = &report.coefficients;
-    let s = &report.spectrum;
+    let omega_n = columns.scales.omega_n;
     csv_text(
         &headers,
-        s.frequency.iter().zip(&s.amplitude).map(|(w, a)| {
-            vec![
-                *w,
-                w * c.omega_n / std::f64::consts::TAU,
-                w / c.speed,
-                a * factor,
-            ]
-        }),
+        spectrum
+            .frequency
+            .iter()
+            .zip(&spectrum.amplitude)
+            .map(|(w, a)| {
+                vec![
+                    *w,
+                    w * omega_n / std::f64::consts::TAU,
+                    w / speed,
+                    a * factor,
+                ]
+            }),
     )
+}
+
+/// The three tables of a run's report: history, Poincaré and spectrum.
+#[must_use]
+pub fn report_csvs(report: &RunReport, units: UnitSystem) -> [(&'static str, Vec<u8>); 3] {
+    let columns = Columns::of(report, units);
+    let h = &report.history;
+    let values: Vec<&[f64]> = h.values.iter().map(Vec::as_slice).collect();
+    [
+        ("history.csv", history_csv(&columns, &h.tau, &values)),
+        (
+            "poincare.csv",
+            poincare_csv(&columns, &h.strobes, report.outcome.strobe_period),
+        ),
+        (
+            "spectrum.csv",
+            spectrum_csv(
+                &columns,
+                report.observable,
+                &report.spectrum,
+                report.coefficients.speed,
+            ),
+        ),
+    ]
 }
 
 /// One dominant frequency in `summary.json`.
@@ -206,10 +207,15 @@ pub struct Summary {
     pub strobe: String,
     /// Strobe period in τ.
     pub strobe_period_tau: f64,
+    /// Mesh periods of pair 1 in one strobe period.
+    pub strobe_mesh_periods: u32,
     /// λ per strobe period.
     pub lyapunov_per_period: Option<f64>,
     /// Its standard error.
     pub lyapunov_error: Option<f64>,
+    /// How λ was computed (the variational equations by RK4 on the step grid, whatever the
+    /// integrator; docs/model.md §8).
+    pub lyapunov_method: Option<&'static str>,
     /// λ per unit τ.
     pub lyapunov_per_tau: Option<f64>,
     /// Contact per mesh.
@@ -238,31 +244,46 @@ pub struct Summary {
     pub elapsed_s: f64,
 }
 
+/// The unit of λ as every output words it: "per strobe period (8 mesh periods)".
+#[must_use]
+pub fn lyapunov_unit(strobe_meshes: u32) -> String {
+    match strobe_meshes {
+        1 => "per strobe period (1 mesh period)".to_string(),
+        n => format!("per strobe period ({n} mesh periods)"),
+    }
+}
+
+/// How every λ is computed (docs/model.md §8).
+pub const LYAPUNOV_METHOD: &str = "RK4 variational equations on the step grid";
+
 /// The summary of a run.
 #[must_use]
 pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
-    let scales = report_scales(report);
+    let scales = Scales::new(&report.coefficients, &report.scenario.params);
     let c = &report.coefficients;
+    let outcome = &report.outcome;
     let amplitude = report
         .observables
         .iter()
-        .zip(&report.history.stats)
+        .zip(&outcome.stats)
         .map(|(o, s)| {
             let factor = scales.unit(o.quantity.dimension(), units).0;
             (o.key.clone(), serde_json::json!(s.peak_to_peak() * factor))
         })
         .collect();
     let dimension = report.observables[report.observable].quantity.dimension();
-    let lambda = report.lyapunov_per_period();
+    let lambda = outcome.lyapunov_per_period();
     Summary {
-        classification: report.classification.name().to_string(),
-        period: report.classification.period(),
-        strobe: format!("{:?}", report.scenario.run.strobe).to_lowercase(),
-        strobe_period_tau: report.strobe_period,
+        classification: outcome.classification.name().to_string(),
+        period: outcome.classification.period(),
+        strobe: report.scenario.run.strobe.to_string(),
+        strobe_period_tau: outcome.strobe_period,
+        strobe_mesh_periods: report.strobe_meshes(),
         lyapunov_per_period: lambda.map(|l| l.0),
         lyapunov_error: lambda.map(|l| l.1),
-        lyapunov_per_tau: report.lyapunov.as_ref().map(|l| l.exponent),
-        contact: report
+        lyapunov_method: lambda.map(|_| LYAPUNOV_METHOD),
+        lyapunov_per_tau: outcome.lyapunov.as_ref().map(|l| l.exponent),
+        contact: outcome
             .contact
             .iter()
             .enumerate()
@@ -291,7 +312,7 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         speed: c.speed,
         paper_speed: c.speed / speed_from_paper(1.0, report.scenario.params.teeth_1g, c.omega_n),
         mesh_frequency_hz: c.speed * c.omega_n / std::f64::consts::TAU,
-        diverged: report.diverged.as_ref().map(ToString::to_string),
+        diverged: outcome.diverged.as_ref().map(ToString::to_string),
         warnings: report.warnings.clone(),
         elapsed_s: report.elapsed.as_secs_f64(),
     }
@@ -345,23 +366,4 @@ pub fn sweep_csv(
         }
     }
     writer.into_inner().unwrap_or_default()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn atomic_write_replaces_whole_or_leaves_the_old_file() {
-        let dir = tempfile::tempdir().expect("temp dir");
-        let path = dir.path().join("out.csv");
-        write_atomic(&path, b"old").expect("writes");
-        write_atomic(&path, b"new contents").expect("writes");
-        assert_eq!(std::fs::read(&path).expect("reads"), b"new contents");
-        // A target in a missing directory fails and leaves nothing behind.
-        let missing = dir.path().join("no/such/dir/out.csv");
-        assert!(write_atomic(&missing, b"x").is_err());
-        let leftovers: Vec<_> = std::fs::read_dir(dir.path()).expect("dir").collect();
-        assert_eq!(leftovers.len(), 1, "only out.csv remains");
-    }
 }

@@ -1,16 +1,19 @@
 //! geardyn: nonlinear dynamics of the gear transmission of an automated mechanical
 //! transmission (two gear pairs on two shafts), after the paper in `docs/model.md`.
 //!
-//! The physics is a library with no UI: [`model`] (equations), [`solver`] (integrators),
-//! [`analysis`] (pure functions over trajectories and systems), [`simulation`] (a run: cancel,
-//! progress, chunks), [`scenario`] (preset files) and [`worker`] (a background thread). The
-//! command line ([`cli`]) and the window ([`ui`]) are thin clients.
+//! The physics is a library with no UI: [`schema`] (how a parameter is declared),
+//! [`model`] (equations), [`solver`] (integrators), [`analysis`] (pure functions over
+//! trajectories and systems), [`simulation`] (a run: stages, cancel, progress, chunks),
+//! [`sweep`], [`scenario`] (keys, files, presets), [`export`] and [`files`], and [`worker`] (a
+//! background thread). The command line ([`cli`]) and the window ([`ui`]) are thin clients.
 
 pub mod analysis;
 pub mod cli;
 pub mod export;
+pub mod files;
 pub mod model;
 pub mod scenario;
+pub mod schema;
 pub mod simulation;
 pub mod solver;
 pub mod sweep;

@@ -1,17 +1,17 @@
 //! `geardyn`: the window by default, or a headless subcommand.
 
+use std::io::Write;
+
 use clap::Parser;
-use geardyn::cli::{Cli, Command, GuiArgs, execute};
+use geardyn::cli::{Cli, execute};
 
 fn main() {
     let cli = Cli::parse();
-    let result = match cli.command {
-        None => geardyn::ui::launch(&GuiArgs::default()),
-        Some(Command::Gui(args)) => geardyn::ui::launch(&args),
-        Some(command) => execute(command),
-    };
-    if let Err(failure) = result {
-        eprintln!("error: {failure}");
+    if let Err(failure) = execute(cli.command) {
+        if let Some(message) = failure.message() {
+            // A closed stderr leaves nobody to tell.
+            let _ = writeln!(std::io::stderr(), "error: {message}");
+        }
         std::process::exit(failure.exit_code());
     }
 }

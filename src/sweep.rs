@@ -10,43 +10,42 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 
 use crate::analysis::RunningStats;
 use crate::model::{Coefficients, GearTrain, build};
-use crate::scenario::Scenario;
-use crate::simulation::{Integration, Monitor, RunError, Stage};
+use crate::scenario::{Key, Scenario};
+use crate::simulation::{Integration, Monitor, RunError, Stage, observable_index, strobe_steps};
 use crate::solver::SolverError;
 
-/// Sweep direction.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum Direction {
-    /// Increasing values.
-    #[default]
-    Up,
-    /// Decreasing values.
-    Down,
-    /// Up, then down.
-    Both,
+crate::choice! {
+    /// Sweep direction.
+    pub enum Direction {
+        /// Increasing values.
+        #[default]
+        Up = "up" / "up",
+        /// Decreasing values.
+        Down = "down" / "down",
+        /// Up, then down.
+        Both = "both" / "up and down",
+    }
 }
 
-/// How the values of a sweep start.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum Start {
-    /// Each value from the static equilibrium, in parallel.
-    Equilibrium,
-    /// Each value from the previous value's end state (sequential).
-    #[default]
-    Continuation,
+crate::choice! {
+    /// How the values of a sweep start.
+    pub enum Start {
+        /// Each value from the static equilibrium, in parallel.
+        Equilibrium = "equilibrium" / "equilibrium",
+        /// Each value from the previous value's end state (sequential).
+        #[default]
+        Continuation = "continuation" / "continuation",
+    }
 }
 
 /// What to sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepSpec {
-    /// Scenario key to vary (`speed`, `paper_speed`, `backlash`, `mesh_damping`, …).
-    pub key: String,
+    /// Real-valued scenario key to vary (`speed`, `paper_speed`, `backlash`, `mesh_damping`, …).
+    pub key: Key,
     /// First value.
     pub from: f64,
     /// Last value.
@@ -152,7 +151,7 @@ pub fn sweep(
     for &downward in passes {
         let scenarios: Result<Vec<Scenario>, _> = pass_values(spec, downward)
             .into_iter()
-            .map(|v| base.with_value(&spec.key, v))
+            .map(|v| base.with_value(spec.key, v))
             .collect();
         let scenarios = scenarios?;
         let values = pass_values(spec, downward);
@@ -212,24 +211,8 @@ fn point_from(
 ) -> Result<(SweepPoint, (Vec<f64>, u64)), RunError> {
     let coefficients = Coefficients::new(&scenario.params);
     let model = build(&coefficients);
-    let observable = model
-        .observables()
-        .iter()
-        .position(|o| o.key == scenario.run.observable)
-        .ok_or_else(|| RunError::UnknownObservable {
-            key: scenario.run.observable.clone(),
-            available: model
-                .observables()
-                .iter()
-                .map(|o| o.key.clone())
-                .collect::<Vec<_>>()
-                .join(", "),
-        })?;
-    let periods = match scenario.run.strobe {
-        crate::analysis::Strobe::Mesh => 1,
-        crate::analysis::Strobe::Common => coefficients.common_period_meshes,
-    };
-    let strobe_steps = u64::from(scenario.run.steps_per_period) * u64::from(periods);
+    let observable = observable_index(&model, &scenario.run.observable)?;
+    let strobe_steps = strobe_steps(&coefficients, &scenario.run, scenario.run.strobe);
     fn go<const N: usize, const NM: usize>(
         system: &GearTrain<N, NM>,
         scenario: &Scenario,

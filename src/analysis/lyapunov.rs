@@ -8,12 +8,20 @@
 //! λ = Σ_k ln|v(t_k)| / (t_K − t_0)
 //! ```
 //!
-//! over the renormalisations kept after an alignment transient (`discard_fraction` of them).
-//! The kept part is cut into `blocks` equal blocks; the error estimate is the standard error of
+//! over the renormalisations kept after an alignment transient ([`DISCARD_FRACTION`] of them).
+//! The kept part is cut into [`BLOCKS`] equal blocks; the error estimate is the standard error of
 //! the block exponents, `σ_b / sqrt(blocks)`. For a gear mesh the backlash Jacobian is piecewise
 //! constant (0 in the gap, k(τ) in contact), so the tangent map is exact between kinks.
 
+use crate::solver::rk4::{self, WithTangent};
 use crate::solver::{Linearized, SolverError, check_bounded};
+
+/// Fraction of the renormalisations discarded while the tangent aligns with the most
+/// unstable direction.
+pub const DISCARD_FRACTION: f64 = 0.2;
+
+/// Blocks of the error estimate.
+pub const BLOCKS: usize = 10;
 
 /// Settings of [`largest_lyapunov`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,10 +32,6 @@ pub struct LyapunovSettings {
     pub steps_per_renormalisation: usize,
     /// Number of renormalisations in all.
     pub renormalisations: usize,
-    /// Fraction of the renormalisations discarded while `v` aligns (default 0.2).
-    pub discard_fraction: f64,
-    /// Blocks for the error estimate (default 10).
-    pub blocks: usize,
     /// Divergence bound on `|y|₁`.
     pub bound: f64,
 }
@@ -45,38 +49,64 @@ pub struct LyapunovEstimate {
     pub convergence: Vec<(f64, f64)>,
 }
 
-/// RK4 step of the state and its tangent together.
-fn rk4_with_tangent<const N: usize, S: Linearized<N> + ?Sized>(
-    sys: &S,
-    t: f64,
-    y: &mut [f64; N],
-    v: &mut [f64; N],
-    h: f64,
-) {
-    let eval = |t: f64, y: &[f64; N], v: &[f64; N]| {
-        let (mut dy, mut dv) = ([0.0; N], [0.0; N]);
-        sys.rhs(t, y, &mut dy);
-        sys.tangent(t, y, v, &mut dv);
-        (dy, dv)
-    };
-    let shift = |x: &[f64; N], c: f64, k: &[f64; N]| -> [f64; N] {
-        std::array::from_fn(|i| x[i] + c * k[i])
-    };
-    let (k1, l1) = eval(t, y, v);
-    let (k2, l2) = eval(
-        t + 0.5 * h,
-        &shift(y, 0.5 * h, &k1),
-        &shift(v, 0.5 * h, &l1),
-    );
-    let (k3, l3) = eval(
-        t + 0.5 * h,
-        &shift(y, 0.5 * h, &k2),
-        &shift(v, 0.5 * h, &l2),
-    );
-    let (k4, l4) = eval(t + h, &shift(y, h, &k3), &shift(v, h, &l3));
-    for i in 0..N {
-        y[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-        v[i] += h / 6.0 * (l1[i] + 2.0 * (l2[i] + l3[i]) + l4[i]);
+/// A tangent vector and the logarithms of its growth between renormalisations (Benettin's
+/// bookkeeping, shared by [`largest_lyapunov`] and the runs that carry a tangent).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Renormaliser<const N: usize> {
+    /// The tangent vector (unit length after each renormalisation).
+    pub tangent: [f64; N],
+    /// Time between renormalisations.
+    interval: f64,
+    /// ln of each growth factor.
+    logs: Vec<f64>,
+}
+
+impl<const N: usize> Renormaliser<N> {
+    /// A fixed, generic unit tangent (not aligned with any coordinate), renormalised every
+    /// `interval` units of time.
+    #[must_use]
+    pub fn new(interval: f64) -> Self {
+        Self {
+            tangent: initial_tangent(),
+            interval,
+            logs: Vec::new(),
+        }
+    }
+
+    /// Renormalises the tangent and records ln of its growth since the last time.
+    pub fn renormalise(&mut self) {
+        let norm = self.tangent.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if !(norm > 0.0 && norm.is_finite()) {
+            // The tangent collapsed onto an invariant zero direction: restart it.
+            self.tangent = initial_tangent();
+            self.logs.push(f64::MIN_POSITIVE.ln());
+        } else {
+            self.tangent.iter_mut().for_each(|x| *x /= norm);
+            self.logs.push(norm.ln());
+        }
+    }
+
+    /// Renormalisations so far.
+    #[must_use]
+    pub fn count(&self) -> usize {
+        self.logs.len()
+    }
+
+    /// λ and its block error over the renormalisations so far.
+    #[must_use]
+    pub fn estimate(&self) -> LyapunovEstimate {
+        let mut total = 0.0;
+        let convergence = self
+            .logs
+            .iter()
+            .enumerate()
+            .map(|(k, log)| {
+                total += log;
+                let time = (k + 1) as f64 * self.interval;
+                (time, total / time)
+            })
+            .collect();
+        summarise(&self.logs, self.interval, convergence)
     }
 }
 
@@ -88,8 +118,9 @@ fn initial_tangent<const N: usize>() -> [f64; N] {
     v.map(|x| x / norm)
 }
 
-/// Largest Lyapunov exponent of `sys` from `(t0, y0)`. `cancelled` is polled at every
-/// renormalisation; a cancelled run returns the estimate so far.
+/// Largest Lyapunov exponent of `sys` from `(t0, y0)`, with the variational equations
+/// integrated by RK4 ([`rk4::step`]). `cancelled` is polled at every renormalisation; a
+/// cancelled run returns the estimate so far.
 ///
 /// # Errors
 /// [`SolverError::Diverged`] when the trajectory leaves the bound.
@@ -100,49 +131,37 @@ pub fn largest_lyapunov<const N: usize, S: Linearized<N> + ?Sized>(
     settings: &LyapunovSettings,
     cancelled: &dyn Fn() -> bool,
 ) -> Result<LyapunovEstimate, SolverError> {
-    let (mut y, mut v) = (y0, initial_tangent::<N>());
     let h = settings.step;
-    let interval = h * settings.steps_per_renormalisation as f64;
-    let mut logs = Vec::with_capacity(settings.renormalisations);
-    let mut convergence = Vec::with_capacity(settings.renormalisations);
-    let mut total = 0.0;
-    let mut step = 0u64;
-    for k in 0..settings.renormalisations {
+    let mut tangents = Renormaliser::new(h * settings.steps_per_renormalisation as f64);
+    let mut x = WithTangent {
+        y: y0,
+        v: tangents.tangent,
+    };
+    let mut steps = 0u64;
+    for _ in 0..settings.renormalisations {
         if cancelled() {
             break;
         }
         for _ in 0..settings.steps_per_renormalisation {
-            rk4_with_tangent(sys, t0 + step as f64 * h, &mut y, &mut v, h);
-            step += 1;
+            let t = t0 + steps as f64 * h;
+            rk4::step(&mut x, h, |node, s, ds| {
+                let at = t + node.fraction() * h;
+                sys.rhs(at, &s.y, &mut ds.y);
+                sys.tangent(at, &s.y, &s.v, &mut ds.v);
+            });
+            steps += 1;
         }
-        check_bounded(t0 + step as f64 * h, &y, settings.bound)?;
-        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if !(norm > 0.0 && norm.is_finite()) {
-            // The tangent collapsed onto an invariant zero direction: restart it.
-            v = initial_tangent::<N>();
-            logs.push(f64::MIN_POSITIVE.ln());
-        } else {
-            v.iter_mut().for_each(|x| *x /= norm);
-            logs.push(norm.ln());
-        }
-        total += logs[k];
-        convergence.push((
-            (k + 1) as f64 * interval,
-            total / ((k + 1) as f64 * interval),
-        ));
+        check_bounded(t0 + steps as f64 * h, &x.y, settings.bound)?;
+        tangents.tangent = x.v;
+        tangents.renormalise();
+        x.v = tangents.tangent;
     }
-    Ok(summarise(&logs, interval, settings, convergence))
+    Ok(tangents.estimate())
 }
 
 /// λ and its block error from the logs of the growth factors.
-fn summarise(
-    logs: &[f64],
-    interval: f64,
-    settings: &LyapunovSettings,
-    convergence: Vec<(f64, f64)>,
-) -> LyapunovEstimate {
-    let skip = ((logs.len() as f64 * settings.discard_fraction) as usize)
-        .min(logs.len().saturating_sub(1));
+fn summarise(logs: &[f64], interval: f64, convergence: Vec<(f64, f64)>) -> LyapunovEstimate {
+    let skip = ((logs.len() as f64 * DISCARD_FRACTION) as usize).min(logs.len().saturating_sub(1));
     let kept = &logs[skip..];
     if kept.is_empty() {
         return LyapunovEstimate {
@@ -152,7 +171,7 @@ fn summarise(
     }
     let duration = kept.len() as f64 * interval;
     let exponent = kept.iter().sum::<f64>() / duration;
-    let blocks = settings.blocks.clamp(2, kept.len().max(2));
+    let blocks = BLOCKS.clamp(2, kept.len().max(2));
     let block_len = kept.len() / blocks;
     let error = if block_len == 0 {
         f64::INFINITY

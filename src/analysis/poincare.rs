@@ -1,16 +1,14 @@
 //! Poincaré sections by stroboscopic sampling and the period of a periodic response.
 
-use serde::{Deserialize, Serialize};
-
-/// When to strobe a forced response.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Strobe {
-    /// Every mesh period of pair 1, 2π/Ω.
-    Mesh,
-    /// Every period of the whole excitation (both meshes): 8 mesh periods for ρ = 7/8.
-    #[default]
-    Common,
+crate::choice! {
+    /// When to strobe a forced response.
+    pub enum Strobe {
+        /// Every mesh period of pair 1, 2π/Ω.
+        Mesh = "mesh" / "mesh period",
+        /// Every period of the whole excitation (both meshes): 8 mesh periods for ρ = 7/8.
+        #[default]
+        Common = "common" / "common period",
+    }
 }
 
 /// Smallest `n ≤ max_period` such that every point equals the one `n` strobes later within

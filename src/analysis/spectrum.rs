@@ -2,21 +2,21 @@
 //! frequency reads 1: `A_k = 2|X_k| / Σ w_n` (`A_0 = |X_0| / Σ w_n`), with `X_k = Σ w_n x_n e^{−2πikn/N}`.
 
 use rustfft::{FftPlanner, num_complex::Complex};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-/// Window applied before the transform.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Window {
-    /// No window (w = 1).
-    Rectangular,
-    /// Hann, w = sin²(πn/N) (periodic form).
-    #[default]
-    Hann,
-    /// Hamming, w = 0.54 − 0.46 cos(2πn/N).
-    Hamming,
-    /// Blackman, w = 0.42 − 0.5 cos(2πn/N) + 0.08 cos(4πn/N).
-    Blackman,
+crate::choice! {
+    /// Window applied before the transform.
+    pub enum Window {
+        /// No window (w = 1).
+        Rectangular = "rectangular" / "rectangular",
+        /// Hann, w = sin²(πn/N) (periodic form).
+        #[default]
+        Hann = "hann" / "Hann",
+        /// Hamming, w = 0.54 − 0.46 cos(2πn/N).
+        Hamming = "hamming" / "Hamming",
+        /// Blackman, w = 0.42 − 0.5 cos(2πn/N) + 0.08 cos(4πn/N).
+        Blackman = "blackman" / "Blackman",
+    }
 }
 
 impl Window {

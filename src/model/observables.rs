@@ -57,15 +57,15 @@ impl Quantity {
     }
 }
 
-/// Dimensionless or physical units.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum UnitSystem {
-    /// MODEL.md §3: τ, b_c, k_m b_c.
-    #[default]
-    Dimensionless,
-    /// s, µm, m/s, N, Hz.
-    Physical,
+crate::choice! {
+    /// Dimensionless or physical units.
+    pub enum UnitSystem {
+        /// docs/model.md §2: τ, b_c, k_m b_c.
+        #[default]
+        Dimensionless = "dimensionless" / "dimensionless",
+        /// s, µm, m/s, N, Hz.
+        Physical = "physical" / "physical units",
+    }
 }
 
 /// Conversion factors from the dimensionless system to SI-based display units.
@@ -80,6 +80,25 @@ pub struct Scales {
 }
 
 impl Scales {
+    /// The scales of a model with coefficients `c` of parameters `p`.
+    #[must_use]
+    pub fn new(c: &super::Coefficients, p: &super::Params) -> Self {
+        Self {
+            reference_length: p.reference_length,
+            omega_n: c.omega_n,
+            force: p.mesh_stiffness * p.reference_length,
+        }
+    }
+
+    /// The time column's header: `tau`, or `t [s]`.
+    #[must_use]
+    pub fn time_header(&self, units: UnitSystem) -> String {
+        match units {
+            UnitSystem::Dimensionless => "tau".to_string(),
+            UnitSystem::Physical => format!("t [{}]", self.time(units).1),
+        }
+    }
+
     /// Factor and unit label of `dimension` in `units`.
     #[must_use]
     pub fn unit(&self, dimension: Dimension, units: UnitSystem) -> (f64, &'static str) {

@@ -13,7 +13,7 @@
 //! deflections and `c` is the static load F̃ over mass. [`super::build`] fills these from MODEL.md;
 //! this file only evaluates them. The state is `[q, q']`, `N = 2·dim q`, with `NM` meshes.
 
-use crate::solver::{Linearized, OdeSystem, PeriodicForcing};
+use crate::solver::{Linearized, LinearizedForcing, OdeSystem, PeriodicForcing};
 
 /// Largest number of coordinates of any model (y1p, y1g, z1, z2).
 pub const MAX_COORDINATES: usize = 4;
@@ -213,11 +213,23 @@ impl<const N: usize, const NM: usize> PeriodicForcing<N> for GearTrain<N, NM> {
 }
 
 impl<const N: usize, const NM: usize> Linearized<N> for GearTrain<N, NM> {
+    fn tangent(&self, t: f64, y: &[f64; N], v: &[f64; N], dv: &mut [f64; N]) {
+        self.tangent_forced(y, v, &self.mesh_forcing(t), dv);
+    }
+}
+
+impl<const N: usize, const NM: usize> LinearizedForcing<N> for GearTrain<N, NM> {
     /// Tangent map: the same structure with dF_i = k_i(τ) H(|δ_i| − b_i) dδ_i + 2ζ_i dδ_i'
     /// (the backlash Jacobian is piecewise constant) and no load or excitation.
-    fn tangent(&self, t: f64, y: &[f64; N], v: &[f64; N], dv: &mut [f64; N]) {
+    #[inline(always)]
+    fn tangent_forced(
+        &self,
+        y: &[f64; N],
+        v: &[f64; N],
+        forcing: &Self::Forcing,
+        dv: &mut [f64; N],
+    ) {
         let n = Self::COORDINATES;
-        let forcing = self.mesh_forcing(t);
         let forces: [f64; NM] = std::array::from_fn(|i| {
             let deflection = self.mesh_state(i, y, &forcing[i]).deflection;
             let (mut d, mut r) = (0.0, 0.0);

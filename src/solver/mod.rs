@@ -9,7 +9,8 @@
 //!   integrator lands a step on each zero instead of stepping over it.
 //! * [`Linearized`]: the tangent map `J(t, y)·v`, for variational equations (Lyapunov exponents).
 //! * [`PeriodicForcing`]: a right-hand side whose explicit time dependence is a periodic
-//!   excitation that can be tabulated on a step grid ([`rk4::Rk4Grid`]).
+//!   excitation that can be tabulated on a step grid ([`rk4::Rk4Grid`]); with
+//!   [`LinearizedForcing`] its tangent map takes the tabulated excitation too.
 
 pub mod dopri5;
 pub mod rk4;
@@ -50,6 +51,19 @@ pub trait PeriodicForcing<const N: usize>: OdeSystem<N> {
     fn forcing(&self, t: f64) -> Self::Forcing;
     /// `f(t, y)` given the excitation at `t`.
     fn rhs_forced(&self, y: &[f64; N], forcing: &Self::Forcing, dy: &mut [f64; N]);
+}
+
+/// A periodically forced system whose tangent map can also take the tabulated excitation
+/// (the variational equations on [`rk4::Rk4Grid`]).
+pub trait LinearizedForcing<const N: usize>: PeriodicForcing<N> + Linearized<N> {
+    /// `J(t, y)·v` given the excitation at `t`; must equal [`Linearized::tangent`].
+    fn tangent_forced(
+        &self,
+        y: &[f64; N],
+        v: &[f64; N],
+        forcing: &Self::Forcing,
+        dv: &mut [f64; N],
+    );
 }
 
 /// Why an integration stopped early.

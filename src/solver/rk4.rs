@@ -1,49 +1,134 @@
-//! Classical fourth-order Runge–Kutta with a fixed step.
+//! Classical fourth-order Runge–Kutta with a fixed step, written once ([`step`]).
 //!
-//! [`rk4_step`] works on any [`OdeSystem`]. [`Rk4Grid`] is the fast path for periodically forced
-//! systems: the step is an integer fraction of the forcing period, so the excitation at every
-//! stage time (the grid points and their midpoints) repeats each period and is tabulated once.
-//! Poincaré samples then fall exactly on steps.
+//! Every RK4 path goes through [`step`]: the plain one on any [`OdeSystem`] ([`rk4_step`]),
+//! the fast path for periodically forced systems ([`Rk4Grid`], whose step is an integer
+//! fraction of the forcing period, so the excitation at every stage time repeats each period
+//! and is tabulated once; Poincaré samples then fall exactly on steps), and the variational
+//! paths that carry a tangent vector beside the state ([`WithTangent`]).
 
-use super::{OdeSystem, PeriodicForcing, SolverError, check_bounded};
+use super::{LinearizedForcing, OdeSystem, PeriodicForcing, SolverError, check_bounded};
 
-/// `y += h·Σ b_i k_i` for the classical tableau (b = 1/6, 1/3, 1/3, 1/6).
-#[inline(always)]
-fn combine<const N: usize>(y: &mut [f64; N], h: f64, k: [&[f64; N]; 4]) {
-    let h6 = h / 6.0;
-    for i in 0..N {
-        y[i] += h6 * (k[0][i] + 2.0 * (k[1][i] + k[2][i]) + k[3][i]);
+/// Where in a step a stage evaluates the derivative: `t`, `t + h/2` (stages 2 and 3) or
+/// `t + h`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Node {
+    /// The step's start.
+    Start,
+    /// Its midpoint.
+    Middle,
+    /// Its end.
+    End,
+}
+
+impl Node {
+    /// Offset of the node in steps (0, ½, 1).
+    #[inline(always)]
+    #[must_use]
+    pub fn fraction(self) -> f64 {
+        match self {
+            Self::Start => 0.0,
+            Self::Middle => 0.5,
+            Self::End => 1.0,
+        }
+    }
+
+    /// Offset in half steps (0, 1, 2): the index into a table at half-step spacing.
+    #[inline(always)]
+    #[must_use]
+    pub fn half_steps(self) -> usize {
+        match self {
+            Self::Start => 0,
+            Self::Middle => 1,
+            Self::End => 2,
+        }
     }
 }
 
-/// `out = y + c·k`.
-#[inline(always)]
-fn offset<const N: usize>(out: &mut [f64; N], y: &[f64; N], c: f64, k: &[f64; N]) {
-    for i in 0..N {
-        out[i] = y[i] + c * k[i];
+/// A state RK4 can advance: a vector space with `y + c·k`.
+pub trait Rk4State: Copy {
+    /// The zero vector.
+    fn zero() -> Self;
+    /// `self + c·k`.
+    fn offset(&self, c: f64, k: &Self) -> Self;
+    /// `self += h·(k1 + 2 k2 + 2 k3 + k4)/6` (the classical weights).
+    fn combine(&mut self, h: f64, k: [&Self; 4]);
+}
+
+impl<const N: usize> Rk4State for [f64; N] {
+    #[inline(always)]
+    fn zero() -> Self {
+        [0.0; N]
+    }
+
+    #[inline(always)]
+    fn offset(&self, c: f64, k: &Self) -> Self {
+        std::array::from_fn(|i| self[i] + c * k[i])
+    }
+
+    #[inline(always)]
+    fn combine(&mut self, h: f64, k: [&Self; 4]) {
+        let h6 = h / 6.0;
+        for i in 0..N {
+            self[i] += h6 * (k[0][i] + 2.0 * (k[1][i] + k[2][i]) + k[3][i]);
+        }
     }
 }
 
-/// One classical RK4 step of size `h` from `(t, y)`, in place.
+/// A state `y` with a tangent vector `v` beside it, advanced together by the variational
+/// equations `y' = f(t, y)`, `v' = J(t, y)·v`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WithTangent<const N: usize> {
+    /// The state.
+    pub y: [f64; N],
+    /// The tangent vector.
+    pub v: [f64; N],
+}
+
+impl<const N: usize> Rk4State for WithTangent<N> {
+    #[inline(always)]
+    fn zero() -> Self {
+        Self {
+            y: [0.0; N],
+            v: [0.0; N],
+        }
+    }
+
+    #[inline(always)]
+    fn offset(&self, c: f64, k: &Self) -> Self {
+        Self {
+            y: self.y.offset(c, &k.y),
+            v: self.v.offset(c, &k.v),
+        }
+    }
+
+    #[inline(always)]
+    fn combine(&mut self, h: f64, k: [&Self; 4]) {
+        self.y.combine(h, [&k[0].y, &k[1].y, &k[2].y, &k[3].y]);
+        self.v.combine(h, [&k[0].v, &k[1].v, &k[2].v, &k[3].v]);
+    }
+}
+
+/// One classical RK4 step of size `h`, in place. `derivative(node, x, dx)` writes the
+/// derivative at `x` for the stage at `node` (the caller knows the time, or the tabulated
+/// excitation, of each node).
+#[inline(always)]
+pub fn step<S: Rk4State>(y: &mut S, h: f64, mut derivative: impl FnMut(Node, &S, &mut S)) {
+    let (mut k1, mut k2, mut k3, mut k4) = (S::zero(), S::zero(), S::zero(), S::zero());
+    derivative(Node::Start, y, &mut k1);
+    derivative(Node::Middle, &y.offset(0.5 * h, &k1), &mut k2);
+    derivative(Node::Middle, &y.offset(0.5 * h, &k2), &mut k3);
+    derivative(Node::End, &y.offset(h, &k3), &mut k4);
+    y.combine(h, [&k1, &k2, &k3, &k4]);
+}
+
+/// One classical RK4 step of size `h` from `(t, y)` of any system, in place.
 pub fn rk4_step<const N: usize, S: OdeSystem<N> + ?Sized>(
     sys: &S,
     t: f64,
     y: &mut [f64; N],
     h: f64,
 ) {
-    let mut k1 = [0.0; N];
-    let mut k2 = [0.0; N];
-    let mut k3 = [0.0; N];
-    let mut k4 = [0.0; N];
-    let mut tmp = [0.0; N];
-    sys.rhs(t, y, &mut k1);
-    offset(&mut tmp, y, 0.5 * h, &k1);
-    sys.rhs(t + 0.5 * h, &tmp, &mut k2);
-    offset(&mut tmp, y, 0.5 * h, &k2);
-    sys.rhs(t + 0.5 * h, &tmp, &mut k3);
-    offset(&mut tmp, y, h, &k3);
-    sys.rhs(t + h, &tmp, &mut k4);
-    combine(y, h, [&k1, &k2, &k3, &k4]);
+    step(y, h, |node, x, dx| sys.rhs(t + node.fraction() * h, x, dx));
 }
 
 /// Integrates `n` fixed RK4 steps of size `h` from `(t0, y)`.
@@ -54,8 +139,8 @@ pub fn rk4_integrate<const N: usize, S: OdeSystem<N> + ?Sized>(
     h: f64,
     n: usize,
 ) {
-    for step in 0..n {
-        rk4_step(sys, t0 + step as f64 * h, y, h);
+    for k in 0..n {
+        rk4_step(sys, t0 + k as f64 * h, y, h);
     }
 }
 
@@ -115,34 +200,29 @@ impl<const N: usize, S: PeriodicForcing<N>> Rk4Grid<N, S> {
     /// The tabulated excitation at grid point `n`.
     #[must_use]
     pub fn forcing_at(&self, n: u64) -> &S::Forcing {
-        &self.table[(2 * (n % self.steps_per_period as u64)) as usize]
+        &self.table[self.half_step_index(n)]
+    }
+
+    /// Index into the table of grid point `n`.
+    #[inline(always)]
+    fn half_step_index(&self, n: u64) -> usize {
+        (2 * (n % self.steps_per_period as u64)) as usize
+    }
+
+    /// The tabulated excitation at `node` of the step from grid point `n`.
+    #[inline(always)]
+    fn forcing_of(&self, j: usize, node: Node) -> &S::Forcing {
+        &self.table[(j + node.half_steps()) % self.table.len()]
     }
 
     /// One step from grid point `n` to `n + 1`, in place.
     #[inline]
     pub fn step(&self, n: u64, y: &mut [f64; N]) {
-        let len = self.table.len();
-        let j = (2 * (n % self.steps_per_period as u64)) as usize;
-        let (f0, f_mid, f1) = (
-            &self.table[j],
-            &self.table[j + 1],
-            &self.table[(j + 2) % len],
-        );
-        let h = self.step;
+        let j = self.half_step_index(n);
         let sys = &self.system;
-        let mut k1 = [0.0; N];
-        let mut k2 = [0.0; N];
-        let mut k3 = [0.0; N];
-        let mut k4 = [0.0; N];
-        let mut tmp = [0.0; N];
-        sys.rhs_forced(y, f0, &mut k1);
-        offset(&mut tmp, y, 0.5 * h, &k1);
-        sys.rhs_forced(&tmp, f_mid, &mut k2);
-        offset(&mut tmp, y, 0.5 * h, &k2);
-        sys.rhs_forced(&tmp, f_mid, &mut k3);
-        offset(&mut tmp, y, h, &k3);
-        sys.rhs_forced(&tmp, f1, &mut k4);
-        combine(y, h, [&k1, &k2, &k3, &k4]);
+        step(y, self.step, |node, x, dx| {
+            sys.rhs_forced(x, self.forcing_of(j, node), dx);
+        });
     }
 
     /// Steps from grid point `n0` for `count` steps, calling `visit(n, &y)` after each step with
@@ -164,5 +244,20 @@ impl<const N: usize, S: PeriodicForcing<N>> Rk4Grid<N, S> {
             visit(n + 1, y);
         }
         Ok(())
+    }
+}
+
+impl<const N: usize, S: LinearizedForcing<N>> Rk4Grid<N, S> {
+    /// One step of the state and its tangent from grid point `n`, in place (the variational
+    /// equations with the tabulated excitation).
+    #[inline]
+    pub fn step_with_tangent(&self, n: u64, x: &mut WithTangent<N>) {
+        let j = self.half_step_index(n);
+        let sys = &self.system;
+        step(x, self.step, |node, s, ds| {
+            let forcing = self.forcing_of(j, node);
+            sys.rhs_forced(&s.y, forcing, &mut ds.y);
+            sys.tangent_forced(&s.y, &s.v, forcing, &mut ds.v);
+        });
     }
 }

@@ -1,292 +1,30 @@
-//! The parameter controls: a slider, a typed-value box and a unit for every parameter, a
-//! tooltip with its meaning and MODEL.md symbol, the model switches and the run settings.
+//! The parameter controls, drawn from the schema: every key with a [`Control`] gets its widget
+//! in its section, in schema order, with its label, shown unit and a tooltip from its entry
+//! (meaning, symbol, SI unit, allowed range). Sliders have a typed-value box; optional keys
+//! show the value they fall back to and can be reset to it.
 //!
-//! Values are shown in display units (µm, ζ, ε, …) and sent to the app as `KEY=VALUE`
-//! assignments in SI units, where [`crate::scenario::Scenario::with_assignments`] checks them,
-//! so a bad typed value becomes a message naming the field and the allowed range.
+//! Values are shown in display units (µm, ζ, ε, …) and returned to the app as typed values in
+//! SI units ([`Command::Set`]), where [`Scenario::with`] checks them, so a bad typed value
+//! becomes a message naming the field and the allowed range.
 
 use std::collections::HashMap;
 
 use egui::{ComboBox, RichText, Slider, SliderClamping, TextEdit, Ui};
 
-use crate::analysis::Strobe;
-use crate::model::{Coefficients, CouplingForm, Geometry, Supports};
-use crate::scenario::{Integrator, KEYS, PRESETS, Scenario, key_spec};
+use crate::model::Coefficients;
+use crate::scenario::text::{brief, parse_value};
+use crate::scenario::{Key, PRESETS, Scenario};
+use crate::schema::{Control, Section, Shape, Shown, Value, Widget, short_number};
 
 use super::shared::{Command, Snapshot};
 
-/// How a control's display value maps onto its scenario key.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Conversion {
-    /// SI value = display value / factor.
-    Factor(f64),
-    /// Display ζ; SI c = ζ · 2 sqrt(k_m m_e) (MODEL.md §3).
-    DampingRatio,
-    /// Display ε; SI k_a = ε · k_m.
-    StiffnessRatio,
-}
-
-/// One slider control.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Field {
-    /// Scenario key.
-    pub key: &'static str,
-    /// Label (with the MODEL.md symbol); also the accessible name of the slider and box.
-    pub label: &'static str,
-    /// Display unit ("" for none).
-    pub unit: &'static str,
-    /// Display value ↔ SI value.
-    pub conversion: Conversion,
-    /// Slider range in display units (the typed box accepts the key's whole range).
-    pub range: (f64, f64),
-    /// Logarithmic slider (for values that span decades).
-    pub logarithmic: bool,
-    /// Whole numbers only.
-    pub integer: bool,
-}
-
-const fn field(
-    key: &'static str,
-    label: &'static str,
-    unit: &'static str,
-    conversion: Conversion,
-    range: (f64, f64),
-    logarithmic: bool,
-) -> Field {
-    Field {
-        key,
-        label,
-        unit,
-        conversion,
-        range,
-        logarithmic,
-        integer: false,
-    }
-}
-
-const fn integer(key: &'static str, label: &'static str, range: (f64, f64)) -> Field {
-    Field {
-        key,
-        label,
-        unit: "",
-        conversion: Conversion::Factor(1.0),
-        range,
-        logarithmic: true,
-        integer: true,
-    }
-}
-
-use Conversion::{DampingRatio, Factor, StiffnessRatio};
-
-/// The main sliders.
-pub const MAIN: &[Field] = &[
-    field("speed", "Speed Ω", "", Factor(1.0), (0.01, 3.0), true),
-    field(
-        "backlash",
-        "Backlash b",
-        "µm",
-        Factor(1e6),
-        (0.0, 200.0),
-        false,
-    ),
-    field(
-        "mesh_damping",
-        "Damping ζ",
-        "",
-        DampingRatio,
-        (1e-4, 0.2),
-        true,
-    ),
-    field(
-        "stiffness_amplitude",
-        "Stiffness amplitude ε",
-        "",
-        StiffnessRatio,
-        (0.0, 0.5),
-        false,
-    ),
-];
-
-/// The advanced sliders (pair 1 and shafts).
-pub const ADVANCED: &[Field] = &[
-    field(
-        "transmission_error",
-        "Transmission error e",
-        "µm",
-        Factor(1e6),
-        (0.0, 100.0),
-        false,
-    ),
-    field(
-        "input_torque",
-        "Input torque T_in",
-        "N m",
-        Factor(1.0),
-        (1.0, 10_000.0),
-        true,
-    ),
-    field(
-        "support_stiffness",
-        "Support stiffness k_s",
-        "N/m",
-        Factor(1.0),
-        (1e6, 1e11),
-        true,
-    ),
-];
-
-/// The typed α.
-pub const ALPHA: Field = field(
-    "alpha",
-    "Coupling ratio α",
-    "",
-    Factor(1.0),
-    (-2.0, 2.0),
-    false,
-);
-
-/// Terms of the α series.
-pub const SERIES_TERMS: Field = integer("series_terms", "Series terms R", (1.0, 100.0));
-
-/// Pair 2's own mesh values.
-pub const PAIR2: &[Field] = &[
-    field(
-        "pair2_mesh_stiffness",
-        "Pair 2 stiffness k_m2",
-        "N/m",
-        Factor(1.0),
-        (1e7, 1e10),
-        true,
-    ),
-    field(
-        "pair2_stiffness_amplitude",
-        "Pair 2 amplitude k_a2",
-        "N/m",
-        Factor(1.0),
-        (0.0, 2e8),
-        false,
-    ),
-    field(
-        "pair2_mesh_damping",
-        "Pair 2 damping c2",
-        "N s/m",
-        Factor(1.0),
-        (0.0, 2000.0),
-        false,
-    ),
-    field(
-        "pair2_backlash",
-        "Pair 2 backlash b2",
-        "µm",
-        Factor(1e6),
-        (0.0, 200.0),
-        false,
-    ),
-    field(
-        "pair2_transmission_error",
-        "Pair 2 error e2",
-        "µm",
-        Factor(1e6),
-        (0.0, 100.0),
-        false,
-    ),
-];
-
-/// Run settings with sliders.
-pub const RUN: &[Field] = &[
-    integer("steps_per_period", "Steps per period", (16.0, 4096.0)),
-    integer("transient_periods", "Transient periods", (0.0, 5000.0)),
-];
-
-/// Every slider control, for tests and the teaching panel.
-#[must_use]
-pub fn all_fields() -> Vec<Field> {
-    MAIN.iter()
-        .chain(ADVANCED)
-        .chain([&ALPHA, &SERIES_TERMS])
-        .chain(PAIR2)
-        .chain(RUN)
-        .copied()
-        .collect()
-}
-
-/// c_crit = 2 sqrt(k_m m_e), N s/m: the damping of ζ = 1.
-fn critical_damping(s: &Scenario) -> f64 {
-    2.0 * (s.params.mesh_stiffness * Geometry::new(&s.params).reference_mass).sqrt()
-}
-
-impl Field {
-    /// The control's value in display units.
-    #[must_use]
-    pub fn display_value(&self, s: &Scenario, c: &Coefficients) -> f64 {
-        let p = &s.params;
-        let si = match self.key {
-            "speed" => c.speed,
-            "backlash" => p.backlash,
-            "mesh_damping" => p.mesh_damping,
-            "stiffness_amplitude" => p.stiffness_amplitude,
-            "transmission_error" => p.transmission_error,
-            "input_torque" => p.input_torque,
-            "support_stiffness" => p.support_stiffness,
-            "alpha" => p.alpha.unwrap_or(c.alpha),
-            "series_terms" => f64::from(p.series_terms),
-            "pair2_mesh_stiffness" => p.pair2_mesh_stiffness.unwrap_or(p.mesh_stiffness),
-            "pair2_stiffness_amplitude" => {
-                p.pair2_stiffness_amplitude.unwrap_or(p.stiffness_amplitude)
-            }
-            "pair2_mesh_damping" => p.pair2_mesh_damping.unwrap_or(p.mesh_damping),
-            "pair2_backlash" => p.pair2_backlash.unwrap_or(p.backlash),
-            "pair2_transmission_error" => {
-                p.pair2_transmission_error.unwrap_or(p.transmission_error)
-            }
-            "steps_per_period" => f64::from(s.run.steps_per_period),
-            "transient_periods" => f64::from(s.run.transient_periods),
-            _ => f64::NAN,
-        };
-        match self.conversion {
-            Factor(f) => si * f,
-            DampingRatio => si / critical_damping(s),
-            StiffnessRatio => si / p.mesh_stiffness,
-        }
-    }
-
-    /// The `KEY=VALUE` assignment of a display value.
-    #[must_use]
-    pub fn assignment(&self, display: f64, s: &Scenario) -> String {
-        let si = match self.conversion {
-            Factor(f) => display / f,
-            DampingRatio => display * critical_damping(s),
-            StiffnessRatio => display * s.params.mesh_stiffness,
-        };
-        if self.integer {
-            format!("{}={}", self.key, si.round() as i64)
-        } else {
-            format!("{}={si:e}", self.key)
-        }
-    }
-
-    /// Tooltip: meaning, MODEL.md symbol, SI unit and allowed range.
-    #[must_use]
-    pub fn tooltip(&self) -> String {
-        let Some(spec) = key_spec(self.key) else {
-            return self.label.to_string();
-        };
-        let range = match spec.kind {
-            crate::scenario::Kind::Number(r) | crate::scenario::Kind::Integer(r) => {
-                format!("allowed {r} {}", spec.unit)
-            }
-            _ => String::new(),
-        };
-        let extra = match self.conversion {
-            DampingRatio => "\nShown as ζ = c / (2 sqrt(k_m m_e)); c in N s/m beside it.",
-            StiffnessRatio => "\nShown as ε = k_a / k_m.",
-            Factor(_) => "",
-        };
-        format!(
-            "{}\nScenario key `{}`; {range}{extra}\nType a value in the box and press Enter.",
-            spec.doc, self.key
-        )
-    }
+/// The keys shown in `section`, in schema order, with their controls.
+pub fn keys_in(section: Section) -> impl Iterator<Item = (Key, Control)> {
+    Key::all().filter_map(move |key| {
+        key.control()
+            .filter(|c| c.section == section)
+            .map(|c| (key, c))
+    })
 }
 
 /// Format a display value for the typed box.
@@ -307,6 +45,42 @@ pub fn format_value(v: f64) -> String {
     }
 }
 
+/// A control's tooltip: meaning, key, symbol, SI unit and allowed range, how it is shown.
+#[must_use]
+pub fn tooltip(key: Key) -> String {
+    let symbol = if key.symbol().is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", key.symbol())
+    };
+    let unit = if key.unit().is_empty() {
+        String::new()
+    } else {
+        format!(" {}", key.unit())
+    };
+    let range = key
+        .range()
+        .map(|r| format!("; allowed {r}{unit}"))
+        .unwrap_or_default();
+    let shown = match key.shown() {
+        Shown::Same => String::new(),
+        Shown::Scaled { unit, .. } => format!("\nShown in {unit}."),
+        Shown::DampingRatio => {
+            "\nShown as ζ = c / (2 sqrt(k_m m_e)); c in N s/m beside it.".to_string()
+        }
+        Shown::StiffnessRatio => "\nShown as ε = k_a / k_m; k_a in N/m beside it.".to_string(),
+    };
+    let typed = match key.control().map(|c| c.widget) {
+        Some(Widget::Slider { .. }) => "\nType a value in the box and press Enter.",
+        _ => "",
+    };
+    format!(
+        "{}\nScenario key `{}`{symbol}{range}{shown}{typed}",
+        key.doc(),
+        key.name()
+    )
+}
+
 /// The controls panel.
 #[derive(Default)]
 pub struct Controls {
@@ -321,8 +95,6 @@ pub struct Controls {
 impl Controls {
     /// Draws the controls; returns the change.
     pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
-        let s = snap.scenario;
-        let c = Coefficients::new(&s.params);
         let mut command = Command::Nothing;
 
         ui.heading("Presets");
@@ -346,44 +118,201 @@ impl Controls {
         ui.separator();
 
         ui.heading("Model");
-        let mut coupled = s.params.coupled;
-        if ui
-            .checkbox(&mut coupled, "Coupled")
-            .on_hover_text(
-                "Coupled AMT model (both pairs, MODEL.md §4) or pair 1 alone (uncoupled, eq. 2)",
-            )
-            .changed()
-        {
-            command = Command::Assign {
-                field: "Coupled".into(),
-                assignments: vec![format!("coupled={coupled}")],
-            };
-        }
+        command.keep(self.section(ui, Section::Model, snap));
         let mut overlay = snap.overlay;
         if ui
             .checkbox(&mut overlay, "Overlay coupled + uncoupled")
             .on_hover_text("Run the coupled and the uncoupled model side by side on the same axes")
             .changed()
         {
-            command = Command::Overlay(overlay);
+            command.keep(Command::Overlay(overlay));
         }
-        for f in MAIN {
-            command.keep(self.slider_row(ui, f, s, &c));
-            if f.key == "speed" {
-                speed_details(ui, s, &c);
-            }
-            if f.key == "mesh_damping" {
-                ui.label(
-                    RichText::new(format!("   c = {:.4} N s/m", s.params.mesh_damping)).small(),
-                );
-            }
-        }
+        command.keep(self.section(ui, Section::Main, snap));
         ui.separator();
         egui::CollapsingHeader::new("Advanced")
             .default_open(false)
             .show(ui, |ui| {
-                command.keep(self.advanced(ui, snap, &c));
+                command.keep(self.section(ui, Section::Advanced, snap));
+                ui.separator();
+                command.keep(self.pair2(ui, snap));
+                ui.separator();
+                ui.strong("Integration");
+                command.keep(self.section(ui, Section::Integration, snap));
+                ui.separator();
+                command.keep(worker_controls(ui, snap));
             });
+        egui::CollapsingHeader::new("All parameters")
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.label(
+                    RichText::new(
+                        "Every other key of the scenario, in SI units (as in a preset file).",
+                    )
+                    .small()
+                    .weak(),
+                );
+                command.keep(self.other_keys(ui, snap));
+            });
+        command
+    }
+
+    /// A typed box for every key without a control of its own.
+    fn other_keys(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let s = snap.scenario;
+        let mut command = Command::Nothing;
+        egui::Grid::new("all_keys").num_columns(3).show(ui, |ui| {
+            for key in Key::all().filter(|k| k.control().is_none()) {
+                let label = ui
+                    .label(RichText::new(key.name()).monospace())
+                    .on_hover_text(tooltip(key));
+                let current = key.get(s);
+                let shown = match &current {
+                    Value::Unset => String::new(),
+                    Value::Text(t) => t.clone(),
+                    Value::List(items) => items
+                        .iter()
+                        .map(|x| short_number(*x))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    other => other.to_string(),
+                };
+                let box_id = ui.make_persistent_id(("typed", key.name()));
+                let text = self
+                    .typed
+                    .entry(key.name())
+                    .or_insert_with(|| shown.clone());
+                if !ui.memory(|m| m.has_focus(box_id)) {
+                    text.clone_from(&shown);
+                }
+                let response = ui
+                    .add(TextEdit::singleline(text).id(box_id).desired_width(120.0))
+                    .labelled_by(label.id)
+                    .on_hover_text(tooltip(key));
+                ui.label(RichText::new(key.unit()).small());
+                ui.end_row();
+                if response.lost_focus() && *text != shown {
+                    let text = text.trim();
+                    let value = if text.is_empty() && key.optional() {
+                        Ok(Value::Unset)
+                    } else {
+                        parse_value(key, text)
+                    };
+                    command = match value {
+                        Ok(value) => Command::Set {
+                            label: key.name(),
+                            changes: vec![(key, value)],
+                        },
+                        Err(e) => Command::Refuse(format!("{}: {e}", key.name())),
+                    };
+                }
+            }
+        });
+        command
+    }
+
+    /// Every control of `section`.
+    fn section(&mut self, ui: &mut Ui, section: Section, snap: &Snapshot<'_>) -> Command {
+        let mut command = Command::Nothing;
+        for (key, control) in keys_in(section) {
+            command.keep(self.control(ui, key, control, snap));
+        }
+        command
+    }
+
+    /// One key's widget.
+    fn control(&mut self, ui: &mut Ui, key: Key, control: Control, snap: &Snapshot<'_>) -> Command {
+        let s = snap.scenario;
+        let set = |value: Value| Command::Set {
+            label: control.label,
+            changes: vec![(key, value)],
+        };
+        match (control.widget, key.shape(), key.get(s)) {
+            (Widget::Slider { min, max, log }, _, _) => {
+                let command = self.slider_row(ui, key, control.label, (min, max, log), s);
+                details(ui, key, s);
+                command
+            }
+            (Widget::Pick, Shape::Bool, Value::Bool(mut on)) => {
+                if ui
+                    .checkbox(&mut on, control.label)
+                    .on_hover_text(tooltip(key))
+                    .changed()
+                {
+                    set(Value::Bool(on))
+                } else {
+                    Command::Nothing
+                }
+            }
+            (Widget::Pick, Shape::Choice(words, labels), Value::Word(current)) => {
+                let mut chosen = current;
+                let shown = words
+                    .iter()
+                    .position(|w| *w == current)
+                    .map_or("", |i| labels[i]);
+                ComboBox::from_label(control.label)
+                    .selected_text(shown)
+                    .show_ui(ui, |ui| {
+                        for (word, label) in words.iter().zip(labels.iter()) {
+                            ui.selectable_value(&mut chosen, *word, *label);
+                        }
+                    })
+                    .response
+                    .on_hover_text(tooltip(key));
+                if chosen == current {
+                    Command::Nothing
+                } else {
+                    set(Value::Word(chosen))
+                }
+            }
+            (Widget::Observable, _, Value::Text(current)) => {
+                let mut chosen = current.clone();
+                let observables = snap
+                    .runs
+                    .first()
+                    .map(|r| r.info.observables.clone())
+                    .unwrap_or_default();
+                ComboBox::from_label(control.label)
+                    .selected_text(&current)
+                    .show_ui(ui, |ui| {
+                        for o in &observables {
+                            ui.selectable_value(&mut chosen, o.key.clone(), o.key.as_str());
+                        }
+                    })
+                    .response
+                    .on_hover_text(tooltip(key));
+                if chosen == current {
+                    Command::Nothing
+                } else {
+                    set(Value::Text(chosen))
+                }
+            }
+            _ => Command::Nothing,
+        }
+    }
+
+    /// Pair 2's own mesh values: shown when any is set or asked for; unticking resets them.
+    fn pair2(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let s = snap.scenario;
+        let own: Vec<Key> = keys_in(Section::Pair2).map(|(k, _)| k).collect();
+        let has_own = own.iter().any(|k| k.get(s) != Value::Unset);
+        let mut open = has_own || self.pair2_open;
+        let mut command = Command::Nothing;
+        if ui
+            .checkbox(&mut open, "Pair 2's own mesh values")
+            .on_hover_text("Give the idle pair 2 its own k_m, k_a, c, b, e (default: pair 1's)")
+            .changed()
+        {
+            self.pair2_open = open;
+            if !open && has_own {
+                command = Command::Set {
+                    label: "Pair 2's own mesh values",
+                    changes: own.iter().map(|k| (*k, Value::Unset)).collect(),
+                };
+            }
+        }
+        if open {
+            command.keep(self.section(ui, Section::Pair2, snap));
+        }
         command
     }
 
@@ -423,233 +352,42 @@ impl Controls {
         command
     }
 
-    fn advanced(&mut self, ui: &mut Ui, snap: &Snapshot<'_>, c: &Coefficients) -> Command {
-        let s = snap.scenario;
+    /// One slider: label, slider, typed box, shown unit (and a reset for an optional key that
+    /// is set), with the tooltip on each.
+    fn slider_row(
+        &mut self,
+        ui: &mut Ui,
+        key: Key,
+        label: &'static str,
+        (min, max, log): (f64, f64, bool),
+        s: &Scenario,
+    ) -> Command {
         let mut command = Command::Nothing;
-        for f in ADVANCED {
-            command.keep(self.slider_row(ui, f, s, c));
-        }
-        let mut supports = s.params.supports;
-        ComboBox::from_label("Supports")
-            .selected_text(match supports {
-                Supports::Elastic => "elastic",
-                Supports::Rigid => "rigid",
-            })
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut supports, Supports::Elastic, "elastic");
-                ui.selectable_value(&mut supports, Supports::Rigid, "rigid");
-            })
-            .response
-            .on_hover_text(key_doc("supports"));
-        if supports != s.params.supports {
-            let word = if supports == Supports::Rigid {
-                "rigid"
-            } else {
-                "elastic"
-            };
-            command = Command::Assign {
-                field: "Supports".into(),
-                assignments: vec![format!("supports=\"{word}\"")],
-            };
-        }
-        let mut form = s.params.coupling_form;
-        ComboBox::from_label("Coupling form")
-            .selected_text(match form {
-                CouplingForm::Lagrange => "Lagrange",
-                CouplingForm::Paper => "paper eq. 11",
-            })
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut form, CouplingForm::Lagrange, "Lagrange");
-                ui.selectable_value(&mut form, CouplingForm::Paper, "paper eq. 11");
-            })
-            .response
-            .on_hover_text(key_doc("coupling_form"));
-        if form != s.params.coupling_form {
-            let word = if form == CouplingForm::Paper {
-                "paper"
-            } else {
-                "lagrange"
-            };
-            command = Command::Assign {
-                field: "Coupling form".into(),
-                assignments: vec![format!("coupling_form=\"{word}\"")],
-            };
-        }
-
-        ui.separator();
-        let mut typed_alpha = s.params.alpha.is_some();
-        if ui
-            .checkbox(&mut typed_alpha, "Type α (instead of the shaft series)")
-            .on_hover_text(
-                "α: shaft coupling ratio y2 = α y1 (MODEL.md §5). Off: from the mode-superposition series with R terms.",
-            )
-            .changed()
-        {
-            let mut next = s.clone();
-            next.params.alpha = typed_alpha.then_some(c.alpha);
-            command = Command::Replace(Box::new(next));
-        }
-        if typed_alpha {
-            command.keep(self.slider_row(ui, &ALPHA, s, c));
-        } else {
-            command.keep(self.slider_row(ui, &SERIES_TERMS, s, c));
-            ui.label(RichText::new(format!("   α = {:.4} (series)", c.alpha)).small());
-        }
-
-        ui.separator();
-        let has_own = s.params.pair2_mesh_stiffness.is_some()
-            || s.params.pair2_stiffness_amplitude.is_some()
-            || s.params.pair2_mesh_damping.is_some()
-            || s.params.pair2_backlash.is_some()
-            || s.params.pair2_transmission_error.is_some();
-        let mut own = has_own || self.pair2_open;
-        if ui
-            .checkbox(&mut own, "Pair 2's own mesh values")
-            .on_hover_text("Give the idle pair 2 its own k_m, k_a, c, b, e (default: pair 1's)")
-            .changed()
-        {
-            self.pair2_open = own;
-            if !own && has_own {
-                let mut next = s.clone();
-                let p = &mut next.params;
-                p.pair2_mesh_stiffness = None;
-                p.pair2_stiffness_amplitude = None;
-                p.pair2_mesh_damping = None;
-                p.pair2_backlash = None;
-                p.pair2_transmission_error = None;
-                command = Command::Replace(Box::new(next));
-            }
-        }
-        if own {
-            for f in PAIR2 {
-                command.keep(self.slider_row(ui, f, s, c));
-            }
-        }
-
-        ui.separator();
-        ui.strong("Integration");
-        let mut integrator = s.run.integrator;
-        ComboBox::from_label("Integrator")
-            .selected_text(match integrator {
-                Integrator::Rk4 => "RK4 (fixed step)",
-                Integrator::Dopri5 => "DOPRI5 (adaptive)",
-            })
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut integrator, Integrator::Rk4, "RK4 (fixed step)");
-                ui.selectable_value(&mut integrator, Integrator::Dopri5, "DOPRI5 (adaptive)");
-            })
-            .response
-            .on_hover_text(key_doc("integrator"));
-        if integrator != s.run.integrator {
-            let word = if integrator == Integrator::Dopri5 {
-                "dopri5"
-            } else {
-                "rk4"
-            };
-            command = Command::Assign {
-                field: "Integrator".into(),
-                assignments: vec![format!("integrator=\"{word}\"")],
-            };
-        }
-        for f in RUN {
-            command.keep(self.slider_row(ui, f, s, c));
-        }
-        let mut strobe = s.run.strobe;
-        ComboBox::from_label("Strobe")
-            .selected_text(match strobe {
-                Strobe::Mesh => "mesh period",
-                Strobe::Common => "common period",
-            })
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut strobe, Strobe::Mesh, "mesh period");
-                ui.selectable_value(&mut strobe, Strobe::Common, "common period");
-            })
-            .response
-            .on_hover_text(key_doc("strobe"));
-        if strobe != s.run.strobe {
-            let word = if strobe == Strobe::Mesh {
-                "mesh"
-            } else {
-                "common"
-            };
-            command = Command::Assign {
-                field: "Strobe".into(),
-                assignments: vec![format!("strobe=\"{word}\"")],
-            };
-        }
-        let observables = snap
-            .runs
-            .first()
-            .map(|r| r.info.observables.clone())
-            .unwrap_or_default();
-        let mut observable = s.run.observable.clone();
-        ComboBox::from_label("Observable")
-            .selected_text(observable.clone())
-            .show_ui(ui, |ui| {
-                for o in &observables {
-                    ui.selectable_value(&mut observable, o.key.clone(), o.key.as_str());
-                }
-            })
-            .response
-            .on_hover_text(key_doc("observable"));
-        if observable != s.run.observable {
-            command = Command::Assign {
-                field: "Observable".into(),
-                assignments: vec![format!("observable=\"{observable}\"")],
-            };
-        }
-
-        ui.separator();
-        ui.strong("Worker");
-        let mut unlimited = snap.pace.is_none();
-        let mut pace = snap.pace.unwrap_or(crate::worker::DEFAULT_PACE);
+        let value = key.shown_value(s).unwrap_or(f64::NAN);
+        let tooltip = tooltip(key);
+        let box_id = ui.make_persistent_id(("typed", key.name()));
+        let resettable = key.optional() && key.replaces().is_none() && key.get(s) != Value::Unset;
         ui.horizontal(|ui| {
-            let label = ui.label("Pace");
-            let slider = ui
-                .add_enabled(
-                    !unlimited,
-                    Slider::new(&mut pace, 10.0..=100_000.0)
-                        .logarithmic(true)
-                        .suffix(" periods/s"),
-                )
-                .labelled_by(label.id)
-                .on_hover_text("Wall-clock pace of the live run, in mesh periods per second");
-            if slider.changed() {
-                command = Command::Pace(Some(pace));
-            }
-        });
-        if ui.checkbox(&mut unlimited, "As fast as possible").changed() {
-            command = Command::Pace((!unlimited).then_some(pace));
-        }
-        let mut continue_on_change = snap.continue_on_change;
-        if ui
-            .checkbox(&mut continue_on_change, "Changes continue from the current state")
-            .on_hover_text(
-                "On: a parameter change continues from where the gears are now (shows jumps and hysteresis). Off: every change restarts from the static equilibrium.",
-            )
-            .changed()
-        {
-            command = Command::ContinueOnChange(continue_on_change);
-        }
-        command
-    }
-
-    /// One control: label, slider, typed box, unit; with the tooltip on each.
-    fn slider_row(&mut self, ui: &mut Ui, f: &Field, s: &Scenario, c: &Coefficients) -> Command {
-        let mut command = Command::Nothing;
-        let value = f.display_value(s, c);
-        let tooltip = f.tooltip();
-        let box_id = ui.make_persistent_id(("typed", f.key));
-        ui.horizontal(|ui| {
-            let label = ui.label(f.label).on_hover_text(&tooltip);
+            let label_response = ui.label(label).on_hover_text(&tooltip);
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                if resettable
+                    && ui
+                        .small_button("default")
+                        .on_hover_text(format!("Back to the default: {}", key.doc()))
+                        .clicked()
+                {
+                    command = Command::Set {
+                        label,
+                        changes: vec![(key, Value::Unset)],
+                    };
+                }
                 ui.add_sized(
                     [36.0, 18.0],
-                    egui::Label::new(RichText::new(f.unit).small()),
+                    egui::Label::new(RichText::new(key.shown_unit()).small()),
                 );
                 let text = self
                     .typed
-                    .entry(f.key)
+                    .entry(key.name())
                     .or_insert_with(|| format_value(value));
                 let editing = ui.memory(|m| m.has_focus(box_id));
                 if !editing {
@@ -657,26 +395,29 @@ impl Controls {
                 }
                 let response = ui
                     .add(TextEdit::singleline(text).id(box_id).desired_width(72.0))
-                    .labelled_by(label.id)
+                    .labelled_by(label_response.id)
                     .on_hover_text(&tooltip);
                 if response.lost_focus() && *text != format_value(value) {
-                    command = typed_command(f, text, s);
+                    command = typed_command(key, label, text, s);
                 }
-                let mut slider_value = if value.is_finite() { value } else { f.range.0 };
-                let mut slider = Slider::new(&mut slider_value, f.range.0..=f.range.1)
+                let mut slider_value = if value.is_finite() { value } else { min };
+                let mut slider = Slider::new(&mut slider_value, min..=max)
                     .show_value(false)
                     .clamping(SliderClamping::Never)
-                    .logarithmic(f.logarithmic);
-                if f.integer {
+                    .logarithmic(log);
+                if key.shape() == Shape::Integer {
                     slider = slider.integer();
                 }
                 let available = (ui.available_width() - 4.0).max(60.0);
                 ui.spacing_mut().slider_width = available;
-                let response = ui.add(slider).labelled_by(label.id).on_hover_text(&tooltip);
+                let response = ui
+                    .add(slider)
+                    .labelled_by(label_response.id)
+                    .on_hover_text(&tooltip);
                 if response.changed() && slider_value != value {
-                    command = Command::Assign {
-                        field: f.label.to_string(),
-                        assignments: vec![f.assignment(slider_value, s)],
+                    command = Command::Set {
+                        label,
+                        changes: vec![(key, key.from_shown(s, slider_value))],
                     };
                 }
             });
@@ -685,60 +426,83 @@ impl Controls {
     }
 }
 
-/// The command of a typed value: an assignment, or a message naming the field and range.
-fn typed_command(f: &Field, text: &str, s: &Scenario) -> Command {
-    let trimmed = text.trim();
-    let assignment = match trimmed.parse::<f64>() {
-        Ok(v) => f.assignment(v, s),
-        // Not a number: pass the text on so the scenario check names the field and range.
-        Err(_) => format!("{}={trimmed}", f.key),
-    };
-    Command::Assign {
-        field: f.label.to_string(),
-        assignments: vec![assignment],
+/// The command of a typed value: the value, or a message naming the field and what it takes.
+fn typed_command(key: Key, label: &'static str, text: &str, s: &Scenario) -> Command {
+    match text.trim().parse::<f64>() {
+        Ok(shown) => Command::Set {
+            label,
+            changes: vec![(key, key.from_shown(s, shown))],
+        },
+        Err(_) => Command::Refuse(format!(
+            "{label}: `{}` is not a number ({} takes {})",
+            brief(text.trim()),
+            key.name(),
+            key.expected()
+        )),
     }
 }
 
-fn key_doc(key: &str) -> String {
-    key_spec(key).map_or_else(String::new, |s| s.doc.to_string())
+/// What a slider's value means beside it: Ω's equivalents, or the SI value of a ratio.
+fn details(ui: &mut Ui, key: Key, s: &Scenario) {
+    let line = match key.shown() {
+        _ if key.name() == "speed" => speed_details(s),
+        Shown::DampingRatio | Shown::StiffnessRatio => match key.effective(s) {
+            Some(si) => format!("   {} = {} {}", key.symbol(), short_number(si), key.unit()),
+            None => return,
+        },
+        _ => return,
+    };
+    ui.label(RichText::new(line).small());
 }
 
-/// Ω's equivalents: input and output rpm, mesh frequency in Hz, the paper's ω (MODEL.md §6).
-fn speed_details(ui: &mut Ui, s: &Scenario, c: &Coefficients) {
+/// Ω's equivalents: input and output rpm, mesh frequency in Hz, the paper's ω (docs/model.md §5).
+fn speed_details(s: &Scenario) -> String {
+    let c = Coefficients::new(&s.params);
     let omega_mesh = c.speed * c.omega_n; // rad/s, ω_h1 = z1g ω_out = z1p ω_in
     let rpm = 60.0 / std::f64::consts::TAU;
     let input = omega_mesh / f64::from(s.params.teeth_1p) * rpm;
     let output_rad = omega_mesh / f64::from(s.params.teeth_1g);
     let hz = omega_mesh / std::f64::consts::TAU;
-    ui.label(
-        RichText::new(format!(
-            "   in {input:.0} rpm · out {:.0} rpm · mesh {hz:.0} Hz · paper ω = {:.3}",
-            output_rad * rpm,
-            output_rad / 100.0
-        ))
-        .small(),
+    format!(
+        "   in {input:.0} rpm · out {:.0} rpm · mesh {hz:.0} Hz · paper ω = {:.3}",
+        output_rad * rpm,
+        output_rad / 100.0
     )
-    .on_hover_text(
-        "Ω = ω_h1/ω_n; ω_h1 = z1p ω_in = z1g ω_out; the paper's ω = ω_out / 100 rad/s (MODEL.md §6)",
-    );
 }
 
-/// Every key the controls edit (for the teaching panel's list).
-#[must_use]
-pub fn documented_keys() -> Vec<&'static crate::scenario::KeySpec> {
-    let fields = all_fields();
-    KEYS.iter()
-        .filter(|k| {
-            fields.iter().any(|f| f.key == k.key)
-                || [
-                    "coupled",
-                    "supports",
-                    "coupling_form",
-                    "integrator",
-                    "strobe",
-                    "observable",
-                ]
-                .contains(&k.key)
-        })
-        .collect()
+/// The pace of the live run and what a change does (window settings, not scenario keys).
+fn worker_controls(ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+    let mut command = Command::Nothing;
+    ui.strong("Worker");
+    let mut unlimited = snap.pace.is_none();
+    let mut pace = snap.pace.unwrap_or(crate::worker::DEFAULT_PACE);
+    ui.horizontal(|ui| {
+        let label = ui.label("Pace");
+        let slider = ui
+            .add_enabled(
+                !unlimited,
+                Slider::new(&mut pace, 10.0..=100_000.0)
+                    .logarithmic(true)
+                    .suffix(" periods/s"),
+            )
+            .labelled_by(label.id)
+            .on_hover_text("Wall-clock pace of the live run, in mesh periods per second");
+        if slider.changed() {
+            command = Command::Pace(Some(pace));
+        }
+    });
+    if ui.checkbox(&mut unlimited, "As fast as possible").changed() {
+        command = Command::Pace((!unlimited).then_some(pace));
+    }
+    let mut continue_on_change = snap.continue_on_change;
+    if ui
+        .checkbox(&mut continue_on_change, "Changes continue from the current state")
+        .on_hover_text(
+            "On: a parameter change continues from where the gears are now (shows jumps and hysteresis). Off: every change restarts from the static equilibrium.",
+        )
+        .changed()
+    {
+        command = Command::ContinueOnChange(continue_on_change);
+    }
+    command
 }

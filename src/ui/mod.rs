@@ -1,50 +1,70 @@
 //! The explorer window (egui): a thin client of the engine. The only module that depends on
 //! egui, eframe, egui_plot and rfd.
 //!
-//! [`app::App`] owns the persisted [`app::Settings`], the [`crate::worker::Worker`] handle and
-//! one struct per panel (`controls`, `time_history`, `phase`, `poincare`, `spectrum`,
-//! `bifurcation`, `status`, `teaching`, `help`); each panel's `ui(&mut self, ui, &Snapshot)`
-//! returns a [`Command`] that the app applies in one place.
+//! [`app::App`] coordinates: the persisted [`app::Settings`], the [`crate::worker::Worker`]
+//! handle, the side panels (`controls`, `status`, `teaching`, `help`) and the plot
+//! [`panels`] behind the [`panels::Panel`] trait. Every panel's `ui(&mut self, ui,
+//! &Snapshot)` returns a [`Command`] that the app applies in one place.
 
 pub mod app;
-pub mod bifurcation;
 pub mod controls;
 pub mod dialog;
 pub mod help;
+pub mod panels;
 pub mod perf;
-pub mod phase;
-pub mod poincare;
 pub mod raster;
 pub mod shared;
-pub mod spectrum;
 pub mod status;
 pub mod teaching;
-pub mod time_history;
 
+use std::path::PathBuf;
 use std::sync::Arc;
 
-pub use app::{App, AppOptions, Settings};
+pub use app::{App, AppOptions, Settings, SettingsFile};
 pub use dialog::{FileDialog, FileFilter, RfdDialog};
-pub use shared::{Command, PanelId, Snapshot};
-
-use crate::cli::{Failure, GuiArgs};
+pub use panels::PanelId;
+pub use shared::{Command, Snapshot};
 
 /// The one-line hint given when there is no display.
 pub const HEADLESS_HINT: &str = "use the headless commands: geardyn run | sweep | info | presets";
 
-/// Opens the window (or, with `--screenshot`, opens it, runs `--frames` frames, saves the PNG
-/// and exits).
+/// How to open the window.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Launch {
+    /// Preset to open with.
+    pub preset: Option<String>,
+    /// Save a PNG of the window after `frames` frames and exit.
+    pub screenshot: Option<PathBuf>,
+    /// Frames before the screenshot.
+    pub frames: u32,
+    /// A settings file to use instead of the user's.
+    pub settings: Option<PathBuf>,
+}
+
+/// Why the window did not open or ended badly.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LaunchError {
+    /// Bad input: no display, an unknown preset (exit 2).
+    #[error("{0}")]
+    Input(String),
+    /// The window failed (a screenshot that could not be saved).
+    #[error("{0}")]
+    Failed(String),
+}
+
+/// Opens the window (or, with a screenshot, opens it, runs the frames, saves the PNG and
+/// exits).
 ///
 /// # Errors
-/// No display: a one-line message naming the headless commands (exit 2). An unknown preset.
-pub fn launch(args: &GuiArgs) -> Result<(), Failure> {
+/// No display: a one-line message naming the headless commands. An unknown preset.
+pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
-        return Err(Failure::Input(format!(
+        return Err(LaunchError::Input(format!(
             "no display (neither DISPLAY nor WAYLAND_DISPLAY is set): {HEADLESS_HINT}"
         )));
     }
-    if let Some(name) = &args.preset {
-        crate::scenario::preset(name).map_err(|e| Failure::Input(e.to_string()))?;
+    if let Some(name) = &launch.preset {
+        crate::scenario::preset(name).map_err(|e| LaunchError::Input(e.to_string()))?;
     }
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -53,18 +73,26 @@ pub fn launch(args: &GuiArgs) -> Result<(), Failure> {
             .with_title("geardyn: gear transmission explorer")
             .with_app_id("geardyn"),
         renderer: eframe::Renderer::Glow,
-        persist_window: args.screenshot.is_none(),
+        persist_window: launch.screenshot.is_none(),
         // egui's dithering (noise against banding in gradients, which geardyn does not draw)
         // is per-pixel shader work: about 4 ms a frame on Mesa's llvmpipe.
         dithering: false,
         ..Default::default()
     };
     let outcome = Arc::new(std::sync::Mutex::new(None::<String>));
+    // A screenshot reads only the settings file it is given, so it shows the same on every
+    // machine.
+    let settings_file = match (&launch.settings, &launch.screenshot) {
+        (Some(path), _) => Some(SettingsFile::at(path.clone())),
+        (None, None) => SettingsFile::user(),
+        (None, Some(_)) => None,
+    };
     let app_options = AppOptions {
-        preset: args.preset.clone(),
-        screenshot: args.screenshot.clone(),
-        frames: args.frames,
+        preset: launch.preset.clone(),
+        screenshot: launch.screenshot.clone(),
+        frames: launch.frames,
         outcome: outcome.clone(),
+        settings_file,
         ..AppOptions::default()
     };
     eframe::run_native(
@@ -72,10 +100,10 @@ pub fn launch(args: &GuiArgs) -> Result<(), Failure> {
         options,
         Box::new(move |cc| Ok(Box::new(App::with_options(cc, app_options)))),
     )
-    .map_err(|e| Failure::Input(format!("no display ({e}): {HEADLESS_HINT}")))?;
+    .map_err(|e| LaunchError::Input(format!("no display ({e}): {HEADLESS_HINT}")))?;
     let failure = outcome.lock().ok().and_then(|mut o| o.take());
     match failure {
-        Some(message) => Err(Failure::Other(anyhow::anyhow!(message))),
+        Some(message) => Err(LaunchError::Failed(message)),
         None => Ok(()),
     }
 }

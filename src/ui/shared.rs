@@ -1,5 +1,5 @@
 //! What the panels share: the [`Snapshot`] they draw from, the [`Command`] they return, colours,
-//! unit helpers and per-pixel decimation into plot points.
+//! unit helpers, plot builders and per-pixel decimation into plot points.
 
 use egui::Color32;
 use egui_plot::PlotPoint;
@@ -8,38 +8,12 @@ use crate::analysis::Spectrum;
 use crate::analysis::decimate::{Decimated, per_column};
 use crate::model::UnitSystem;
 use crate::model::observables::{Quantity, Scales};
-use crate::scenario::Scenario;
+use crate::scenario::{Key, Scenario};
+use crate::schema::Value;
 use crate::sweep::{SweepPoint, SweepSpec};
 use crate::worker::RunHistory;
 
-/// The panels that can be exported or captured.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum PanelId {
-    /// Time history.
-    TimeHistory,
-    /// Phase portrait.
-    Phase,
-    /// Poincaré map.
-    Poincare,
-    /// Amplitude spectrum.
-    Spectrum,
-    /// Bifurcation diagram.
-    Bifurcation,
-}
-
-impl PanelId {
-    /// A file-name stem.
-    #[must_use]
-    pub fn stem(self) -> &'static str {
-        match self {
-            Self::TimeHistory => "history",
-            Self::Phase => "phase",
-            Self::Poincare => "poincare",
-            Self::Spectrum => "spectrum",
-            Self::Bifurcation => "bifurcation",
-        }
-    }
-}
+use super::panels::PanelId;
 
 /// What a panel asks the app to do; applied in one place ([`crate::ui::App`]).
 #[must_use]
@@ -47,16 +21,16 @@ impl PanelId {
 pub enum Command {
     /// Nothing.
     Nothing,
-    /// Apply `KEY=VALUE` assignments to the scenario (validated; a bad value becomes a message
-    /// that names the field and the range); `field` names the control for the message.
-    Assign {
-        /// The control's label.
-        field: String,
-        /// The assignments.
-        assignments: Vec<String>,
+    /// Set keys of the scenario to typed values, all or none (the app checks them; a refused
+    /// value becomes a message naming the control, the value and the allowed range).
+    Set {
+        /// The control's label, for the message.
+        label: &'static str,
+        /// The keys and their new values.
+        changes: Vec<(Key, Value)>,
     },
-    /// Replace the scenario (already edited; validated again by the app).
-    Replace(Box<Scenario>),
+    /// A typed text that is no value: its message (naming the control and what it takes).
+    Refuse(String),
     /// Run the coupled and uncoupled models side by side, or not.
     Overlay(bool),
     /// Continue from the current state on a change (instead of the equilibrium).
@@ -81,8 +55,6 @@ pub enum Command {
     ScreenshotWindow,
     /// Save a PNG of one panel.
     ScreenshotPanel(PanelId),
-    /// Set Ω (from a click on the bifurcation diagram).
-    JumpToSpeed(f64),
     /// Compute a bifurcation diagram.
     ComputeSweep(SweepSpec),
     /// Cancel it.
@@ -95,6 +67,8 @@ pub enum Command {
     ShowTeaching(bool),
     /// Show or hide the help panel.
     ShowHelp(bool),
+    /// Show or hide the bifurcation diagram.
+    ShowBifurcation(bool),
 }
 
 impl Command {
@@ -115,7 +89,7 @@ pub struct SweepView {
     /// Progress of the running sweep.
     pub fraction: f64,
     /// The swept key.
-    pub key: String,
+    pub key: Option<Key>,
     /// The last finished points.
     pub points: Vec<SweepPoint>,
     /// The observable of the points.
@@ -325,31 +299,6 @@ impl PhaseAxes {
         labelled_plot(id, self.labels[0].clone(), self.labels[1].clone())
             .link_axis(egui::Id::unique("phase_poincare"), [true, true])
     }
-}
-
-/// A small header row of a panel: its title and CSV/PNG buttons.
-pub fn panel_header(ui: &mut egui::Ui, title: &str, panel: PanelId) -> Command {
-    let mut command = Command::Nothing;
-    ui.horizontal(|ui| {
-        ui.strong(title);
-        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-            if ui
-                .small_button("PNG")
-                .on_hover_text(format!("Save a PNG of the {title} panel"))
-                .clicked()
-            {
-                command = Command::ScreenshotPanel(panel);
-            }
-            if ui
-                .small_button("CSV")
-                .on_hover_text(format!("Export what the {title} panel shows as CSV"))
-                .clicked()
-            {
-                command = Command::ExportCsv(panel);
-            }
-        });
-    });
-    command
 }
 
 /// Data units per screen pixel along x and y of a plot (the phase portrait simplifies in pixels).

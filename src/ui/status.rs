@@ -18,14 +18,22 @@ pub fn status_text(run: &crate::worker::RunHistory, units: crate::model::UnitSys
         return format!("diverged: {message}");
     }
     let Some(status) = &run.status else {
-        return "analysing…".to_string();
+        let progress = run.progress;
+        return format!(
+            "analysing: {} {:.0} %",
+            progress.stage.name(),
+            100.0 * progress.fraction
+        );
     };
     let mut parts = vec![status.classification.label()];
     if let Some((lambda, error)) = status.lyapunov_per_period {
-        parts.push(format!("λ = {lambda:+.4} ± {error:.4} per strobe"));
+        parts.push(format!(
+            "λ = {lambda:+.4} ± {error:.4} {}",
+            crate::export::lyapunov_unit(status.strobe_meshes)
+        ));
     }
     for (i, regime) in status.contact.iter().enumerate() {
-        parts.push(format!("mesh {}: {regime}", i + 1));
+        parts.push(format!("mesh {}: {}", i + 1, regime.label()));
     }
     let scales = run.info.scales();
     if let Some(i) = run.info.observable_index(&status.observable) {
@@ -77,7 +85,7 @@ impl StatusStrip {
                             .as_ref()
                             .map(|s| {
                                 format!(
-                                    "background analysis (transient, record, Lyapunov) took {:.2} s{}",
+                                    "analysis of the streamed run (transient, record, Lyapunov) done after {:.2} s{}",
                                     s.elapsed.as_secs_f64(),
                                     s.warnings.iter().map(|w| format!("\nwarning: {w}")).collect::<String>()
                                 )

@@ -1,10 +1,11 @@
-//! The teaching panel: the model's equations (MODEL.md §4) and what each parameter means.
+//! The teaching panel: the model's equations (docs/model.md §3) and what each parameter in
+//! the controls means (from the schema).
 
 use egui::{RichText, Ui};
 
-use super::controls::documented_keys;
+use crate::scenario::Key;
 
-/// The equations, as MODEL.md §4 writes them.
+/// The equations, as docs/model.md §3 writes them.
 pub const EQUATIONS: &str = "\
 Backlash   f_b(x) = x − b  (x > b),  0  (|x| ≤ b),  x + b  (x < −b)
 Excitation k_i(τ) = 1 + ε cos(Ω_i τ),   e_i(τ) = ẽ sin(Ω_i τ)
@@ -46,12 +47,13 @@ impl Teaching {
             ui.heading("Parameters");
             egui::Grid::new("teaching_keys")
                 .striped(true)
-                .num_columns(3)
+                .num_columns(4)
                 .show(ui, |ui| {
-                    for spec in documented_keys() {
-                        ui.label(RichText::new(spec.key).monospace());
-                        ui.label(spec.unit);
-                        ui.label(spec.doc);
+                    for (key, control) in Key::all().filter_map(|k| k.control().map(|c| (k, c))) {
+                        ui.label(control.label);
+                        ui.label(RichText::new(key.name()).monospace());
+                        ui.label(key.unit());
+                        ui.label(key.doc());
                         ui.end_row();
                     }
                 });

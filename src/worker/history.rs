@@ -17,12 +17,12 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
-use crate::analysis::{Classification, Spectrum, amplitude_spectrum};
-use crate::export;
+use crate::analysis::{Classification, ContactRegime, Spectrum, amplitude_spectrum};
+use crate::export::StrobeSample;
 use crate::model::observables::{Quantity, Scales};
 use crate::model::{Coefficients, Observable};
 use crate::scenario::Scenario;
-use crate::simulation::{Chunk, RunReport, Session};
+use crate::simulation::{Chunk, Outcome, Session, Stage};
 
 /// Samples kept per series: 2^18 (1024 mesh periods at 256 steps per period).
 pub const HISTORY_CAP: usize = 1 << 18;
@@ -189,9 +189,6 @@ impl Column {
     }
 }
 
-/// One strobe sample: grid index, τ and every observable (dimensionless).
-pub type StrobeSample = (u64, f64, Vec<f64>);
-
 /// What the worker says about a run when it starts.
 #[derive(Debug, Clone)]
 pub struct RunInfo {
@@ -207,6 +204,8 @@ pub struct RunInfo {
     pub step: f64,
     /// Strobe period (τ).
     pub strobe_period: f64,
+    /// Warnings about the settings (coarse steps, …).
+    pub warnings: Vec<String>,
     /// Kept-sample stride of the chunks (grid steps).
     pub stride: u64,
 }
@@ -224,14 +223,20 @@ impl RunInfo {
             step: session.step_size(),
             strobe_period: strobe as f64 * session.step_size(),
             stride: 1,
+            warnings: crate::simulation::warnings(session),
         }
+    }
+
+    /// Mesh period of pair 1 (τ).
+    #[must_use]
+    pub fn mesh_period(&self) -> f64 {
+        std::f64::consts::TAU / self.coefficients.speed
     }
 
     /// Display scales (b_c, ω_n, k_m b_c) of this run.
     #[must_use]
     pub fn scales(&self) -> Scales {
-        let p = &self.scenario.params;
-        export::scales(&self.coefficients, p.reference_length, p.mesh_stiffness)
+        Scales::new(&self.coefficients, &self.scenario.params)
     }
 
     /// Index of the observable called `key`.
@@ -275,47 +280,57 @@ impl RunInfo {
     }
 }
 
-/// The background analysis of a run (from [`crate::simulation::run`]).
+/// What the analysis of a live run found ([`crate::simulation::Staged`] over the samples it
+/// streamed: the same numbers `geardyn run` reports).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Status {
     /// The response.
     pub classification: Classification,
     /// λ and its standard error per strobe period, if computed.
     pub lyapunov_per_period: Option<(f64, f64)>,
-    /// Contact regime of each mesh ("no impact", "double-sided impact", …).
-    pub contact: Vec<String>,
+    /// Mesh periods of pair 1 in one strobe period (the unit of λ above).
+    pub strobe_meshes: u32,
+    /// Contact regime of each mesh.
+    pub contact: Vec<ContactRegime>,
     /// Peak-to-peak of the analysed observable over the recorded window (dimensionless).
     pub amplitude: f64,
     /// Key of the analysed observable.
     pub observable: String,
-    /// Wall time of the analysis.
+    /// Wall time from the start of the run to its status.
     pub elapsed: Duration,
     /// Warnings of the run (coarse steps, …).
     pub warnings: Vec<String>,
 }
 
 impl Status {
-    /// The status of a finished run.
+    /// The status of a finished analysis of a run of `info`.
     #[must_use]
-    pub fn of(report: &RunReport) -> Self {
+    pub fn of(outcome: &Outcome, info: &RunInfo, elapsed: Duration) -> Self {
+        let observable = &info.scenario.run.observable;
+        let amplitude = info
+            .observable_index(observable)
+            .and_then(|i| outcome.stats.get(i))
+            .map_or(f64::NAN, |s| s.peak_to_peak());
         Self {
-            classification: report.classification,
-            lyapunov_per_period: report.lyapunov_per_period(),
-            contact: report
-                .contact
-                .iter()
-                .map(|c| c.regime.label().to_string())
-                .collect(),
-            amplitude: report
-                .history
-                .stats
-                .get(report.observable)
-                .map_or(f64::NAN, |s| s.peak_to_peak()),
-            observable: report.observables[report.observable].key.clone(),
-            elapsed: report.elapsed,
-            warnings: report.warnings.clone(),
+            classification: outcome.classification,
+            lyapunov_per_period: outcome.lyapunov_per_period(),
+            strobe_meshes: (info.strobe_period / info.mesh_period()).round() as u32,
+            contact: outcome.contact.iter().map(|c| c.regime).collect(),
+            amplitude,
+            observable: observable.clone(),
+            elapsed,
+            warnings: info.warnings.clone(),
         }
     }
+}
+
+/// How far the analysis of a live run has come.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// The stage the run is in.
+    pub stage: Stage,
+    /// Fraction of it done.
+    pub fraction: f64,
 }
 
 /// The streamed samples of one run.
@@ -331,8 +346,10 @@ pub struct RunHistory {
     pub strobes: Ring<StrobeSample>,
     /// Why the run stopped, if it diverged.
     pub diverged: Option<String>,
-    /// The background analysis, once it has finished.
+    /// The analysis, once it has finished.
     pub status: Option<Status>,
+    /// How far the analysis has come.
+    pub progress: Progress,
     /// Grid steps streamed so far.
     pub samples_received: u64,
 }
@@ -364,6 +381,10 @@ impl RunHistory {
             strobes: Ring::with_cap(strobe_cap),
             diverged: None,
             status: None,
+            progress: Progress {
+                stage: Stage::Transient,
+                fraction: 0.0,
+            },
             samples_received: 0,
         }
     }
@@ -434,36 +455,6 @@ impl RunHistory {
             self.info.scenario.run.window,
             true,
         )
-    }
-
-    /// The kept samples as a run report, so the engine's own export functions write them.
-    /// Only the fields those functions read are meaningful; `spectrum` is the one given.
-    #[must_use]
-    pub fn report(&self, spectrum: Spectrum) -> RunReport {
-        let info = &self.info;
-        let observable = info
-            .observable_index(&info.scenario.run.observable)
-            .unwrap_or(0);
-        RunReport {
-            scenario: info.scenario.clone(),
-            coefficients: info.coefficients.clone(),
-            observables: info.observables.clone(),
-            observable,
-            history: self.chunk(),
-            peaks: spectrum.peaks(5),
-            spectrum,
-            lyapunov: None,
-            strobe_period: info.strobe_period,
-            classification: self
-                .status
-                .as_ref()
-                .map_or(Classification::QuasiPeriodic, |s| s.classification),
-            contact: Vec::new(),
-            diverged: None,
-            cancelled: false,
-            elapsed: Duration::ZERO,
-            warnings: Vec::new(),
-        }
     }
 }
 

@@ -12,26 +12,27 @@
 //! stream, never grows the channel. A panic inside the worker is caught and reported as
 //! [`Event::Panicked`]; the thread stays alive and waits for the next start.
 //!
-//! Besides streaming, each start launches the full analysis of the scenario
-//! ([`crate::simulation::run`]: classification, λ, contact regime) on a helper thread, and a
-//! sweep ([`crate::sweep::sweep`]) can run on another; both are cancelled by the next start or
-//! sweep.
+//! Each stream goes through the stages of a run ([`Staged`]: transient, record, Lyapunov) as it
+//! streams, so the analysis of the status strip (classification, λ, contact regime) comes from
+//! the samples shown, with exactly the numbers `geardyn run` reports, and arrives as
+//! [`Event::Status`] when the Lyapunov stretch ends. A sweep ([`crate::sweep::sweep`]) runs on a
+//! helper thread, cancelled by the next sweep.
 
 pub mod history;
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
-use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::model::Coefficients;
 use crate::scenario::Scenario;
-use crate::simulation::{self, Chunk, Monitor, Session, Stage};
+use crate::simulation::{Chunk, Monitor, Samples, Session, Stage, Staged};
 use crate::sweep::{self, SweepPoint, SweepSpec};
 
-pub use history::{HISTORY_CAP, Ring, RunHistory, RunInfo, STROBE_CAP, Status};
+pub use history::{HISTORY_CAP, Progress, Ring, RunHistory, RunInfo, STROBE_CAP, Status};
 
 /// The closure the worker calls after each event.
 pub type Wake = Arc<dyn Fn() + Send + Sync>;
@@ -104,8 +105,10 @@ pub enum Event {
         run: usize,
         /// The samples.
         chunk: Chunk,
+        /// How far the run's analysis has come after them.
+        progress: Progress,
     },
-    /// The background analysis of run `run` finished.
+    /// The analysis of run `run` finished.
     Status {
         /// Generation.
         generation: u64,
@@ -342,10 +345,14 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// One live session and its progress through the transient.
+/// One live run going through its stages.
 struct Stream {
-    session: Session,
-    transient_left: u64,
+    staged: Staged,
+    /// Its description, for the status.
+    info: RunInfo,
+    started: Instant,
+    /// Whether its status was sent.
+    reported: bool,
     stopped: bool,
 }
 
@@ -358,12 +365,7 @@ struct Live {
     pace: Option<f64>,
     paced_since: Instant,
     paced_periods: f64,
-    analysis_cancel: Arc<AtomicBool>,
     sweep_cancel: Arc<AtomicBool>,
-    /// Last scenarios started (kept for "continue").
-    scenarios: Vec<Scenario>,
-    /// Serialises helper analyses so at most one `simulation::run` per stream is in flight.
-    helpers: Arc<Mutex<()>>,
 }
 
 /// Wait between checks while the receiver is [`MAX_PENDING_CHUNKS`] behind.
@@ -382,10 +384,7 @@ impl Live {
             pace: Some(DEFAULT_PACE),
             paced_since: Instant::now(),
             paced_periods: 0.0,
-            analysis_cancel: Arc::new(AtomicBool::new(false)),
             sweep_cancel: Arc::new(AtomicBool::new(false)),
-            scenarios: Vec::new(),
-            helpers: Arc::new(Mutex::new(())),
         }
     }
 
@@ -449,7 +448,6 @@ impl Live {
                 }
             }
         }
-        self.analysis_cancel.store(true, Ordering::Relaxed);
         self.sweep_cancel.store(true, Ordering::Relaxed);
     }
 
@@ -515,14 +513,10 @@ impl Live {
     }
 
     fn start(&mut self, generation: u64, scenario: &Scenario, overlay: bool, from: StartFrom) {
-        self.analysis_cancel.store(true, Ordering::Relaxed);
-        self.analysis_cancel = Arc::new(AtomicBool::new(false));
         self.generation = generation;
         let previous = std::mem::take(&mut self.streams);
         let mut note = None;
         let mut streams = Vec::new();
-        let mut infos = Vec::new();
-        let mut scenarios = Vec::new();
         for (k, (label, mut scenario)) in Self::scenarios_of(scenario, overlay)
             .into_iter()
             .enumerate()
@@ -533,8 +527,8 @@ impl Live {
             }
             let resumed = match (from, previous.get(k)) {
                 (StartFrom::Current, Some(old)) if !old.stopped => {
-                    let state = old.session.state();
-                    match Session::resume(&scenario, &state, old.session.index()) {
+                    let session = old.staged.session();
+                    match Session::resume(&scenario, &session.state(), session.index()) {
                         Ok(session) => Some(session),
                         Err(e) => {
                             note = Some(format!(
@@ -557,75 +551,25 @@ impl Live {
                         generation,
                         message: e.to_string(),
                     });
-                    self.streams.clear();
                     return;
                 }
             };
-            infos.push(RunInfo::of_session(label, &scenario, &session));
-            let transient_left = u64::from(scenario.run.steps_per_period)
-                * u64::from(scenario.run.transient_periods);
             streams.push(Stream {
-                session,
-                transient_left,
+                info: RunInfo::of_session(label, &scenario, &session),
+                staged: Staged::new(session),
+                started: Instant::now(),
+                reported: false,
                 stopped: false,
             });
-            scenarios.push(scenario);
         }
+        let infos = streams.iter().map(|s| s.info.clone()).collect();
         self.streams = streams;
-        self.scenarios = scenarios.clone();
         self.restart_pace();
         self.outbox.send(Event::Started {
             generation,
             runs: infos,
             note,
         });
-        for (run, scenario) in scenarios.into_iter().enumerate() {
-            self.spawn_analysis(generation, run, scenario);
-        }
-    }
-
-    /// The status strip's analysis of one run, on a helper thread.
-    fn spawn_analysis(&self, generation: u64, run: usize, scenario: Scenario) {
-        let outbox = self.outbox.clone();
-        let cancel = self.analysis_cancel.clone();
-        let helpers = self.helpers.clone();
-        let spawned = std::thread::Builder::new()
-            .name("geardyn-analysis".into())
-            .spawn(move || {
-                let monitor = HelperMonitor {
-                    cancel,
-                    progress: None,
-                };
-                let result = catch_unwind(AssertUnwindSafe(|| {
-                    // One analysis at a time per helper slot: a cancelled one ends within a chunk.
-                    let _slot = helpers.lock();
-                    if monitor.cancelled() {
-                        return None;
-                    }
-                    Some(simulation::run(&scenario, &monitor))
-                }));
-                match result {
-                    Ok(Some(Ok(report))) if !report.cancelled => outbox.send(Event::Status {
-                        generation,
-                        run,
-                        status: Status::of(&report),
-                    }),
-                    Ok(Some(Err(e))) => outbox.send(Event::Failed {
-                        generation,
-                        message: e.to_string(),
-                    }),
-                    Ok(_) => {}
-                    Err(payload) => outbox.send(Event::Panicked {
-                        message: panic_message(payload.as_ref()),
-                    }),
-                }
-            });
-        if let Err(e) = spawned {
-            self.outbox.send(Event::Failed {
-                generation,
-                message: format!("cannot start the analysis thread: {e}"),
-            });
-        }
     }
 
     fn start_sweep(&mut self, generation: u64, scenario: Scenario, spec: SweepSpec) {
@@ -671,33 +615,32 @@ impl Live {
             if stream.stopped {
                 continue;
             }
-            let settings = stream.session.settings();
-            let per_period = u64::from(settings.steps_per_period).max(1);
-            let common = stream
-                .session
+            let session = stream.staged.session();
+            let per_period = u64::from(session.settings().steps_per_period).max(1);
+            let common = session
                 .strobe_steps(crate::analysis::Strobe::Common)
                 .max(per_period);
-            // At least 8 mesh periods and one common period per chunk.
-            let steps = common.max(8 * per_period);
+            // At least 8 mesh periods and one common period per chunk (less at a stage's end).
+            let stage = stream.staged.stage();
+            let mut chunk = stream
+                .staged
+                .step(common.max(8 * per_period), Samples::Every(1));
             // The transient streams too, so new data shows within a chunk of any change; its
             // strobes are left out, so the Poincaré map shows the settled motion only.
-            let transient = stream.transient_left > 0;
-            let steps = if transient {
-                stream.transient_left.min(steps)
-            } else {
-                steps
-            };
-            let mut chunk = stream.session.record(steps, 1);
-            if transient {
-                stream.transient_left -= steps;
+            if stage == Stage::Transient {
                 chunk.strobes.clear();
             }
-            periods = periods.max(steps as f64 / per_period as f64);
+            periods = periods.max(chunk.tau.len() as f64 / per_period as f64);
             let diverged = chunk.diverged.as_ref().map(ToString::to_string);
+            let progress = Progress {
+                stage: stream.staged.stage(),
+                fraction: stream.staged.fraction(),
+            };
             self.outbox.send(Event::Chunk {
                 generation,
                 run,
                 chunk,
+                progress,
             });
             if let Some(message) = diverged {
                 stream.stopped = true;
@@ -705,6 +648,13 @@ impl Live {
                     generation,
                     run,
                     message,
+                });
+            } else if let Some(outcome) = stream.staged.outcome().filter(|_| !stream.reported) {
+                stream.reported = true;
+                self.outbox.send(Event::Status {
+                    generation,
+                    run,
+                    status: Status::of(outcome, &stream.info, stream.started.elapsed()),
                 });
             }
         }
@@ -727,7 +677,7 @@ mod tests {
                     "steps_per_period=64".into(),
                 ])
             })
-            .unwrap_or_default()
+            .expect("a valid test scenario")
     }
 
     fn next_matching(worker: &Worker, mut want: impl FnMut(&Event) -> bool) -> Option<Event> {
@@ -759,18 +709,29 @@ mod tests {
 
     #[test]
     fn a_receiver_that_falls_behind_holds_the_stream_bounded() {
-        let mut worker = Worker::spawn(|| {});
+        // The wake closure runs right after each send and tells the test of it.
+        let (woken, wakes) = mpsc::channel();
+        let mut worker = Worker::spawn(move || {
+            let _ = woken.send(());
+        });
         worker.send(Cmd::Pace(None));
-        let _ = worker.start(&quick(true), true, StartFrom::Equilibrium);
-        // Nobody receives for a while: at full pace the worker would send thousands of chunks.
-        std::thread::sleep(Duration::from_millis(800));
-        let pending = worker.pending_chunks();
-        assert!(pending <= MAX_PENDING_CHUNKS, "{pending}");
-        assert!(
-            pending >= MAX_PENDING_CHUNKS / 2,
-            "the worker stalled early: {pending}"
-        );
-        // Paused (the worker reads commands while it waits), so the count can settle at zero.
+        // A transient long enough that no status event comes in between.
+        let scenario = quick(true)
+            .with_assignments(&["transient_periods=100000"])
+            .expect("scenario");
+        let _ = worker.start(&scenario, true, StartFrom::Equilibrium);
+        // Nobody receives: the worker sends Started and then chunks of both runs until
+        // MAX_PENDING_CHUNKS are in flight (the 30 s are a failure guard, not a wait).
+        let guard = Duration::from_secs(30);
+        for _ in 0..=MAX_PENDING_CHUNKS {
+            assert!(
+                wakes.recv_timeout(guard).is_ok(),
+                "the worker stalled early"
+            );
+        }
+        assert_eq!(worker.pending_chunks(), MAX_PENDING_CHUNKS);
+        // Paused (the worker reads commands while it waits): its answer is queued behind every
+        // chunk it sent, so counting the chunks before it shows that it sent no more.
         worker.send(Cmd::Pause);
         let mut chunks = 0;
         while let Some(event) = next_matching(&worker, |_| true) {
@@ -779,10 +740,7 @@ mod tests {
                 break;
             }
         }
-        while let Some(event) = worker.try_recv() {
-            chunks += usize::from(matches!(event, Event::Chunk { .. }));
-        }
-        assert!(chunks <= MAX_PENDING_CHUNKS, "{chunks}");
+        assert_eq!(chunks, MAX_PENDING_CHUNKS);
         assert_eq!(worker.pending_chunks(), 0);
         // Receiving again lets it go on.
         worker.send(Cmd::Resume);
@@ -814,10 +772,26 @@ mod tests {
     }
 
     #[test]
-    fn the_status_analysis_arrives() {
+    fn the_status_is_what_a_whole_run_finds() {
+        let scenario = quick(false)
+            .with_assignments(&["lyapunov_periods=40"])
+            .expect("scenario");
+        let report = crate::simulation::run(&scenario, &crate::simulation::Quiet).expect("run");
         let mut worker = Worker::spawn(|| {});
-        let _ = worker.start(&quick(false), false, StartFrom::Equilibrium);
-        assert!(next_matching(&worker, |e| matches!(e, Event::Status { .. })).is_some());
+        worker.send(Cmd::Pace(None));
+        let _ = worker.start(&scenario, false, StartFrom::Equilibrium);
+        let Some(Event::Status { status, .. }) =
+            next_matching(&worker, |e| matches!(e, Event::Status { .. }))
+        else {
+            panic!("no status");
+        };
+        assert_eq!(status.classification, report.classification());
+        assert_eq!(
+            status.lyapunov_per_period,
+            report.outcome.lyapunov_per_period()
+        );
+        let regimes: Vec<_> = report.contact().iter().map(|c| c.regime).collect();
+        assert_eq!(status.contact, regimes);
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! The shipped presets show what their files say: the paper's findings and the teaching cases.
 
 use geardyn::analysis::{Classification, ContactRegime, detect_period};
-use geardyn::scenario::{PRESETS, preset};
+use geardyn::scenario::{Key, PRESETS, preset};
 use geardyn::simulation::{Quiet, RunReport, run};
 use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 
@@ -15,7 +15,7 @@ fn amplitude(report: &RunReport, key: &str) -> f64 {
         .iter()
         .position(|o| o.key == key)
         .expect("observable");
-    report.history.stats[index].peak_to_peak()
+    report.outcome.stats[index].peak_to_peak()
 }
 
 #[test]
@@ -41,14 +41,14 @@ fn every_file_in_presets_is_shipped_and_loads() {
 fn paper_fig3_both_models_are_periodic_with_different_amplitudes() {
     let (coupled, single) = (report("paper-fig3"), report("paper-fig3-uncoupled"));
     assert!(
-        matches!(coupled.classification, Classification::Periodic { .. }),
+        matches!(coupled.classification(), Classification::Periodic { .. }),
         "{:?}",
-        coupled.classification
+        coupled.classification()
     );
     assert!(
-        matches!(single.classification, Classification::Periodic { .. }),
+        matches!(single.classification(), Classification::Periodic { .. }),
         "{:?}",
-        single.classification
+        single.classification()
     );
     let (a, b) = (amplitude(&coupled, "y1g"), amplitude(&single, "y1g"));
     assert!(
@@ -62,7 +62,7 @@ fn paper_fig4_both_models_are_chaotic_with_different_amplitudes() {
     let (coupled, single) = (report("paper-fig4"), report("paper-fig4-uncoupled"));
     for r in [&coupled, &single] {
         assert_eq!(
-            r.classification,
+            r.classification(),
             Classification::Chaotic,
             "{}",
             r.coefficients.model.describe()
@@ -72,7 +72,7 @@ fn paper_fig4_both_models_are_chaotic_with_different_amplitudes() {
             lambda > 3.0 * error && lambda > 0.0,
             "λ = {lambda} ± {error}"
         );
-        assert_eq!(r.contact[0].regime, ContactRegime::DoubleSidedImpact);
+        assert_eq!(r.contact()[0].regime, ContactRegime::DoubleSidedImpact);
     }
     let (a, b) = (amplitude(&coupled, "y1g"), amplitude(&single, "y1g"));
     assert!(
@@ -86,13 +86,13 @@ fn paper_fig4_both_models_are_chaotic_with_different_amplitudes() {
 #[test]
 fn idle_rattle_has_pair_two_in_double_sided_impacts_and_pair_one_in_contact() {
     let r = report("idle-rattle");
-    assert_eq!(r.contact[0].regime, ContactRegime::NoImpact);
-    assert_eq!(r.contact[1].regime, ContactRegime::DoubleSidedImpact);
+    assert_eq!(r.contact()[0].regime, ContactRegime::NoImpact);
+    assert_eq!(r.contact()[1].regime, ContactRegime::DoubleSidedImpact);
 }
 
 fn spec(from: f64, to: f64, steps: usize, direction: Direction) -> SweepSpec {
     SweepSpec {
-        key: "speed".into(),
+        key: Key::named("speed").expect("the speed key"),
         from,
         to,
         steps,

@@ -1,6 +1,6 @@
 //! Scenario files: every key checked, clear messages naming key, value and range.
 
-use geardyn::scenario::{KEYS, Scenario, ScenarioError, preset};
+use geardyn::scenario::{Scenario, ScenarioError, preset};
 
 fn error_of(text: &str) -> String {
     Scenario::from_toml(text, "test.toml")
@@ -113,12 +113,32 @@ fn scenarios_round_trip_through_toml() {
 }
 
 #[test]
-fn every_serialised_key_is_documented() {
-    let table = Scenario::default().to_table();
-    for key in table.keys() {
-        assert!(KEYS.iter().any(|s| s.key == key), "{key} missing from KEYS");
-    }
-    for spec in KEYS {
-        assert!(!spec.doc.is_empty(), "{} has no description", spec.key);
-    }
+fn huge_numbers_are_quoted_briefly() {
+    let message = preset("paper-fig4")
+        .expect("preset")
+        .with_assignments(&["speed=1e308"])
+        .expect_err("out of range")
+        .to_string();
+    assert!(message.contains("speed = 1e308"), "{message}");
+    assert!(
+        message.len() < 200,
+        "{} characters: {message}",
+        message.len()
+    );
+}
+
+#[test]
+fn a_file_that_is_a_device_or_too_large_is_refused() {
+    let message = Scenario::from_file(std::path::Path::new("/dev/zero"))
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        message.contains("/dev/zero") && message.contains("larger than"),
+        "{message}"
+    );
+    let dir = tempfile::tempdir().expect("temp dir");
+    let message = Scenario::from_file(dir.path())
+        .expect_err("refused")
+        .to_string();
+    assert!(message.contains("directory"), "{message}");
 }

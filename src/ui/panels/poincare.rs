@@ -3,10 +3,13 @@
 use egui::Ui;
 use egui_plot::PlotPoint;
 
+use crate::analysis::Strobe;
+use crate::export::{self, Columns};
+use crate::ui::raster::{RasterTextures, Style};
+use crate::ui::shared::{Command, PhaseAxes, Snapshot, per_run};
 use crate::worker::{Ring, RunHistory};
 
-use super::raster::{RasterTextures, Style};
-use super::shared::{Command, PanelId, PhaseAxes, Snapshot, panel_header, per_run};
+use super::{CsvFile, Panel, PanelId, per_run_files};
 
 /// The Poincaré panel: every kept strobe sample (up to the history's strobe cap), painted as one
 /// image per run (see [`super::raster`]).
@@ -56,15 +59,37 @@ impl Cloud {
     }
 }
 
-impl Poincare {
-    /// Draws the panel.
-    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+impl Panel for Poincare {
+    fn id(&self) -> PanelId {
+        PanelId::Poincare
+    }
+
+    fn title(&self) -> &'static str {
+        "Poincaré map"
+    }
+
+    /// Every observable at each kept strobe (the engine's `poincare.csv` of each run).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
+        per_run_files(snap, |k| {
+            let run = &snap.runs[k];
+            let columns = Columns {
+                observables: &run.info.observables,
+                scales: run.info.scales(),
+                units: snap.units,
+            };
+            let strobes = run.strobes.as_slice();
+            (!strobes.is_empty())
+                .then(|| export::poincare_csv(&columns, strobes, run.info.strobe_period))
+        })
+    }
+
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
         let Self {
             clouds,
             drawn,
             textures,
         } = self;
-        let command = panel_header(ui, "Poincaré map", PanelId::Poincare);
+        let command = Command::Nothing;
         let Some(axes) = PhaseAxes::of(snap) else {
             return command;
         };
@@ -81,11 +106,12 @@ impl Poincare {
             clouds[k].follow(run);
         }
         *drawn = clouds.iter().map(|c| c.points.len()).sum();
-        let strobe = match snap.scenario.run.strobe {
-            crate::analysis::Strobe::Mesh => "mesh period",
-            crate::analysis::Strobe::Common => "common period",
-        };
-        ui.label(format!("{} strobes · every {strobe}", *drawn));
+        let strobe: Strobe = snap.scenario.run.strobe;
+        ui.label(format!(
+            "{} strobes · every {}",
+            *drawn,
+            crate::schema::Choice::label(strobe)
+        ));
         let radius = 1.5 * snap.line_scale;
         let clouds = &*clouds;
         axes.plot("poincare").show(ui, |plot_ui| {

@@ -4,10 +4,15 @@
 use egui::Ui;
 use egui_plot::{PlotPoint, VLine};
 
+use crate::export;
+use crate::model::observables::Dimension;
+use crate::scenario::Key;
+use crate::schema::{Choice, Value};
 use crate::sweep::{Direction, Start, SweepSpec};
+use crate::ui::raster::{RasterTextures, Style};
+use crate::ui::shared::{Command, Snapshot, axis_label, run_color, value_unit};
 
-use super::raster::{RasterTextures, Style};
-use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, run_color, value_unit};
+use super::{CsvFile, Panel, PanelId};
 
 /// What the next sweep computes.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -29,6 +34,21 @@ pub struct SweepSettings {
     pub start: Start,
 }
 
+impl SweepSettings {
+    /// The sweep of Ω these settings describe.
+    #[must_use]
+    pub fn spec(&self) -> Option<SweepSpec> {
+        Some(SweepSpec {
+            key: Key::named("speed").ok()?,
+            from: self.from,
+            to: self.to,
+            steps: self.steps,
+            direction: self.direction,
+            start: self.start,
+        })
+    }
+}
+
 impl Default for SweepSettings {
     fn default() -> Self {
         Self {
@@ -44,7 +64,6 @@ impl Default for SweepSettings {
 }
 
 /// The bifurcation panel.
-#[derive(Default)]
 pub struct Bifurcation {
     /// What the next sweep computes.
     pub settings: SweepSettings,
@@ -55,15 +74,57 @@ pub struct Bifurcation {
 }
 
 impl Bifurcation {
-    /// Draws the panel.
-    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+    /// The panel, with `settings` for its next sweep.
+    #[must_use]
+    pub fn new(settings: SweepSettings) -> Self {
+        Self {
+            settings,
+            points: Vec::new(),
+            built_from: (0, 0),
+            textures: RasterTextures::default(),
+        }
+    }
+}
+
+impl Panel for Bifurcation {
+    fn id(&self) -> PanelId {
+        PanelId::Bifurcation
+    }
+
+    fn title(&self) -> &'static str {
+        "Bifurcation diagram"
+    }
+
+    /// The last finished sweep (the engine's sweep CSV).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
+        let sweep = snap.sweep;
+        let Some(first) = snap.runs.first().filter(|_| !sweep.points.is_empty()) else {
+            return Vec::new();
+        };
+        let Some(key) = sweep.key else {
+            return Vec::new();
+        };
+        let info = &first.info;
+        let scales = info.scales();
+        let Some(index) = info.observable_index(&sweep.observable) else {
+            return Vec::new();
+        };
+        let unit = value_unit(&scales, info.observables[index].quantity, snap.units);
+        let length = scales.unit(Dimension::Length, snap.units);
+        vec![(
+            String::new(),
+            export::sweep_csv(key.name(), &sweep.observable, &sweep.points, unit, length),
+        )]
+    }
+
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
         let Self {
             settings,
             points,
             built_from,
             textures,
         } = self;
-        let mut command = panel_header(ui, "Bifurcation diagram", PanelId::Bifurcation);
+        let mut command = Command::Nothing;
         ui.horizontal_wrapped(|ui| {
             let label = ui.label("Ω from");
             ui.add(
@@ -87,15 +148,11 @@ impl Bifurcation {
                 .labelled_by(label.id)
                 .on_hover_text("Mesh periods recorded at each value");
             egui::ComboBox::from_label("sweep")
-                .selected_text(match settings.direction {
-                    Direction::Up => "up",
-                    Direction::Down => "down",
-                    Direction::Both => "up and down",
-                })
+                .selected_text(settings.direction.label())
                 .show_ui(ui, |ui| {
-                    ui.selectable_value(&mut settings.direction, Direction::Up, "up");
-                    ui.selectable_value(&mut settings.direction, Direction::Down, "down");
-                    ui.selectable_value(&mut settings.direction, Direction::Both, "up and down");
+                    for direction in Direction::VARIANTS {
+                        ui.selectable_value(&mut settings.direction, *direction, direction.label());
+                    }
                 });
             let mut continuation = settings.start == Start::Continuation;
             if ui
@@ -119,15 +176,9 @@ impl Bifurcation {
                 .button("Compute")
                 .on_hover_text("Compute the bifurcation diagram in the background")
                 .clicked()
+                && let Some(spec) = settings.spec()
             {
-                command = Command::ComputeSweep(SweepSpec {
-                    key: "speed".into(),
-                    from: settings.from,
-                    to: settings.to,
-                    steps: settings.steps,
-                    direction: settings.direction,
-                    start: settings.start,
-                });
+                command = Command::ComputeSweep(spec);
             }
         });
         if snap.sweep.running {
@@ -176,11 +227,14 @@ impl Bifurcation {
         let speed = snap.runs.first().map(|r| r.info.coefficients.speed);
         let radius = 1.0 * snap.line_scale;
         let points = &*points;
-        let response = super::shared::labelled_plot(
+        let response = crate::ui::shared::labelled_plot(
             "bifurcation",
             "Ω = ω_h1 / ω_n",
             format!("{} at strobes", axis_label(observable, unit)),
         )
+        // Before the first sweep the axis shows the range it will cover.
+        .include_x(settings.from)
+        .include_x(settings.to)
         .show(ui, |plot_ui| {
             let series = points
                 .iter()
@@ -204,8 +258,12 @@ impl Bifurcation {
         });
         if let Some(point) = response.inner
             && point.x > 0.0
+            && let Ok(speed) = Key::named("speed")
         {
-            command = Command::JumpToSpeed(point.x);
+            command = Command::Set {
+                label: "Speed Ω",
+                changes: vec![(speed, Value::Real(point.x))],
+            };
         }
         response
             .response

@@ -3,40 +3,87 @@
 
 use egui::Ui;
 use egui_plot::{PlotPoint, VLine};
+use serde::{Deserialize, Serialize};
 
-use super::shared::{Command, PanelId, Snapshot, axis_label, panel_header, value_unit};
+use crate::export::{self, Columns};
+use crate::ui::shared::{Command, Snapshot, axis_label, value_unit};
+
+use super::{CsvFile, Panel, PanelId, per_run_files};
 
 /// Samples the live spectrum uses (the newest, a power of two).
 pub const SPECTRUM_SAMPLES: usize = 1 << 14;
 
-/// The spectrum panel.
-pub struct SpectrumPanel {
+/// What the spectrum panel shows (kept between launches).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct View {
     /// Logarithmic amplitude axis (log10).
     pub log_amplitude: bool,
     /// Highest frequency shown, in mesh orders of pair 1.
     pub max_order: f64,
-    lines: Vec<Vec<PlotPoint>>,
 }
 
-impl Default for SpectrumPanel {
+impl Default for View {
     fn default() -> Self {
         Self {
             log_amplitude: true,
             max_order: 4.0,
+        }
+    }
+}
+
+/// The spectrum panel.
+pub struct SpectrumPanel {
+    /// What it shows.
+    pub view: View,
+    lines: Vec<Vec<PlotPoint>>,
+}
+
+impl SpectrumPanel {
+    /// The panel showing `view`.
+    #[must_use]
+    pub fn new(view: View) -> Self {
+        Self {
+            view,
             lines: Vec::new(),
         }
     }
 }
 
-impl SpectrumPanel {
-    /// Draws the panel.
-    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+impl Panel for SpectrumPanel {
+    fn id(&self) -> PanelId {
+        PanelId::Spectrum
+    }
+
+    fn title(&self) -> &'static str {
+        "Spectrum (FFT)"
+    }
+
+    /// The live spectrum of the observable (the engine's `spectrum.csv` of each run).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
+        per_run_files(snap, |k| {
+            let (run, spectrum) = (&snap.runs[k], snap.spectra.get(k)?);
+            let observable = run.info.observable_index(&snap.scenario.run.observable)?;
+            let columns = Columns {
+                observables: &run.info.observables,
+                scales: run.info.scales(),
+                units: snap.units,
+            };
+            let speed = run.info.coefficients.speed;
+            (!spectrum.frequency.is_empty())
+                .then(|| export::spectrum_csv(&columns, observable, spectrum, speed))
+        })
+    }
+
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
         let Self {
-            log_amplitude,
-            max_order,
+            view: View {
+                log_amplitude,
+                max_order,
+            },
             lines,
         } = self;
-        let command = panel_header(ui, "Spectrum (FFT)", PanelId::Spectrum);
+        let command = Command::Nothing;
         ui.horizontal(|ui| {
             ui.checkbox(log_amplitude, "log")
                 .on_hover_text("log10 of the amplitude");
@@ -98,21 +145,24 @@ impl SpectrumPanel {
         let lines = &*lines;
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
-        super::shared::labelled_plot("spectrum", frequency_label, y_label).show(ui, |plot_ui| {
-            plot_ui.vline(
-                VLine::new("Ω (mesh 1)", speed * frequency_factor)
-                    .color(egui::Color32::GRAY)
-                    .width(0.8),
-            );
-            if coupled || snap.overlay {
+        crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label).show(
+            ui,
+            |plot_ui| {
                 plot_ui.vline(
-                    VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
-                        .color(egui::Color32::DARK_GRAY)
+                    VLine::new("Ω (mesh 1)", speed * frequency_factor)
+                        .color(egui::Color32::GRAY)
                         .width(0.8),
                 );
-            }
-            super::shared::run_lines(plot_ui, lines, snap.runs, width);
-        });
+                if coupled || snap.overlay {
+                    plot_ui.vline(
+                        VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
+                            .color(egui::Color32::DARK_GRAY)
+                            .width(0.8),
+                    );
+                }
+                crate::ui::shared::run_lines(plot_ui, lines, snap.runs, width);
+            },
+        );
         command
     }
 }

@@ -2,18 +2,38 @@
 //! buffer, decimated per pixel column (a min/max band where the samples are dense).
 
 use egui::Ui;
+use serde::{Deserialize, Serialize};
 
-use super::shared::{
-    Command, PanelId, Snapshot, Trace, axis_label, decimated_trace, panel_header, time_axis,
-    value_unit,
+use crate::export::{self, Columns};
+
+use super::{CsvFile, Panel, PanelId, per_run_files};
+use crate::ui::shared::{
+    Command, Snapshot, Trace, axis_label, decimated_trace, time_axis, value_unit,
 };
 
-/// The time-history panel.
-pub struct TimeHistory {
+/// What the time-history panel shows (kept between launches).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct View {
     /// Follow the newest samples, showing this many mesh periods.
     pub follow_periods: f64,
     /// Show the whole buffer instead.
     pub whole_buffer: bool,
+}
+
+impl Default for View {
+    fn default() -> Self {
+        Self {
+            follow_periods: 16.0,
+            whole_buffer: false,
+        }
+    }
+}
+
+/// The time-history panel.
+pub struct TimeHistory {
+    /// What it shows.
+    pub view: View,
     /// Visible τ range of the previous frame (when not following).
     last_range: Option<(f64, f64)>,
     /// Decimated traces of the current frame, one per run.
@@ -22,11 +42,12 @@ pub struct TimeHistory {
     pub drawn: (usize, usize),
 }
 
-impl Default for TimeHistory {
-    fn default() -> Self {
+impl TimeHistory {
+    /// The panel showing `view`.
+    #[must_use]
+    pub fn new(view: View) -> Self {
         Self {
-            follow_periods: 16.0,
-            whole_buffer: false,
+            view,
             last_range: None,
             traces: Vec::new(),
             drawn: (0, 0),
@@ -34,17 +55,41 @@ impl Default for TimeHistory {
     }
 }
 
-impl TimeHistory {
-    /// Draws the panel.
-    pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+impl Panel for TimeHistory {
+    fn id(&self) -> PanelId {
+        PanelId::TimeHistory
+    }
+
+    fn title(&self) -> &'static str {
+        "Time history"
+    }
+
+    /// Every observable of every kept sample (the engine's `history.csv` of each run).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
+        per_run_files(snap, |k| {
+            let run = &snap.runs[k];
+            let chunk = run.chunk();
+            let columns = Columns {
+                observables: &run.info.observables,
+                scales: run.info.scales(),
+                units: snap.units,
+            };
+            let values: Vec<&[f64]> = chunk.values.iter().map(Vec::as_slice).collect();
+            (!chunk.tau.is_empty()).then(|| export::history_csv(&columns, &chunk.tau, &values))
+        })
+    }
+
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
         let Self {
-            follow_periods,
-            whole_buffer,
+            view: View {
+                follow_periods,
+                whole_buffer,
+            },
             last_range,
             traces,
             drawn,
         } = self;
-        let command = panel_header(ui, "Time history", PanelId::TimeHistory);
+        let command = Command::Nothing;
         let key = &snap.scenario.run.observable;
         ui.horizontal(|ui| {
             ui.checkbox(whole_buffer, "Whole buffer")
@@ -109,13 +154,13 @@ impl TimeHistory {
         let width = 1.5 * snap.line_scale;
         let traces = &*traces;
         let response =
-            super::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
+            crate::ui::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
                 .auto_bounds([following, true])
                 .show(ui, |plot_ui| {
                     if following && newest.is_finite() {
                         plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
                     }
-                    super::shared::run_traces(plot_ui, traces, snap.runs, width);
+                    crate::ui::shared::run_traces(plot_ui, traces, snap.runs, width);
                 });
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));

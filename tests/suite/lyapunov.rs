@@ -49,8 +49,6 @@ fn settings(
         step,
         steps_per_renormalisation,
         renormalisations,
-        discard_fraction: 0.1,
-        blocks: 10,
         bound: 1e9,
     }
 }

@@ -1,0 +1,53 @@
+//! `geardyn run`: one scenario, its tables and its summary.
+
+use std::path::Path;
+
+use anyhow::Context;
+
+use crate::export;
+use crate::scenario::Scenario;
+use crate::simulation;
+
+use super::{Failure, Progress, out};
+
+/// Integrates `scenario` and writes `history.csv`, `poincare.csv`, `spectrum.csv` and
+/// `summary.json` into `dir`.
+///
+/// # Errors
+/// Bad input or an unwritable directory (exit 2); a diverged run (exit 3, files written).
+pub fn run(scenario: &Scenario, dir: &Path) -> Result<(), Failure> {
+    out::create_dir(dir)?;
+    let report = simulation::run(scenario, &Progress::new(None)).map_err(Failure::input)?;
+    let units = scenario.run.units;
+    for (name, bytes) in export::report_csvs(&report, units) {
+        out::write(&dir.join(name), &bytes)?;
+    }
+    let summary = export::summary(&report, units);
+    let json = serde_json::to_string_pretty(&summary).context("summary")?;
+    out::write(&dir.join("summary.json"), json.as_bytes())?;
+    for warning in &report.warnings {
+        eprintln!("warning: {warning}");
+    }
+    let strobe_meshes = report.strobe_meshes();
+    let lambda = summary
+        .lyapunov_per_period
+        .zip(summary.lyapunov_error)
+        .map(|(l, e)| {
+            format!(
+                ", λ = {l:.4} ± {e:.4} {}",
+                export::lyapunov_unit(strobe_meshes)
+            )
+        })
+        .unwrap_or_default();
+    out::line(format_args!(
+        "{}: {}{lambda}; files in {} ({:.2} s)",
+        summary.model,
+        report.classification().label(),
+        dir.display(),
+        summary.elapsed_s
+    ))?;
+    match report.diverged() {
+        Some(e) => Err(Failure::Diverged(format!("the run diverged: {e}"))),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,115 @@
+//! `geardyn sweep`: one parameter over a range, Poincaré points and frequency response.
+
+use std::path::Path;
+
+use crate::export;
+use crate::model::observables::{Dimension, Scales};
+use crate::model::{Coefficients, build};
+use crate::scenario::{Key, Scenario};
+use crate::schema::{Shape, Value};
+use crate::sweep::{self, Direction, Start, SweepSpec};
+
+use super::{Failure, Progress, out};
+
+/// Most values of one sweep.
+const MAX_VALUES: usize = 100_000;
+
+/// What the command line asked for.
+pub struct Request {
+    /// The key to vary.
+    pub param: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values.
+    pub steps: usize,
+    /// Transient mesh periods per value (default: the scenario's).
+    pub transient: Option<u32>,
+    /// Recorded mesh periods per value (default: the scenario's).
+    pub record: Option<u32>,
+    /// Direction.
+    pub direction: Direction,
+    /// Start of each value.
+    pub start: Start,
+}
+
+/// The swept key: a real-valued one.
+fn swept_key(name: &str) -> Result<Key, Failure> {
+    let key = Key::named(name).map_err(|e| Failure::Input(format!("--param: {e}")))?;
+    if key.shape() != Shape::Real {
+        return Err(Failure::Input(format!(
+            "--param {name}: only real-valued keys can be swept ({name} takes {})",
+            key.expected()
+        )));
+    }
+    Ok(key)
+}
+
+/// Runs the sweep and writes its CSV to `path`.
+///
+/// # Errors
+/// Bad input or an unwritable path (exit 2).
+pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
+    let key = swept_key(&request.param)?;
+    if !(2..=MAX_VALUES).contains(&request.steps) {
+        return Err(Failure::Input(format!(
+            "--steps = {} is outside the allowed range [2, {MAX_VALUES}]",
+            request.steps
+        )));
+    }
+    let mut lengths = Vec::new();
+    for (name, periods) in [
+        ("transient_periods", request.transient),
+        ("record_periods", request.record),
+    ] {
+        if let Some(periods) = periods {
+            lengths.push((
+                Key::named(name).map_err(Failure::input)?,
+                Value::Integer(periods.into()),
+            ));
+        }
+    }
+    let scenario = scenario.with(&lengths).map_err(Failure::input)?;
+    let spec = SweepSpec {
+        key,
+        from: request.from,
+        to: request.to,
+        steps: request.steps,
+        direction: request.direction,
+        start: request.start,
+    };
+    let started = std::time::Instant::now();
+    let points =
+        sweep::sweep(&scenario, &spec, &Progress::new(Some("sweep"))).map_err(Failure::input)?;
+    let coefficients = Coefficients::new(&scenario.params);
+    let scales = Scales::new(&coefficients, &scenario.params);
+    let units = scenario.run.units;
+    let dimension = build(&coefficients)
+        .observable(&scenario.run.observable)
+        .map_or(Dimension::Length, |o| o.quantity.dimension());
+    let csv = export::sweep_csv(
+        key.name(),
+        &scenario.run.observable,
+        &points,
+        scales.unit(dimension, units),
+        scales.unit(Dimension::Length, units),
+    );
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        out::create_dir(parent)?;
+    }
+    out::write(path, &csv)?;
+    let diverged = points.iter().filter(|p| p.diverged.is_some()).count();
+    out::line(format_args!(
+        "{} values of {} in {:.2} s{}; written to {}",
+        points.len(),
+        key.name(),
+        started.elapsed().as_secs_f64(),
+        if diverged > 0 {
+            format!(" ({diverged} diverged)")
+        } else {
+            String::new()
+        },
+        path.display()
+    ))
+}

@@ -1,0 +1,246 @@
+//! The keys of a scenario: the description, then every field of [`Params`] and of
+//! [`RunSettings`] in declaration order, each a [`Key`] with uniform, typed access.
+
+use std::fmt;
+
+use crate::model::{Geometry, Params};
+use crate::schema::{Control, Field, Info, Range, Shape, Shown, Value};
+
+use super::{RunSettings, Scenario, ScenarioError};
+
+/// The description's entry (the one key outside the parameter structs).
+static DESCRIPTION: Field<Scenario> = Field {
+    name: "description",
+    info: Info::new("", "", "one line saying what the scenario shows"),
+    shape: Shape::Text,
+    optional: false,
+    get: |s| Value::Text(s.description.clone()),
+    set: |s, value| match value {
+        Value::Text(text) => {
+            s.description = text;
+            Some(())
+        }
+        _ => None,
+    },
+};
+
+/// Which struct holds a key's field.
+#[derive(Clone, Copy)]
+enum Part {
+    Meta(&'static Field<Scenario>),
+    Model(&'static Field<Params>),
+    Run(&'static Field<RunSettings>),
+}
+
+/// One key of a scenario, with its schema entry and typed access to its value.
+#[derive(Clone, Copy)]
+pub struct Key(Part);
+
+/// Evaluates `$body` with `$field` bound to the key's [`Field`], whatever struct holds it.
+macro_rules! on_field {
+    ($key:expr, $field:ident => $body:expr) => {
+        match $key.0 {
+            Part::Meta($field) => $body,
+            Part::Model($field) => $body,
+            Part::Run($field) => $body,
+        }
+    };
+}
+
+impl Key {
+    /// Every key, in file and control order.
+    pub fn all() -> impl Iterator<Item = Self> {
+        std::iter::once(Self(Part::Meta(&DESCRIPTION)))
+            .chain(Params::FIELDS.iter().map(|f| Self(Part::Model(f))))
+            .chain(RunSettings::FIELDS.iter().map(|f| Self(Part::Run(f))))
+    }
+
+    /// The key called `name`.
+    ///
+    /// # Errors
+    /// [`ScenarioError::UnknownKey`], with the closest key as a suggestion.
+    pub fn named(name: &str) -> Result<Self, ScenarioError> {
+        Self::all().find(|k| k.name() == name).ok_or_else(|| {
+            let suggestion = Self::all()
+                .map(|k| (strsim::jaro_winkler(name, k.name()), k.name()))
+                .filter(|(score, _)| *score > 0.8)
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(_, k)| k.to_string());
+            ScenarioError::UnknownKey {
+                key: super::text::brief(name),
+                suggestion,
+            }
+        })
+    }
+
+    /// The key (as in files and `--set`).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        on_field!(self, f => f.name)
+    }
+
+    /// Symbol of the stored quantity ("" for settings).
+    #[must_use]
+    pub fn symbol(self) -> &'static str {
+        on_field!(self, f => f.info.symbol)
+    }
+
+    /// SI unit of the stored value ("" for none).
+    #[must_use]
+    pub fn unit(self) -> &'static str {
+        on_field!(self, f => f.info.unit)
+    }
+
+    /// Meaning.
+    #[must_use]
+    pub fn doc(self) -> &'static str {
+        on_field!(self, f => f.info.doc)
+    }
+
+    /// Allowed values of a number, whole number or list entry.
+    #[must_use]
+    pub fn range(self) -> Option<Range> {
+        on_field!(self, f => f.info.range)
+    }
+
+    /// What it holds.
+    #[must_use]
+    pub fn shape(self) -> Shape {
+        on_field!(self, f => f.shape)
+    }
+
+    /// Whether it can be unset.
+    #[must_use]
+    pub fn optional(self) -> bool {
+        on_field!(self, f => f.optional)
+    }
+
+    /// How the window shows it.
+    #[must_use]
+    pub fn shown(self) -> Shown {
+        on_field!(self, f => f.info.shown)
+    }
+
+    /// Where the window shows it.
+    #[must_use]
+    pub fn control(self) -> Option<Control> {
+        on_field!(self, f => f.info.control)
+    }
+
+    /// The key that setting this one unsets.
+    #[must_use]
+    pub fn replaces(self) -> Option<&'static str> {
+        on_field!(self, f => f.info.replaces)
+    }
+
+    /// The key's value in `s`.
+    #[must_use]
+    pub fn get(self, s: &Scenario) -> Value {
+        match self.0 {
+            Part::Meta(f) => (f.get)(s),
+            Part::Model(f) => (f.get)(&s.params),
+            Part::Run(f) => (f.get)(&s.run),
+        }
+    }
+
+    /// Writes `value` (of the right shape; unchecked range) into `s`.
+    pub(super) fn put(self, s: &mut Scenario, value: Value) -> Option<()> {
+        match self.0 {
+            Part::Meta(f) => (f.set)(s, value),
+            Part::Model(f) => (f.set)(&mut s.params, value),
+            Part::Run(f) => (f.set)(&mut s.run, value),
+        }
+    }
+
+    /// The real value in effect in `s`: the key's own, or what an unset key falls back to.
+    #[must_use]
+    pub fn effective(self, s: &Scenario) -> Option<f64> {
+        let fallback = match self.0 {
+            Part::Meta(_) => None,
+            Part::Model(f) => f.info.fallback.map(|g| g(&s.params)),
+            Part::Run(f) => f.info.fallback.map(|g| g(&s.run)),
+        };
+        self.get(s).as_real().or(fallback)
+    }
+
+    /// Unit of the shown value.
+    #[must_use]
+    pub fn shown_unit(self) -> &'static str {
+        match self.shown() {
+            Shown::Same => self.unit(),
+            Shown::Scaled { unit, .. } => unit,
+            Shown::DampingRatio | Shown::StiffnessRatio => "",
+        }
+    }
+
+    /// Shown value per SI value in `s` (the ratios depend on k_m and m_e).
+    #[must_use]
+    pub fn shown_factor(self, s: &Scenario) -> f64 {
+        match self.shown() {
+            Shown::Same => 1.0,
+            Shown::Scaled { factor, .. } => factor,
+            Shown::DampingRatio => 1.0 / critical_damping(&s.params),
+            Shown::StiffnessRatio => 1.0 / s.params.mesh_stiffness,
+        }
+    }
+
+    /// The value in effect, in shown units.
+    #[must_use]
+    pub fn shown_value(self, s: &Scenario) -> Option<f64> {
+        self.effective(s).map(|v| v * self.shown_factor(s))
+    }
+
+    /// The value of a shown number (whole numbers rounded for integer keys).
+    #[must_use]
+    pub fn from_shown(self, s: &Scenario, shown: f64) -> Value {
+        let si = shown / self.shown_factor(s);
+        match self.shape() {
+            Shape::Integer if si.is_finite() => Value::Integer(si.round() as i64),
+            _ => Value::Real(si),
+        }
+    }
+
+    /// What the key accepts, as a phrase: "a number in [0, 0.01] m".
+    #[must_use]
+    pub fn expected(self) -> String {
+        let range = self.range().map(|r| format!(" in {r}")).unwrap_or_default();
+        let unit = if self.unit().is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit())
+        };
+        match self.shape() {
+            Shape::Real => format!("a number{range}{unit}"),
+            Shape::Integer => format!("a whole number{range}"),
+            Shape::List => format!("a list of numbers{range}{unit}, e.g. [1e6, 2e6]"),
+            Shape::Bool => "true or false".to_string(),
+            Shape::Choice(words, _) => format!("one of {}", words.join(", ")),
+            Shape::Text => "text".to_string(),
+        }
+    }
+}
+
+/// c_crit = 2 sqrt(k_m m_e), N s/m: the damping of ζ = 1 (docs/model.md §2).
+fn critical_damping(p: &Params) -> f64 {
+    2.0 * (p.mesh_stiffness * Geometry::new(p).reference_mass).sqrt()
+}
+
+impl PartialEq for Key {
+    fn eq(&self, other: &Self) -> bool {
+        self.name() == other.name()
+    }
+}
+
+impl Eq for Key {}
+
+impl fmt::Debug for Key {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Key({})", self.name())
+    }
+}
+
+impl fmt::Display for Key {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}

@@ -1,0 +1,72 @@
+//! How a run integrates and analyses: the non-physical part of a scenario, declared once with
+//! its schema entries ([`crate::schema`]).
+
+use crate::analysis::{Strobe, Window};
+use crate::model::UnitSystem;
+use crate::schema::{Info, Range, Section, Widget};
+use crate::{choice, schema_struct};
+
+choice! {
+    /// Which integrator a run uses (docs/model.md §8).
+    pub enum Integrator {
+        /// Fixed-step RK4 on the excitation grid (Poincaré samples fall on steps).
+        #[default]
+        Rk4 = "rk4" / "RK4 (fixed step)",
+        /// Adaptive Dormand–Prince 5(4) with event location at the backlash boundaries.
+        Dopri5 = "dopri5" / "DOPRI5 (adaptive)",
+    }
+}
+
+const PERIODS: Range = Range::closed(0.0, 1e6);
+
+schema_struct! {
+    /// How a run integrates and analyses. Lengths of stretches count mesh periods of pair 1.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct RunSettings {
+        /// Integrator.
+        integrator: Integrator = Integrator::Rk4,
+            Info::new("", "", "fixed-step RK4 or adaptive Dormand-Prince 5(4) with event location")
+                .pick(Section::Integration, "Integrator");
+        /// Steps per mesh period of pair 1 (RK4 step; output grid for DOPRI5).
+        steps_per_period: u32 = 256,
+            Info::new("", "", "steps per mesh period (RK4 step, DOPRI5 output grid)")
+                .range(Range::closed(16.0, 65_536.0))
+                .slider(Section::Integration, "Steps per period", (16.0, 4096.0), true);
+        /// Mesh periods discarded before recording.
+        transient_periods: u32 = 500,
+            Info::new("", "", "mesh periods discarded before recording")
+                .range(PERIODS)
+                .slider(Section::Integration, "Transient periods", (0.0, 5000.0), true);
+        /// Poincaré strobe.
+        strobe: Strobe = Strobe::Common,
+            Info::new("", "", "Poincaré strobe: pair 1's mesh period or the common period of both meshes")
+                .pick(Section::Integration, "Strobe");
+        /// Observable of the Poincaré map, spectrum and sweeps.
+        observable: String = "y1g".to_string(),
+            Info::new("", "", "observable of the Poincaré map, spectrum and sweeps (e.g. y1g, delta1, F2)")
+                .widget(Section::Integration, "Observable", Widget::Observable);
+        /// Mesh periods recorded (and analysed: period, contact, amplitude, spectrum).
+        record_periods: u32 = 200,
+            Info::new("", "", "mesh periods recorded").range(Range::closed(1.0, 1e6));
+        /// Mesh periods of the Lyapunov-exponent integration after the record (0: none).
+        lyapunov_periods: u32 = 1000,
+            Info::new("", "", "mesh periods of the Lyapunov integration (0: skip)").range(PERIODS);
+        /// DOPRI5 relative tolerance.
+        rtol: f64 = 1e-9,
+            Info::new("", "", "DOPRI5 relative tolerance").range(Range::closed(1e-14, 1e-2));
+        /// DOPRI5 absolute tolerance, b_c.
+        atol: f64 = 1e-9,
+            Info::new("", "b_c", "DOPRI5 absolute tolerance").range(Range::closed(1e-15, 1.0));
+        /// FFT window.
+        window: Window = Window::Hann, Info::new("", "", "FFT window");
+        /// Units of the exported files.
+        units: UnitSystem = UnitSystem::Dimensionless, Info::new("", "", "units of exported files");
+        /// Longest period n the classifier looks for, in strobes.
+        max_period: u32 = 32,
+            Info::new("", "", "longest period n the classifier looks for")
+                .range(Range::closed(1.0, 1024.0));
+        /// A run whose |y|₁ exceeds this (in b_c) has diverged.
+        divergence_bound: f64 = 1e6,
+            Info::new("", "b_c", "|y|₁ beyond which a run has diverged").range(Range::positive(1e12));
+    }
+}

@@ -1,0 +1,123 @@
+//! The one place where the panels' [`Command`]s change the app (after egui's demo app and
+//! rerun's `command_handling`).
+
+use crate::scenario::{self, Key, Scenario};
+use crate::schema::Value;
+use crate::worker::{Cmd, StartFrom};
+
+use super::super::shared::Command;
+use super::App;
+
+impl App {
+    /// Restarts the live run with the current scenario.
+    pub(super) fn restart(&mut self, from: StartFrom) {
+        let _ = self
+            .worker
+            .start(&self.scenario, self.settings.overlay, from);
+        if self.live.paused {
+            self.worker.send(Cmd::Resume);
+            self.live.paused = false;
+        }
+        self.live.clear();
+        self.perf.changed(self.worker.generation());
+    }
+
+    /// Takes a checked scenario and restarts.
+    fn set_scenario(&mut self, scenario: Scenario, preset: Option<String>) {
+        self.settings.scenario_toml = scenario.to_toml();
+        self.settings.preset = preset;
+        self.scenario = scenario;
+        let from = if self.settings.continue_on_change {
+            StartFrom::Current
+        } else {
+            StartFrom::Equilibrium
+        };
+        self.restart(from);
+    }
+
+    /// Applies a panel's command.
+    pub fn apply(&mut self, ctx: &egui::Context, command: Command) {
+        match command {
+            Command::Nothing => {}
+            Command::Set { label, changes } => match self.scenario.with(&changes) {
+                Ok(s) => self.set_scenario(s, None),
+                Err(e) => self.note(format!("{label}: {e}"), true),
+            },
+            Command::Refuse(message) => self.note(message, true),
+            Command::Overlay(on) => {
+                self.settings.overlay = on;
+                self.restart(StartFrom::Equilibrium);
+            }
+            Command::ContinueOnChange(on) => self.settings.continue_on_change = on,
+            Command::Pace(pace) => {
+                self.settings.pace = pace;
+                self.worker.send(Cmd::Pace(pace));
+            }
+            Command::LoadPreset(name) => match scenario::preset(&name) {
+                Ok(s) => {
+                    self.note(format!("preset {name}: {}", s.description), false);
+                    self.set_scenario(s, Some(name));
+                }
+                Err(e) => self.note(e.to_string(), true),
+            },
+            Command::OpenPresetFile => {
+                if let Some(s) = self.open_preset_file() {
+                    self.set_scenario(s, None);
+                }
+            }
+            Command::SavePresetFile => self.save_preset_file(),
+            Command::TogglePause => {
+                self.live.paused = !self.live.paused;
+                self.worker.send(if self.live.paused {
+                    Cmd::Pause
+                } else {
+                    Cmd::Resume
+                });
+            }
+            Command::Reset => self.restart(StartFrom::Equilibrium),
+            Command::ContinueNow => self.restart(StartFrom::Current),
+            Command::ExportCsv(panel) => self.export_csv(panel),
+            Command::ScreenshotWindow => self.ask_capture(None),
+            Command::ScreenshotPanel(panel) => self.ask_capture(Some(panel)),
+            Command::ComputeSweep(spec) => self.compute_sweep(spec),
+            Command::CancelSweep => {
+                self.worker.send(Cmd::CancelSweep);
+                self.live.sweep.running = false;
+            }
+            Command::Units(units) => self.settings.units = units,
+            Command::Presentation(on) => {
+                self.settings.presentation = on;
+                self.apply_style(ctx);
+            }
+            Command::ShowTeaching(on) => self.settings.show_teaching = on,
+            Command::ShowHelp(on) => self.settings.show_help = on,
+            Command::ShowBifurcation(on) => self.settings.show_bifurcation = on,
+        }
+    }
+
+    /// Starts a sweep of the scenario with the bifurcation panel's transient and record.
+    fn compute_sweep(&mut self, spec: crate::sweep::SweepSpec) {
+        let settings = &self.panels.bifurcation.settings;
+        let lengths = [
+            ("transient_periods", settings.transient),
+            ("record_periods", settings.record),
+        ];
+        let changes: Result<Vec<(Key, Value)>, _> = lengths
+            .into_iter()
+            .map(|(name, periods)| Key::named(name).map(|k| (k, Value::Integer(periods.into()))))
+            .collect();
+        let base = changes.and_then(|changes| self.scenario.with(&changes));
+        let sweep = &mut self.live.sweep;
+        match base {
+            Ok(base) => {
+                sweep.running = true;
+                sweep.fraction = 0.0;
+                sweep.error = None;
+                sweep.key = Some(spec.key);
+                sweep.observable.clone_from(&base.run.observable);
+                let _ = self.worker.sweep(&base, spec);
+            }
+            Err(e) => sweep.error = Some(e.to_string()),
+        }
+    }
+}

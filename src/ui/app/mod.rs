@@ -1,0 +1,480 @@
+//! The explorer app, a thin coordinator (after rerun's viewer): the persisted [`Settings`]
+//! apart from the runtime handles; `logic()` drains the worker's events under a time budget
+//! ([`live`]); `ui()` lays out the side panels and the plot panels and applies their
+//! [`Command`]s in one place ([`commands`]); exports ([`export`]) and PNG captures
+//! ([`screenshot`]) iterate the panels. The instrumentation ([`super::perf`]) only observes.
+
+mod commands;
+mod export;
+mod live;
+pub mod screenshot;
+pub mod settings;
+mod toolbar;
+
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use crate::scenario::{self, Scenario};
+use crate::worker::{Cmd, RunHistory, StartFrom, Wake, Worker};
+
+use super::controls::Controls;
+use super::dialog::{FileDialog, RfdDialog};
+use super::help::Help;
+use super::panels::{PanelId, Panels};
+use super::perf::Perf;
+use super::shared::{Command, Message, Snapshot, SweepView};
+use super::status::StatusStrip;
+use super::teaching::Teaching;
+
+pub use live::Live;
+pub use screenshot::save_png;
+pub use settings::{Settings, SettingsFile};
+
+/// Longest time `logic()` spends draining the worker's events per frame.
+pub const DRAIN_BUDGET: Duration = Duration::from_millis(10);
+
+/// Longest wait of the screenshot mode for the analysis and the sweep after its frames.
+const SCREENSHOT_WAIT: Duration = Duration::from_secs(30);
+
+/// Messages kept for the status strip.
+const MESSAGES_KEPT: usize = 20;
+
+/// How the app starts (the window, tests, the screenshot mode).
+pub struct AppOptions {
+    /// File dialogs (default: rfd).
+    pub dialog: Box<dyn FileDialog>,
+    /// Where the settings are read from and saved to (`None`: neither).
+    pub settings_file: Option<SettingsFile>,
+    /// Settings text to start from instead of the file's (tests).
+    pub settings_json: Option<String>,
+    /// Preset to open with (overrides the saved scenario).
+    pub preset: Option<String>,
+    /// Save a PNG here after `frames` frames, then close.
+    pub screenshot: Option<PathBuf>,
+    /// Frames before the screenshot.
+    pub frames: u32,
+    /// Where the screenshot mode reports a failure.
+    pub outcome: Arc<Mutex<Option<String>>>,
+    /// Start the worker at once.
+    pub autostart: bool,
+    /// Called after each worker event, besides the repaint request (tests wait on it).
+    pub wake: Option<Wake>,
+}
+
+impl Default for AppOptions {
+    fn default() -> Self {
+        Self {
+            dialog: Box::new(RfdDialog),
+            settings_file: SettingsFile::user(),
+            settings_json: None,
+            preset: None,
+            screenshot: None,
+            frames: 60,
+            outcome: Arc::new(Mutex::new(None)),
+            autostart: true,
+            wake: None,
+        }
+    }
+}
+
+/// The screenshot mode: capture after some frames, then close.
+struct ScreenshotMode {
+    frames: u32,
+    outcome: Arc<Mutex<Option<String>>>,
+}
+
+/// The side panels.
+#[derive(Default)]
+struct Side {
+    controls: Controls,
+    status: StatusStrip,
+    teaching: Teaching,
+    help: Help,
+}
+
+/// The explorer app.
+pub struct App {
+    /// Persisted settings.
+    settings: Settings,
+    settings_file: Option<SettingsFile>,
+    /// The scenario the controls show (parsed from `settings.scenario_toml`).
+    scenario: Scenario,
+    worker: Worker,
+    /// What the worker has streamed.
+    live: Live,
+    messages: Vec<Message>,
+    dialog: Box<dyn FileDialog>,
+    side: Side,
+    panels: Panels,
+    /// Each plot panel's cell in the last frame (for PNG crops).
+    panel_rects: Vec<(PanelId, egui::Rect)>,
+    capture: Option<screenshot::Capture>,
+    screenshot_mode: Option<ScreenshotMode>,
+    frame: u64,
+    style_applied: Option<bool>,
+    perf: Perf,
+}
+
+impl App {
+    /// The window's app: rfd dialogs, the user's settings file.
+    #[must_use]
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        Self::with_options(cc, AppOptions::default())
+    }
+
+    /// The app with injected dialogs, settings and start-up options.
+    #[must_use]
+    pub fn with_options(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
+        let stored = options
+            .settings_json
+            .clone()
+            .or_else(|| options.settings_file.as_ref().and_then(SettingsFile::load));
+        let (mut settings, warning) = Settings::read(stored.as_deref());
+        let mut messages = Vec::new();
+        if let Some(text) = warning {
+            messages.push(Message { text, error: true });
+        }
+        if let Some(name) = &options.preset {
+            match scenario::preset(name) {
+                Ok(s) => {
+                    settings.scenario_toml = s.to_toml();
+                    settings.preset = Some(name.clone());
+                }
+                Err(e) => messages.push(Message {
+                    text: e.to_string(),
+                    error: true,
+                }),
+            }
+        }
+        let scenario = Scenario::from_toml(&settings.scenario_toml, "settings").unwrap_or_default();
+        let ctx = cc.egui_ctx.clone();
+        let wake = options.wake.clone();
+        let worker = Worker::spawn(move || {
+            ctx.request_repaint();
+            if let Some(wake) = &wake {
+                wake();
+            }
+        });
+        let screenshot_mode = options.screenshot.as_ref().map(|_| ScreenshotMode {
+            frames: options.frames,
+            outcome: options.outcome.clone(),
+        });
+        let mut app = Self {
+            panels: Panels::new(&settings.views),
+            settings,
+            // The screenshot mode neither reads nor changes the user's settings.
+            settings_file: options.settings_file.filter(|_| screenshot_mode.is_none()),
+            scenario,
+            worker,
+            live: Live::default(),
+            messages,
+            dialog: options.dialog,
+            side: Side::default(),
+            panel_rects: Vec::new(),
+            capture: options
+                .screenshot
+                .map(|path| screenshot::Capture::new(path, None)),
+            screenshot_mode,
+            frame: 0,
+            style_applied: None,
+            perf: Perf::from_env(),
+        };
+        app.worker.send(Cmd::Pace(app.settings.pace));
+        if options.autostart {
+            app.restart(StartFrom::Equilibrium);
+            // The screenshot mode shows a computed bifurcation diagram too.
+            if app.screenshot_mode.is_some()
+                && app.settings.show_bifurcation
+                && let Some(spec) = app.panels.bifurcation.settings.spec()
+            {
+                app.apply(&cc.egui_ctx, Command::ComputeSweep(spec));
+            }
+        }
+        app
+    }
+
+    /// The persisted settings.
+    #[must_use]
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    /// The scenario the controls show.
+    #[must_use]
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The live runs of the current generation.
+    #[must_use]
+    pub fn runs(&self) -> &[RunHistory] {
+        &self.live.runs
+    }
+
+    /// Generation of the live run.
+    #[must_use]
+    pub fn generation(&self) -> u64 {
+        self.worker.generation()
+    }
+
+    /// Messages shown in the status strip (newest last).
+    #[must_use]
+    pub fn messages(&self) -> &[Message] {
+        &self.messages
+    }
+
+    /// The bifurcation sweep.
+    #[must_use]
+    pub fn sweep(&self) -> &SweepView {
+        &self.live.sweep
+    }
+
+    /// Whether the live run is paused (as asked).
+    #[must_use]
+    pub fn paused(&self) -> bool {
+        self.live.paused
+    }
+
+    /// Whether the worker has confirmed the pause: every chunk it sent before has arrived.
+    #[must_use]
+    pub fn worker_paused(&self) -> bool {
+        self.live.worker_paused
+    }
+
+    /// Poincaré points drawn in the last frame (all runs).
+    #[must_use]
+    pub fn poincare_points_drawn(&self) -> usize {
+        self.panels.poincare.drawn
+    }
+
+    /// Sends a command to the worker directly (tests).
+    pub fn send_to_worker(&self, cmd: Cmd) {
+        self.worker.send(cmd);
+    }
+
+    fn note(&mut self, text: impl Into<String>, error: bool) {
+        self.messages.push(Message {
+            text: text.into(),
+            error,
+        });
+        if self.messages.len() > MESSAGES_KEPT {
+            self.messages.remove(0);
+        }
+    }
+
+    /// What the panels draw from this frame.
+    fn snapshot(&self) -> Snapshot<'_> {
+        snapshot(
+            &self.settings,
+            &self.scenario,
+            &self.live,
+            &self.messages,
+            self.worker.generation(),
+        )
+    }
+
+    fn apply_style(&mut self, ctx: &egui::Context) {
+        let presentation = self.settings.presentation;
+        if self.style_applied == Some(presentation) {
+            return;
+        }
+        self.style_applied = Some(presentation);
+        if presentation {
+            ctx.set_theme(egui::Theme::Light);
+            ctx.set_zoom_factor(1.4);
+        } else {
+            ctx.set_theme(egui::Theme::Dark);
+            ctx.set_zoom_factor(1.0);
+        }
+    }
+
+    /// Draws every panel and returns their commands.
+    fn layout(&mut self, ui: &mut egui::Ui) -> Vec<Command> {
+        let mut commands = vec![
+            egui::Panel::top("toolbar")
+                .show(ui, |ui| {
+                    toolbar::toolbar(ui, &self.settings, &self.scenario)
+                })
+                .inner,
+        ];
+        let Self {
+            side,
+            panels,
+            panel_rects,
+            settings,
+            scenario,
+            live,
+            messages,
+            worker,
+            ..
+        } = self;
+        let snap = snapshot(settings, scenario, live, messages, worker.generation());
+        commands.push(
+            egui::Panel::bottom("status")
+                .show(ui, |ui| side.status.ui(ui, &snap))
+                .inner,
+        );
+        commands.push(
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(340.0)
+                // Narrower, a slider row's label and slider would overlap.
+                .size_range(300.0..=560.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .show(ui, |ui| side.controls.ui(ui, &snap))
+                        .inner
+                })
+                .inner,
+        );
+        if settings.show_teaching {
+            egui::Panel::right("teaching")
+                .resizable(true)
+                .default_size(420.0)
+                .show(ui, |ui| side.teaching.ui(ui));
+        }
+        let bifurcation = settings.show_bifurcation;
+        commands.push(
+            egui::CentralPanel::default()
+                .show(ui, |ui| panels.layout(ui, &snap, bifurcation, panel_rects))
+                .inner,
+        );
+        if settings.show_help {
+            let mut open = true;
+            egui::Window::new("Help")
+                .open(&mut open)
+                .default_width(420.0)
+                .show(ui.ctx(), |ui| side.help.ui(ui));
+            if !open {
+                commands.push(Command::ShowHelp(false));
+            }
+        }
+        commands
+    }
+
+    /// Advances the screenshot mode or a PNG capture: request it when due, finish it when
+    /// the image has arrived.
+    fn drive_capture(&mut self, ctx: &egui::Context) {
+        let due = match &self.screenshot_mode {
+            // After the frames, once the analysis has arrived (or after a long wait).
+            Some(mode) => {
+                let runs = &self.live.runs;
+                let analysed = !runs.is_empty()
+                    && runs
+                        .iter()
+                        .all(|r| r.status.is_some() || r.diverged.is_some())
+                    && !self.live.sweep.running;
+                let waited = self.perf.since_launch() > SCREENSHOT_WAIT;
+                self.frame >= u64::from(mode.frames) && (analysed || waited)
+            }
+            None => true,
+        };
+        let Some(capture) = &mut self.capture else {
+            return;
+        };
+        if due {
+            capture.request(ctx);
+        }
+        if let Some(result) = capture.finished() {
+            let path = capture.path().display().to_string();
+            self.capture = None;
+            match result {
+                Ok(()) => self.note(format!("saved {path}"), false),
+                Err(e) => {
+                    self.note(format!("screenshot failed: {e}"), true);
+                    if let Some(mode) = &self.screenshot_mode
+                        && let Ok(mut outcome) = mode.outcome.lock()
+                    {
+                        *outcome = Some(format!("screenshot failed: {e}"));
+                    }
+                }
+            }
+            if self.screenshot_mode.is_some() {
+                if self.perf.enabled {
+                    eprintln!("{}", self.perf.report());
+                }
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+        }
+        ctx.request_repaint();
+    }
+}
+
+/// What the panels draw from: the app's state, read-only.
+fn snapshot<'a>(
+    settings: &'a Settings,
+    scenario: &'a Scenario,
+    live: &'a Live,
+    messages: &'a [Message],
+    generation: u64,
+) -> Snapshot<'a> {
+    Snapshot {
+        scenario,
+        runs: &live.runs,
+        generation,
+        spectra: &live.spectra,
+        units: settings.units,
+        line_scale: if settings.presentation { 2.0 } else { 1.0 },
+        overlay: settings.overlay,
+        paused: live.paused,
+        continue_on_change: settings.continue_on_change,
+        pace: settings.pace,
+        sweep: &live.sweep,
+        messages,
+        preset: settings.preset.as_deref(),
+        presentation: settings.presentation,
+    }
+}
+
+impl eframe::App for App {
+    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.apply_style(ctx);
+        self.drain(ctx);
+        self.live.refresh_spectra(&self.scenario);
+        for command in toolbar::shortcuts(ctx, &self.settings) {
+            self.apply(ctx, command);
+        }
+        if self.capture.is_some() {
+            self.drive_capture(ctx);
+        }
+        if let Some(line) = self.perf.periodic_report() {
+            eprintln!("{line}");
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.perf.frame_start(frame.info().cpu_usage);
+        self.frame += 1;
+        let ctx = ui.ctx().clone();
+        let commands = self.layout(ui);
+        for command in commands {
+            self.apply(&ctx, command);
+        }
+        if !self.live.paused && !self.live.runs.is_empty() {
+            ctx.request_repaint_after(Duration::from_millis(16));
+        }
+        // After the commands: a change this frame restarted the run and cleared its data.
+        let has_data = self.live.runs.iter().any(|r| !r.tau.is_empty());
+        let shown = has_data.then(|| self.worker.generation());
+        self.perf.frame_end(self.panels.time_history.drawn.1, shown);
+    }
+
+    fn save(&mut self, _storage: &mut dyn eframe::Storage) {
+        self.settings.views = self.panels.views();
+        if let Some(file) = &self.settings_file
+            && let Err(e) = file.save(&self.settings)
+        {
+            self.note(format!("cannot save the settings: {e}"), true);
+        }
+    }
+
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        if self.screenshot_mode.is_some() {
+            raw_input
+                .events
+                .retain(|e| !matches!(e, egui::Event::PointerMoved(_)));
+            raw_input.events.push(egui::Event::PointerGone);
+        }
+    }
+}

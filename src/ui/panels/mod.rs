@@ -1,0 +1,248 @@
+//! The plot panels behind one [`Panel`] trait (after egui's demo `Demo`/`View`): a panel has
+//! an id and a title, draws its body from the [`Snapshot`], and says what it exports as CSV.
+//! [`Panels`] owns them; the layout, the exports and the screenshots iterate it instead of
+//! matching on a panel id.
+
+pub mod bifurcation;
+pub mod phase;
+pub mod poincare;
+pub mod spectrum;
+pub mod time_history;
+
+use egui::Ui;
+use serde::{Deserialize, Serialize};
+
+use super::shared::{Command, Snapshot};
+
+pub use bifurcation::Bifurcation;
+pub use phase::Phase;
+pub use poincare::Poincare;
+pub use spectrum::SpectrumPanel;
+pub use time_history::TimeHistory;
+
+/// The plot panels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum PanelId {
+    /// Time history.
+    TimeHistory,
+    /// Phase portrait.
+    Phase,
+    /// Poincaré map.
+    Poincare,
+    /// Amplitude spectrum.
+    Spectrum,
+    /// Bifurcation diagram.
+    Bifurcation,
+}
+
+impl PanelId {
+    /// A file-name stem.
+    #[must_use]
+    pub fn stem(self) -> &'static str {
+        match self {
+            Self::TimeHistory => "history",
+            Self::Phase => "phase",
+            Self::Poincare => "poincare",
+            Self::Spectrum => "spectrum",
+            Self::Bifurcation => "bifurcation",
+        }
+    }
+}
+
+/// One CSV file of what a panel shows: the file name's suffix (a run's label, or empty for
+/// the first file) and its bytes.
+pub type CsvFile = (String, Vec<u8>);
+
+/// A plot panel.
+pub trait Panel {
+    /// Which panel.
+    fn id(&self) -> PanelId;
+    /// The title in its header.
+    fn title(&self) -> &'static str;
+    /// Draws the body (below the header the layout draws).
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command;
+    /// What it shows as CSV, one file per run (empty: nothing to export yet).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile>;
+}
+
+/// What the panels keep between launches.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Views {
+    /// Time history.
+    pub time_history: time_history::View,
+    /// Phase portrait.
+    pub phase: phase::View,
+    /// Spectrum.
+    pub spectrum: spectrum::View,
+    /// The next bifurcation sweep.
+    pub bifurcation: bifurcation::SweepSettings,
+}
+
+/// The plot panels, in layout order.
+pub struct Panels {
+    /// Time history.
+    pub time_history: TimeHistory,
+    /// Phase portrait.
+    pub phase: Phase,
+    /// Poincaré map.
+    pub poincare: Poincare,
+    /// Spectrum.
+    pub spectrum: SpectrumPanel,
+    /// Bifurcation diagram.
+    pub bifurcation: Bifurcation,
+}
+
+/// The rows of the central layout and the share of the height each takes (with and without
+/// the bifurcation diagram).
+const ROWS: [(&[PanelId], f32, f32); 3] = [
+    (&[PanelId::TimeHistory], 0.30, 0.42),
+    (
+        &[PanelId::Phase, PanelId::Poincare, PanelId::Spectrum],
+        0.38,
+        0.58,
+    ),
+    (&[PanelId::Bifurcation], 0.32, 0.0),
+];
+
+impl Panels {
+    /// The panels showing `views`.
+    #[must_use]
+    pub fn new(views: &Views) -> Self {
+        Self {
+            time_history: TimeHistory::new(views.time_history.clone()),
+            phase: Phase::new(views.phase.clone()),
+            poincare: Poincare::default(),
+            spectrum: SpectrumPanel::new(views.spectrum.clone()),
+            bifurcation: Bifurcation::new(views.bifurcation.clone()),
+        }
+    }
+
+    /// What they keep between launches.
+    #[must_use]
+    pub fn views(&self) -> Views {
+        Views {
+            time_history: self.time_history.view.clone(),
+            phase: self.phase.view.clone(),
+            spectrum: self.spectrum.view.clone(),
+            bifurcation: self.bifurcation.settings.clone(),
+        }
+    }
+
+    /// Every panel.
+    pub fn iter(&self) -> impl Iterator<Item = &dyn Panel> {
+        [
+            &self.time_history as &dyn Panel,
+            &self.phase,
+            &self.poincare,
+            &self.spectrum,
+            &self.bifurcation,
+        ]
+        .into_iter()
+    }
+
+    /// The panel `id`.
+    #[must_use]
+    pub fn get(&self, id: PanelId) -> Option<&dyn Panel> {
+        self.iter().find(|p| p.id() == id)
+    }
+
+    fn get_mut(&mut self, id: PanelId) -> &mut dyn Panel {
+        match id {
+            PanelId::TimeHistory => &mut self.time_history,
+            PanelId::Phase => &mut self.phase,
+            PanelId::Poincare => &mut self.poincare,
+            PanelId::Spectrum => &mut self.spectrum,
+            PanelId::Bifurcation => &mut self.bifurcation,
+        }
+    }
+
+    /// Lays the panels out in the central area (the bifurcation row when `bifurcation`),
+    /// each in a framed cell with its header; records each cell's rectangle in `rects`.
+    pub fn layout(
+        &mut self,
+        ui: &mut Ui,
+        snap: &Snapshot<'_>,
+        bifurcation: bool,
+        rects: &mut Vec<(PanelId, egui::Rect)>,
+    ) -> Command {
+        let mut command = Command::Nothing;
+        let full = ui.available_size();
+        let gap = ui.spacing().item_spacing;
+        rects.clear();
+        for (row, with, without) in ROWS {
+            let share = if bifurcation { with } else { without };
+            if share == 0.0 {
+                continue;
+            }
+            let count = row.len() as f32;
+            let height = if row.contains(&PanelId::Bifurcation) {
+                ui.available_height()
+            } else {
+                full.y * share - gap.y
+            };
+            let size = egui::vec2((full.x - gap.x * (count - 1.0)) / count, height);
+            ui.horizontal(|ui| {
+                for id in row {
+                    let panel = self.get_mut(*id);
+                    let layout = egui::Layout::top_down(egui::Align::Min);
+                    let cell = ui.allocate_ui_with_layout(size, layout, |ui| {
+                        ui.set_min_size(size);
+                        ui.set_max_size(size);
+                        let header = header(ui, panel.title(), *id);
+                        let body = panel.ui(ui, snap);
+                        if header == Command::Nothing {
+                            body
+                        } else {
+                            header
+                        }
+                    });
+                    rects.push((*id, cell.response.rect));
+                    command.keep(cell.inner);
+                }
+            });
+        }
+        command
+    }
+}
+
+/// A panel's header row: its title and CSV/PNG buttons.
+fn header(ui: &mut Ui, title: &str, panel: PanelId) -> Command {
+    let mut command = Command::Nothing;
+    ui.horizontal(|ui| {
+        ui.strong(title);
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            if ui
+                .small_button("PNG")
+                .on_hover_text(format!("Save a PNG of the {title} panel"))
+                .clicked()
+            {
+                command = Command::ScreenshotPanel(panel);
+            }
+            if ui
+                .small_button("CSV")
+                .on_hover_text(format!("Export what the {title} panel shows as CSV"))
+                .clicked()
+            {
+                command = Command::ExportCsv(panel);
+            }
+        });
+    });
+    command
+}
+
+/// One CSV per run: the first under the plain name, the others suffixed with the run's label.
+fn per_run_files(snap: &Snapshot<'_>, csv: impl Fn(usize) -> Option<Vec<u8>>) -> Vec<CsvFile> {
+    snap.runs
+        .iter()
+        .enumerate()
+        .filter_map(|(k, run)| {
+            let suffix = if k == 0 {
+                String::new()
+            } else {
+                run.info.label.replace(' ', "-")
+            };
+            csv(k).map(|bytes| (suffix, bytes))
+        })
+        .collect()
+}

@@ -1,0 +1,12 @@
+//! geardyn's integration tests, in one binary (one link instead of one per file): each module
+//! is one concern, named for it.
+
+mod cli;
+mod lyapunov;
+mod model_numbers;
+mod presets;
+mod properties;
+mod scenario;
+mod solver_accuracy;
+mod ui_app;
+mod ui_screenshot;

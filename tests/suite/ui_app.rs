@@ -1,0 +1,499 @@
+//! The explorer window driven headless through egui_kittest (no display needed): the real
+//! `App`, a fake file dialog, short integration windows. Tests wait for the worker on a
+//! doorbell it rings after every event, never by sleeping.
+
+use std::path::PathBuf;
+use std::sync::{Arc, Condvar, Mutex};
+use std::time::{Duration, Instant};
+
+use egui::accesskit::Role;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::{Harness, SnapshotOptions};
+use geardyn::analysis::{Classification, ContactRegime};
+use geardyn::export::{self, Columns};
+use geardyn::model::UnitSystem;
+use geardyn::scenario::{Key, Scenario, preset};
+use geardyn::schema::Widget;
+use geardyn::simulation::{Quiet, Session, Stage, run};
+use geardyn::ui::controls::format_value;
+use geardyn::ui::dialog::FixedDialog;
+use geardyn::ui::{App, AppOptions, Settings};
+use geardyn::worker::{Event, Progress, RunInfo, Status};
+
+/// A short, quickly integrated variant of a preset (strobe every mesh period).
+fn quick(name: &str, extra: &[&str]) -> Scenario {
+    let mut assignments = vec![
+        "transient_periods=2",
+        "record_periods=8",
+        "lyapunov_periods=0",
+        "steps_per_period=64",
+        "strobe=\"mesh\"",
+    ];
+    assignments.extend_from_slice(extra);
+    preset(name)
+        .and_then(|s| s.with_assignments(&assignments))
+        .expect("a valid test scenario")
+}
+
+fn settings_json(scenario: &Scenario, pace: Option<f64>) -> String {
+    let settings = Settings {
+        scenario_toml: scenario.to_toml(),
+        preset: None,
+        pace,
+        ..Settings::default()
+    };
+    serde_json::to_string(&settings).expect("settings serialise")
+}
+
+/// Counts the worker's events; a test waits on it for the next one.
+#[derive(Default)]
+struct Doorbell {
+    rings: Mutex<u64>,
+    rung: Condvar,
+}
+
+impl Doorbell {
+    fn ring(&self) {
+        if let Ok(mut rings) = self.rings.lock() {
+            *rings += 1;
+        }
+        self.rung.notify_all();
+    }
+
+    fn rings(&self) -> u64 {
+        self.rings.lock().map_or(0, |r| *r)
+    }
+
+    /// Waits until it has rung more than `seen` times (or `limit` passed).
+    fn wait_past(&self, seen: u64, limit: Duration) {
+        if let Ok(rings) = self.rings.lock() {
+            let _ = self.rung.wait_timeout_while(rings, limit, |r| *r <= seen);
+        }
+    }
+}
+
+/// The app in a harness, with its doorbell.
+struct Window {
+    h: Harness<'static, App>,
+    bell: Arc<Doorbell>,
+}
+
+impl Window {
+    fn new(mut options: AppOptions) -> Self {
+        let bell = Arc::new(Doorbell::default());
+        let ringer = bell.clone();
+        options.wake = Some(Arc::new(move || ringer.ring()));
+        let h = Harness::builder()
+            .with_size(egui::vec2(1280.0, 820.0))
+            .build_eframe(move |cc| App::with_options(cc, options));
+        Self { h, bell }
+    }
+
+    fn of(scenario: &Scenario, pace: Option<f64>, dialog: FixedDialog) -> Self {
+        Self::new(AppOptions {
+            dialog: Box::new(dialog),
+            settings_json: Some(settings_json(scenario, pace)),
+            settings_file: None,
+            ..AppOptions::default()
+        })
+    }
+
+    /// Steps frames until `done` holds, waiting for the worker's next event in between.
+    fn pump(&mut self, what: &str, done: impl Fn(&App) -> bool) {
+        let deadline = Instant::now() + Duration::from_secs(90);
+        loop {
+            let seen = self.bell.rings();
+            self.h.step();
+            if done(self.h.state()) {
+                return;
+            }
+            assert!(Instant::now() < deadline, "timed out waiting for {what}");
+            self.bell.wait_past(seen, Duration::from_millis(200));
+        }
+    }
+}
+
+fn has_data(app: &App) -> bool {
+    app.runs().first().is_some_and(|r| !r.tau.is_empty())
+}
+
+fn key(name: &str) -> Key {
+    Key::named(name).expect("a key")
+}
+
+#[test]
+fn toggling_coupled_changes_the_model_the_worker_runs() {
+    let scenario = quick("paper-fig4", &["coupled=true"]);
+    let mut w = Window::of(&scenario, Some(500.0), FixedDialog::default());
+    w.pump("coupled data", has_data);
+    assert_eq!(w.h.state().runs()[0].info.coefficients.meshes.len(), 2);
+    let before = w.h.state().generation();
+
+    w.h.get_by_role_and_label(Role::CheckBox, "Coupled").click();
+    w.h.step();
+    assert!(w.h.state().generation() > before, "the run restarted");
+    assert!(!w.h.state().scenario().params.coupled);
+    w.pump("uncoupled data", |app| {
+        has_data(app) && app.runs()[0].info.coefficients.meshes.len() == 1
+    });
+    let run = &w.h.state().runs()[0];
+    assert_eq!(run.info.observables.len(), 10, "3-DOF uncoupled model");
+    assert!(!run.info.scenario.params.coupled);
+}
+
+#[test]
+fn moving_the_speed_slider_restarts_the_run_and_the_poincare_panel_fills() {
+    let scenario = quick("paper-fig4", &["coupled=false"]);
+    let mut w = Window::of(&scenario, None, FixedDialog::default());
+    w.pump("first data", has_data);
+    let before = w.h.state().generation();
+
+    w.h.get_by_role_and_label(Role::Slider, "Speed Ω")
+        .set_value_accesskit(0.5);
+    w.h.step();
+    assert!(
+        w.h.state().generation() > before,
+        "the slider restarted the run"
+    );
+    assert_eq!(w.h.state().scenario().params.speed, Some(0.5));
+    w.pump("Poincaré points at the new speed", |app| {
+        app.runs().first().is_some_and(|r| {
+            (r.info.coefficients.speed - 0.5).abs() < 1e-9 && r.strobes.len() >= 20
+        }) && app.poincare_points_drawn() >= 20
+    });
+}
+
+#[test]
+fn the_status_strip_shows_the_streamed_runs_analysis() {
+    let scenario = quick("paper-fig4", &["lyapunov_periods=20"]);
+    let mut w = Window::of(&scenario, None, FixedDialog::default());
+    w.pump("the status", |app| {
+        app.runs().first().is_some_and(|r| r.status.is_some())
+    });
+    let status = w.h.state().runs()[0].status.clone().expect("a status");
+    let report = run(&w.h.state().runs()[0].info.scenario, &Quiet).expect("engine run");
+    assert_eq!(status.classification, report.classification());
+    assert_eq!(status.lyapunov_per_period, report.lyapunov_per_period());
+    w.h.step();
+    assert!(
+        w.h.query_by_label_contains("per strobe period (1 mesh period)")
+            .is_some(),
+        "λ is labelled with its period"
+    );
+}
+
+#[test]
+fn exporting_the_time_history_writes_the_engines_own_csv() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path: PathBuf = dir.path().join("history.csv");
+    let scenario = quick("paper-fig4", &["coupled=true"]);
+    let dialog = FixedDialog {
+        save: Some(path.clone()),
+        open: None,
+    };
+    let mut w = Window::of(&scenario, Some(300.0), dialog);
+    w.pump("data", |app| {
+        app.runs().first().is_some_and(|r| r.tau.len() >= 64 * 16)
+    });
+    w.h.get_by_role_and_label(Role::Button, "Pause").click();
+    w.h.step();
+    assert!(w.h.state().paused());
+    // The worker's confirmation comes after every chunk it sent: then all have arrived.
+    w.pump("the worker's pause", App::worker_paused);
+    let len = w.h.state().runs()[0].tau.len();
+    let first_csv = w.h.get_all_by_label("CSV").next().expect("a CSV button");
+    first_csv.click();
+    w.h.step();
+    let written = std::fs::read(&path).expect("the CSV was written");
+
+    // The same window from the engine alone: the live view streams its transient too, so the
+    // engine records exactly as many periods from the start.
+    let run_info = &w.h.state().runs()[0].info;
+    let periods = len / 64;
+    assert_eq!(len % 64, 0, "whole periods were streamed");
+    let engine_scenario = run_info
+        .scenario
+        .with_assignments(&[
+            "transient_periods=0".into(),
+            format!("record_periods={periods}"),
+            "lyapunov_periods=0".into(),
+        ])
+        .expect("valid");
+    let report = run(&engine_scenario, &Quiet).expect("engine run");
+    let values: Vec<&[f64]> = report.history.values.iter().map(Vec::as_slice).collect();
+    let expected = export::history_csv(
+        &Columns::of(&report, UnitSystem::Physical),
+        &report.history.tau,
+        &values,
+    );
+    assert_eq!(w.h.state().settings().units, UnitSystem::Physical);
+    assert_eq!(
+        String::from_utf8_lossy(&written).lines().next(),
+        String::from_utf8_lossy(&expected).lines().next()
+    );
+    assert!(
+        written == expected,
+        "the GUI's CSV differs from export::history_csv"
+    );
+}
+
+/// The keys with a slider, and their labels.
+fn sliders() -> impl Iterator<Item = (Key, &'static str)> {
+    Key::all().filter_map(|k| {
+        let control = k.control()?;
+        matches!(control.widget, Widget::Slider { .. }).then_some((k, control.label))
+    })
+}
+
+#[test]
+fn loading_a_preset_file_sets_every_control() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("custom.toml");
+    let custom = quick("paper-fig3", &[]).with_assignments(&[
+        "speed=0.6",
+        "backlash=37e-6",
+        "mesh_damping=120",
+        "stiffness_amplitude=3.1e7",
+        "transmission_error=12e-6",
+        "input_torque=250",
+        "support_stiffness=2.5e8",
+        "series_terms=6",
+        "alpha=0.55",
+        "pair2_mesh_stiffness=3e8",
+        "pair2_stiffness_amplitude=1e7",
+        "pair2_mesh_damping=40",
+        "pair2_backlash=80e-6",
+        "pair2_transmission_error=5e-6",
+        "steps_per_period=128",
+        "transient_periods=3",
+        "supports=\"rigid\"",
+        "integrator=\"dopri5\"",
+    ]);
+    let custom = custom.expect("valid custom scenario");
+    std::fs::write(&file, custom.to_toml()).expect("write preset");
+    let dialog = FixedDialog {
+        save: None,
+        open: Some(file),
+    };
+    let mut w = Window::of(&quick("paper-fig4", &[]), Some(200.0), dialog);
+    w.h.step();
+    w.h.get_by_role_and_label(Role::Button, "Open preset…")
+        .click();
+    w.h.step();
+    assert_eq!(w.h.state().scenario(), &custom);
+    w.h.get_by_label("Advanced").click();
+    w.h.run_steps(3);
+
+    for (key, label) in sliders() {
+        let node = w.h.get_by_role_and_label(Role::TextInput, label);
+        let shown = node.value().unwrap_or_default();
+        let expected = format_value(key.shown_value(&custom).expect("a value"));
+        assert_eq!(shown, expected, "control {label} ({key})");
+    }
+    // Independent spot checks in display units.
+    let shown = |w: &Window, label: &str| {
+        w.h.get_by_role_and_label(Role::TextInput, label)
+            .value()
+            .unwrap_or_default()
+    };
+    assert_eq!(shown(&w, "Backlash b"), "37");
+    assert_eq!(shown(&w, "Speed Ω"), "0.6");
+    assert_eq!(shown(&w, "Pair 2 backlash b2"), "80");
+    assert_eq!(shown(&w, "Input torque T_in"), "250");
+    let combo = |w: &Window, label: &str| w.h.get_by_role_and_label(Role::ComboBox, label).value();
+    assert_eq!(combo(&w, "Supports").as_deref(), Some("rigid"));
+    assert_eq!(
+        combo(&w, "Integrator").as_deref(),
+        Some("DOPRI5 (adaptive)")
+    );
+    assert_eq!(combo(&w, "Coupling form").as_deref(), Some("Lagrange"));
+    assert_eq!(combo(&w, "Observable").as_deref(), Some("y1g"));
+}
+
+#[test]
+fn every_key_of_the_schema_has_a_control() {
+    let mut w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(settings_json(&quick("paper-fig3", &[]), Some(200.0))),
+        settings_file: None,
+        autostart: false,
+        ..AppOptions::default()
+    });
+    w.h.step();
+    // Opened bottom up, so each header is on screen when it is clicked.
+    w.h.get_by_label("All parameters").click();
+    w.h.run_steps(2);
+    w.h.get_by_label("Advanced").click();
+    w.h.run_steps(2);
+    w.h.get_by_label("Pair 2's own mesh values").click();
+    w.h.run_steps(3);
+    let missing: Vec<&str> = Key::all()
+        .map(|key| key.control().map_or(key.name(), |c| c.label))
+        .filter(|label| w.h.query_all_by_label(label).next().is_none())
+        .collect();
+    assert!(missing.is_empty(), "no control for {missing:?}");
+}
+
+#[test]
+fn a_typed_value_in_all_parameters_sets_its_key_in_si_units() {
+    let mut w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(settings_json(&quick("paper-fig3", &[]), Some(200.0))),
+        settings_file: None,
+        autostart: false,
+        ..AppOptions::default()
+    });
+    w.h.step();
+    w.h.get_by_label("All parameters").click();
+    w.h.run_steps(2);
+    w.h.get_by_role_and_label(Role::TextInput, "mass_1p")
+        .click();
+    w.h.step();
+    w.h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    w.h.get_by_role_and_label(Role::TextInput, "mass_1p")
+        .type_text("0.41");
+    w.h.key_press(egui::Key::Enter);
+    w.h.run_steps(2);
+    assert_eq!(w.h.state().scenario().params.mass_1p, 0.41);
+    assert_eq!(
+        w.h.state().scenario().get(key("mass_1p")),
+        geardyn::schema::Value::Real(0.41)
+    );
+}
+
+#[test]
+fn the_paper_figure_buttons_load_their_presets() {
+    let mut w = Window::of(
+        &quick("paper-fig4", &[]),
+        Some(200.0),
+        FixedDialog::default(),
+    );
+    w.h.step();
+    w.h.get_by_role_and_label(Role::Button, "paper-fig3")
+        .click();
+    w.h.step();
+    let expected = preset("paper-fig3").expect("preset");
+    assert_eq!(w.h.state().scenario(), &expected);
+    assert_eq!(w.h.state().settings().preset.as_deref(), Some("paper-fig3"));
+    w.h.run_steps(2);
+    let speed = key("speed").shown_value(&expected).expect("Ω");
+    assert_eq!(
+        w.h.get_by_role_and_label(Role::TextInput, "Speed Ω")
+            .value(),
+        Some(format_value(speed))
+    );
+}
+
+#[test]
+fn a_bad_typed_value_names_the_field_and_range() {
+    let mut w = Window::of(
+        &quick("paper-fig4", &[]),
+        Some(200.0),
+        FixedDialog::default(),
+    );
+    w.h.step();
+    let before = w.h.state().scenario().clone();
+    for (typed, expected) in [("50000", "[0, 0.01]"), ("fifty", "not a number")] {
+        w.h.get_by_role_and_label(Role::TextInput, "Backlash b")
+            .click();
+        w.h.step();
+        w.h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+        w.h.get_by_role_and_label(Role::TextInput, "Backlash b")
+            .type_text(typed);
+        w.h.key_press(egui::Key::Enter);
+        w.h.run_steps(2);
+        assert_eq!(w.h.state().scenario(), &before, "the scenario is unchanged");
+        let message = w.h.state().messages().last().expect("a message").clone();
+        assert!(message.error);
+        assert!(
+            message.text.contains("Backlash b") && message.text.contains(expected),
+            "{}",
+            message.text
+        );
+    }
+}
+
+#[test]
+fn corrupt_saved_settings_fall_back_to_defaults_with_a_message() {
+    let w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some("{ definitely not json".into()),
+        settings_file: None,
+        autostart: false,
+        ..AppOptions::default()
+    });
+    assert_eq!(w.h.state().settings(), &Settings::default());
+    assert!(
+        w.h.state()
+            .messages()
+            .iter()
+            .any(|m| m.error && m.text.contains("saved settings"))
+    );
+}
+
+/// Feeds the app a deterministic engine run instead of the live worker.
+fn inject_engine_run(h: &mut Harness<'_, App>, scenario: &Scenario) {
+    let mut session = Session::new(scenario).expect("session");
+    session.advance(64 * 40).expect("transient");
+    let chunk = session.record(64 * 48, 1);
+    let info = RunInfo::of_session(
+        "coupled (Lagrange), elastic supports".into(),
+        scenario,
+        &session,
+    );
+    let generation = h.state().generation();
+    let app = h.state_mut();
+    app.apply_event(Event::Started {
+        generation,
+        runs: vec![info],
+        note: None,
+    });
+    app.apply_event(Event::Chunk {
+        generation,
+        run: 0,
+        chunk,
+        progress: Progress {
+            stage: Stage::Free,
+            fraction: 1.0,
+        },
+    });
+    app.apply_event(Event::Status {
+        generation,
+        run: 0,
+        status: Status {
+            classification: Classification::Periodic { period: 1 },
+            lyapunov_per_period: Some((-0.0421, 0.0032)),
+            strobe_meshes: 1,
+            contact: vec![ContactRegime::NoImpact, ContactRegime::NoContact],
+            amplitude: 1.25,
+            observable: scenario.run.observable.clone(),
+            elapsed: Duration::from_millis(120),
+            warnings: Vec::new(),
+        },
+    });
+}
+
+#[test]
+fn main_window_snapshot() {
+    let scenario = quick("paper-fig4", &[]);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 820.0))
+        .with_render_cursor(false)
+        .build_eframe({
+            let options = AppOptions {
+                dialog: Box::new(FixedDialog::default()),
+                settings_json: Some(settings_json(&scenario, None)),
+                settings_file: None,
+                autostart: false,
+                ..AppOptions::default()
+            };
+            move |cc| App::with_options(cc, options)
+        });
+    h.step();
+    inject_engine_run(&mut h, &scenario);
+    h.run_steps(6);
+    h.snapshot_options(
+        "main_window",
+        &SnapshotOptions::new().threshold(1.0).max_failed_pixels(50),
+    );
+}
