@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Instrumented runs of the real window under Xvfb (the numbers in the README's Performance).
-# Needs a release build (cargo build --release), Xvfb and, for drag and soak, xdotool.
+# Needs a release build (cargo build --release; `fill` also cargo build --release --example
+# empty_window), Xvfb and xdotool. The window's instrumentation (GEARDYN_PERF=1) only
+# observes: each measurement sets the window up from outside, with a settings file
+# (`geardyn gui --settings FILE`) and key presses.
 #
-#   benches/window.sh fill            empty-window baseline, then 524 288 samples in view
+#   benches/window.sh fill            empty-window baseline, then both models filling the
+#                                     whole-buffer view, then the full view paused (Space)
 #   benches/window.sh drag [PRESET]   drag the speed slider, then click along it; latencies
 #   benches/window.sh live [SECONDS] [default]
 #                                     both models streaming into the whole-buffer view (or, with
@@ -13,9 +17,7 @@ cd "$(dirname "$0")/.."
 bin=target/release/geardyn
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/geardyn-xdg}"
 mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-# A fresh settings directory: the default layout (controls 340 px wide) the clicks below assume.
-export HOME
-HOME=$(mktemp -d)
+work=$(mktemp -d)
 display=:$((90 + RANDOM % 100))
 Xvfb "$display" -screen 0 1600x1000x24 >/dev/null 2>&1 &
 xvfb=$!
@@ -23,12 +25,32 @@ trap 'kill $xvfb 2>/dev/null || true' EXIT
 export DISPLAY=$display
 sleep 1.5
 
+# A settings file: the default layout, with both models overlaid at full pace and the whole
+# buffer in view (`full`), or the defaults (`default`).
+settings() {
+  if [ "$1" = full ]; then
+    echo '{"overlay": true, "pace": null, "views": {"time_history": {"whole_buffer": true}}}'
+  else
+    echo '{}'
+  fi >"$work/settings.json"
+  echo "$work/settings.json"
+}
+
 case "${1:-fill}" in
   fill)
-    GEARDYN_PERF_FILL=1 timeout 120 "$bin" gui --preset paper-fig4 2>&1 | grep "geardyn perf"
+    echo "baseline (an empty window, examples/empty_window.rs):"
+    GEARDYN_PERF=1 timeout 12 target/release/examples/empty_window 2>&1 | grep "geardyn perf" | tail -1 || true
+    GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 --settings "$(settings full)" >"$work/perf.log" 2>&1 &
+    app=$!
+    sleep 20 # both models fill their buffers (2 × 2^18 samples) at full pace
+    xdotool key space
+    sleep 25
+    kill "$app"
+    echo "full view, worker paused:"
+    grep "geardyn perf" "$work/perf.log" | tail -1
     ;;
   drag)
-    GEARDYN_PERF=1 "$bin" gui --preset "${2:-paper-fig4}" >"$HOME/perf.log" 2>&1 &
+    GEARDYN_PERF=1 "$bin" gui --preset "${2:-paper-fig4}" --settings "$(settings default)" >"$work/perf.log" 2>&1 &
     app=$!
     sleep 4
     # Speed slider of the default layout: y = 209, x from 110.
@@ -39,22 +61,18 @@ case "${1:-fill}" in
     for x in 150 120 170 130 160 140; do xdotool mousemove "$x" 209 click 1; sleep 0.6; done
     sleep 8
     kill "$app"
-    grep "geardyn perf" "$HOME/perf.log" | tail -1
+    grep "geardyn perf" "$work/perf.log" | tail -1
     ;;
   live | soak)
-    GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 >"$HOME/perf.log" 2>&1 &
+    view=full
+    [ "${3:-full}" = default ] && view=default
+    GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 --settings "$(settings "$view")" >"$work/perf.log" 2>&1 &
     app=$!
-    sleep 4
-    if [ "${3:-full}" != default ]; then
-      xdotool mousemove 20 186 click 1 # Overlay coupled + uncoupled
-      sleep 0.5
-      xdotool mousemove 355 66 click 1 # Whole buffer
-    fi
     ;;&
   live)
     sleep "${2:-30}"
     kill "$app"
-    grep "geardyn perf" "$HOME/perf.log"
+    grep "geardyn perf" "$work/perf.log"
     ;;
   soak)
     minutes=${2:-60}
@@ -69,7 +87,7 @@ case "${1:-fill}" in
              END { print "RSS from 10 s on: min " min " KiB, max " max " KiB (" NR - 1 " samples)" }' target/soak-rss.csv
     ;;
   *)
-    echo "usage: benches/window.sh fill | drag [PRESET] | live [SECONDS] | soak [MINUTES]" >&2
+    echo "usage: benches/window.sh fill | drag [PRESET] | live [SECONDS] [default] | soak [MINUTES]" >&2
     exit 2
     ;;
 esac

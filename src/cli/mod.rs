@@ -8,7 +8,7 @@
 mod info;
 mod out;
 mod run;
-mod sweep;
+pub mod sweep;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -17,7 +17,6 @@ use clap::{Args, Parser, Subcommand};
 
 use crate::scenario::{self, Scenario};
 use crate::simulation::{Monitor, Stage};
-use crate::sweep::{Direction, Start};
 
 pub use out::Failure;
 
@@ -45,30 +44,8 @@ pub enum Command {
     Sweep {
         #[command(flatten)]
         input: Input,
-        /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...).
-        #[arg(long, default_value = "speed")]
-        param: String,
-        /// First value.
-        #[arg(long)]
-        from: f64,
-        /// Last value.
-        #[arg(long)]
-        to: f64,
-        /// Number of values.
-        #[arg(long, default_value_t = 200)]
-        steps: usize,
-        /// Transient mesh periods per value (default: the scenario's).
-        #[arg(long)]
-        transient: Option<u32>,
-        /// Recorded mesh periods per value (default: the scenario's).
-        #[arg(long)]
-        record: Option<u32>,
-        /// Sweep direction: up, down or both.
-        #[arg(long, default_value = "up", value_parser = out::choice::<Direction>())]
-        direction: Direction,
-        /// Start of each value: continuation from the previous one, or equilibrium (parallel).
-        #[arg(long, default_value = "continuation", value_parser = out::choice::<Start>())]
-        start: Start,
+        #[command(flatten)]
+        request: sweep::Request,
         /// Output CSV file.
         #[arg(long)]
         out: PathBuf,
@@ -188,29 +165,9 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
         Some(Command::Run { input, out }) => run::run(&input.scenario()?, &out),
         Some(Command::Sweep {
             input,
-            param,
-            from,
-            to,
-            steps,
-            transient,
-            record,
-            direction,
-            start,
+            request,
             out,
-        }) => sweep::sweep(
-            &input.scenario()?,
-            &sweep::Request {
-                param,
-                from,
-                to,
-                steps,
-                transient,
-                record,
-                direction,
-                start,
-            },
-            &out,
-        ),
+        }) => sweep::sweep(&input.scenario()?, &request, &out),
         Some(Command::Info { input, json, keys }) => {
             if keys {
                 info::keys()

@@ -14,23 +14,32 @@ use super::{Failure, Progress, out};
 /// Most values of one sweep.
 const MAX_VALUES: usize = 100_000;
 
-/// What the command line asked for.
+/// What the command line asks a sweep for.
+#[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// The key to vary.
+    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...).
+    #[arg(long, default_value = "speed")]
     pub param: String,
     /// First value.
+    #[arg(long)]
     pub from: f64,
     /// Last value.
+    #[arg(long)]
     pub to: f64,
     /// Number of values.
+    #[arg(long, default_value_t = 200)]
     pub steps: usize,
     /// Transient mesh periods per value (default: the scenario's).
+    #[arg(long)]
     pub transient: Option<u32>,
     /// Recorded mesh periods per value (default: the scenario's).
+    #[arg(long)]
     pub record: Option<u32>,
-    /// Direction.
+    /// Sweep direction: up, down or both.
+    #[arg(long, default_value = "up", value_parser = out::choice::<Direction>())]
     pub direction: Direction,
-    /// Start of each value.
+    /// Start of each value: continuation from the previous one, or equilibrium (parallel).
+    #[arg(long, default_value = "continuation", value_parser = out::choice::<Start>())]
     pub start: Start,
 }
 

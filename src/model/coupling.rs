@@ -1,4 +1,4 @@
-//! Shaft coupling ratio α by mode superposition (MODEL.md §5, paper eqs. 5–10).
+//! Shaft coupling ratio α by mode superposition (docs/model.md §4, paper eqs. 5–10).
 //!
 //! A simply supported shaft of span L loaded at x = c_1 deflects at x as
 //! `y(x) ∝ Σ_r sin(rπc_1/L) sin(rπx/L) / r⁴` (paper eq. 8). The ratio of the deflection at the
@@ -18,7 +18,7 @@ pub struct SeriesTerm {
     pub partial_ratio: f64,
 }
 
-/// The α series term by term for `terms` modes (MODEL.md §5).
+/// The α series term by term for `terms` modes (docs/model.md §4).
 #[must_use]
 pub fn alpha_series(
     span: f64,
@@ -46,7 +46,7 @@ pub fn alpha_series(
         .collect()
 }
 
-/// α with `terms` modes (MODEL.md §5).
+/// α with `terms` modes (docs/model.md §4).
 #[must_use]
 pub fn alpha(span: f64, loaded_position: f64, other_position: f64, terms: u32) -> f64 {
     alpha_series(span, loaded_position, other_position, terms)

@@ -1,4 +1,4 @@
-//! Derived quantities (MODEL.md §3) and the dimensionless coefficients of the equations.
+//! Derived quantities (docs/model.md §2) and the dimensionless coefficients of the equations.
 
 use serde::Serialize;
 
@@ -18,7 +18,7 @@ pub enum Gear {
     G2,
 }
 
-/// Geometry and mass properties in SI units, derived from [`Params`] (MODEL.md §3).
+/// Geometry and mass properties in SI units, derived from [`Params`] (docs/model.md §2).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Geometry {
     /// Transverse pressure angle α_t = atan(tan α_n / cos β_h), rad.
@@ -71,7 +71,7 @@ impl Geometry {
     }
 }
 
-/// Dimensionless coefficients of one mesh (MODEL.md §3–§4): k_i(τ) = κ(1 + Σ ε_h cos(hΩ_iτ)),
+/// Dimensionless coefficients of one mesh (docs/model.md §2–§3): k_i(τ) = κ(1 + Σ ε_h cos(hΩ_iτ)),
 /// e_i(τ) = Σ ẽ_h sin(hΩ_iτ), F_i = k_i f_b(δ_i) + 2ζ δ_i'.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MeshCoefficients {
@@ -89,8 +89,8 @@ pub struct MeshCoefficients {
     pub backlash: f64,
 }
 
-/// The dimensionless system (MODEL.md §3): time τ = ω_n t, lengths in b_c, masses in m_e,
-/// stiffnesses in k_m, forces in k_m b_c. Field names follow MODEL.md's symbols.
+/// The dimensionless system (docs/model.md §2): time τ = ω_n t, lengths in b_c, masses in m_e,
+/// stiffnesses in k_m, forces in k_m b_c. Field names follow the symbols of docs/model.md §2.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Coefficients {
     /// ω_n, rad/s (the time scale).
@@ -124,7 +124,7 @@ pub struct Coefficients {
     pub mb: f64,
     /// m_c = mt2p/m_e.
     pub mc: f64,
-    /// Shaft coupling ratio α (MODEL.md §5).
+    /// Shaft coupling ratio α (docs/model.md §4).
     pub alpha: f64,
     /// β = r2g/r1g.
     pub beta: f64,
@@ -173,7 +173,7 @@ fn gcd(a: u32, b: u32) -> u32 {
     if b == 0 { a } else { gcd(b, a % b) }
 }
 
-/// Ω for the paper's speed ω: ω_out = 100·ω rad/s, Ω = z1g·ω_out/ω_n (MODEL.md §6).
+/// Ω for the paper's speed ω: ω_out = 100·ω rad/s, Ω = z1g·ω_out/ω_n (docs/model.md §5).
 #[must_use]
 pub fn speed_from_paper(paper_speed: f64, teeth_1g: u32, omega_n: f64) -> f64 {
     100.0 * paper_speed * f64::from(teeth_1g) / omega_n

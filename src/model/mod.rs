@@ -1,7 +1,7 @@
-//! The gear models of MODEL.md: parameters, derived quantities, the equations of motion and
+//! The gear models of docs/model.md: parameters, derived quantities, the equations of motion and
 //! their linearisation.
 //!
-//! [`Params`] (SI) → [`Coefficients`] (dimensionless, MODEL.md §3) → [`Model`] (one of four
+//! [`Params`] (SI) → [`Coefficients`] (dimensionless, docs/model.md §2) → [`Model`] (one of four
 //! [`GearTrain`] shapes). Generic code runs on a concrete train through [`with_model!`].
 
 pub mod coupling;
@@ -73,7 +73,7 @@ struct Torsion {
 }
 
 impl Torsion {
-    /// Lagrange form: M_z z'' = [F̃ − F1, −F2] (MODEL.md §4).
+    /// Lagrange form: M_z z'' = [F̃ − F1, −F2] (docs/model.md (M6)).
     fn lagrange(mz: [[f64; 2]; 2], fm: f64) -> Self {
         let inv = invert2(mz);
         Self {
@@ -83,7 +83,7 @@ impl Torsion {
     }
 
     /// Paper form: z1'' = a_p − a_g, z2'' = −F2/m_c − β a_g with a_p = (F̃ − F1)/m_a,
-    /// a_g = (F1 − F̃)/m_b (MODEL.md §4, eq. 11 as printed).
+    /// a_g = (F1 − F̃)/m_b (docs/model.md (M7), eq. 11 as printed).
     fn paper(c: &Coefficients) -> Self {
         let relative = 1.0 / c.ma + 1.0 / c.mb;
         Self {
@@ -93,13 +93,13 @@ impl Torsion {
     }
 }
 
-/// Builds the model of MODEL.md §4 selected by `c.model`, with its static-equilibrium start.
+/// Builds the model of docs/model.md §3 selected by `c.model`, with its static-equilibrium start.
 #[must_use]
 pub fn build(c: &Coefficients) -> Model {
     let elastic = c.model.supports == Supports::Elastic;
     let excitation_period = c.mesh_period() * f64::from(c.common_period_meshes);
     let mesh1 = mesh(&c.meshes[0]);
-    // Static equilibrium (MODEL.md §4): F1 = F̃ at mean stiffness, δ2 = 0, at rest.
+    // Static equilibrium (docs/model.md §3, "Initial state"): F1 = F̃ at mean stiffness, δ2 = 0, at rest.
     let (y1p, y1g) = if elastic {
         (-c.fm / c.ks, c.fm / c.ks)
     } else {
@@ -183,7 +183,7 @@ impl Model {
         with_model!(self, sys => sys.meshes.len())
     }
 
-    /// Static-equilibrium state (MODEL.md §4, initial state).
+    /// Static-equilibrium state (docs/model.md §3, "Initial state").
     #[must_use]
     pub fn equilibrium(&self) -> Vec<f64> {
         with_model!(self, sys => sys.equilibrium.to_vec())

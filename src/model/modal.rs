@@ -1,4 +1,4 @@
-//! Linearised natural frequencies and mode shapes (MODEL.md §4, "Linearized natural
+//! Linearised natural frequencies and mode shapes (docs/model.md §3, (M9), "Linearised natural
 //! frequencies"): b = 0, ε = 0, no damping, so `q'' = −D q` with `D = diag(s) + B·diag(κ)·G`.
 
 use nalgebra::DMatrix;

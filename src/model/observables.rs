@@ -1,6 +1,6 @@
 //! What can be plotted and exported: every coordinate and velocity, the mesh deflections δ_i
 //! (the dynamic transmission error) and their rates, the mesh forces F_i and the dynamic factor
-//! F1/F̃, in dimensionless units (MODEL.md §3) or physical ones (µm, m/s, N, s, Hz).
+//! F1/F̃, in dimensionless units (docs/model.md §2) or physical ones (µm, m/s, N, s, Hz).
 
 use super::{GearTrain, MeshForcing, Model};
 

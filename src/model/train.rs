@@ -1,6 +1,6 @@
 //! The one system behind every gear model: a linear structure with nonlinear mesh forces.
 //!
-//! All models of MODEL.md §4 (uncoupled, coupled Lagrange, coupled paper form; elastic or rigid
+//! All models of docs/model.md §3 (uncoupled, coupled Lagrange, coupled paper form; elastic or rigid
 //! supports) have the form, with coordinates `q` (y1p, y1g, z1, z2 or a subset), meshes `i`:
 //!
 //! ```text
@@ -10,7 +10,7 @@
 //!
 //! where `s` are the support stiffnesses over mass, `B` maps mesh forces to accelerations (M⁻¹Gᵀ
 //! for the Lagrange forms, one-way for the paper's eq. 11), `G` maps coordinates to mesh
-//! deflections and `c` is the static load F̃ over mass. [`super::build`] fills these from MODEL.md;
+//! deflections and `c` is the static load F̃ over mass. [`super::build`] fills these from docs/model.md (M5)–(M7);
 //! this file only evaluates them. The state is `[q, q']`, `N = 2·dim q`, with `NM` meshes.
 
 use crate::solver::{Linearized, LinearizedForcing, OdeSystem, PeriodicForcing};
@@ -50,7 +50,7 @@ pub struct MeshForcing {
     pub error_rate: f64,
 }
 
-/// One mesh: excitation and contact law (MODEL.md §4).
+/// One mesh: excitation and contact law (docs/model.md §3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh {
     /// Mesh frequency Ω_i.
@@ -116,7 +116,7 @@ pub struct GearTrain<const N: usize, const NM: usize> {
     pub meshes: [Mesh; NM],
     /// Period of the whole excitation, τ (pair 1's mesh period times the common multiple).
     pub excitation_period: f64,
-    /// Static-equilibrium state (MODEL.md §4, initial state).
+    /// Static-equilibrium state (docs/model.md §3, "Initial state").
     pub equilibrium: [f64; N],
 }
 

@@ -208,21 +208,24 @@ impl Scenario {
             _ => {}
         }
         let harmonics: f64 = p.stiffness_harmonics.iter().sum();
-        for (key, mean, amplitude) in [
+        let pair2_mean = match p.pair2_mesh_stiffness {
+            Some(k) => ("pair2_mesh_stiffness", k),
+            None => ("mesh_stiffness", p.mesh_stiffness),
+        };
+        let pair2_amplitude = match p.pair2_stiffness_amplitude {
+            Some(k) => ("pair2_stiffness_amplitude", k),
+            None => ("stiffness_amplitude", p.stiffness_amplitude),
+        };
+        for ((amplitude_key, amplitude), (mean_key, mean)) in [
             (
-                "stiffness_amplitude",
-                p.mesh_stiffness,
-                p.stiffness_amplitude,
+                ("stiffness_amplitude", p.stiffness_amplitude),
+                ("mesh_stiffness", p.mesh_stiffness),
             ),
-            (
-                "pair2_stiffness_amplitude",
-                p.pair2_mesh_stiffness.unwrap_or(p.mesh_stiffness),
-                p.pair2_stiffness_amplitude.unwrap_or(p.stiffness_amplitude),
-            ),
+            (pair2_amplitude, pair2_mean),
         ] {
             if amplitude + harmonics >= mean {
                 return conflict(format!(
-                    "{key} = {} N/m plus the harmonics ({} N/m) must stay below the mean stiffness {} N/m, or the mesh stiffness turns negative",
+                    "{amplitude_key} = {} N/m plus stiffness_harmonics ({} N/m in all) must stay below {mean_key} = {} N/m, or the mesh stiffness turns negative",
                     short_number(amplitude),
                     short_number(harmonics),
                     short_number(mean)
@@ -235,7 +238,7 @@ impl Scenario {
         ] {
             if x >= p.bearing_span {
                 return conflict(format!(
-                    "{key} = {} m must lie inside the bearing span (0, {}) m",
+                    "{key} = {} m must lie inside the shaft, below bearing_span = {} m",
                     short_number(x),
                     short_number(p.bearing_span)
                 ));

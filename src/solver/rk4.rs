@@ -31,25 +31,14 @@ impl Node {
             Self::End => 1.0,
         }
     }
-
-    /// Offset in half steps (0, 1, 2): the index into a table at half-step spacing.
-    #[inline(always)]
-    #[must_use]
-    pub fn half_steps(self) -> usize {
-        match self {
-            Self::Start => 0,
-            Self::Middle => 1,
-            Self::End => 2,
-        }
-    }
 }
 
 /// A state RK4 can advance: a vector space with `y + c·k`.
 pub trait Rk4State: Copy {
     /// The zero vector.
     fn zero() -> Self;
-    /// `self + c·k`.
-    fn offset(&self, c: f64, k: &Self) -> Self;
+    /// `out = self + c·k`.
+    fn offset(&self, c: f64, k: &Self, out: &mut Self);
     /// `self += h·(k1 + 2 k2 + 2 k3 + k4)/6` (the classical weights).
     fn combine(&mut self, h: f64, k: [&Self; 4]);
 }
@@ -61,8 +50,10 @@ impl<const N: usize> Rk4State for [f64; N] {
     }
 
     #[inline(always)]
-    fn offset(&self, c: f64, k: &Self) -> Self {
-        std::array::from_fn(|i| self[i] + c * k[i])
+    fn offset(&self, c: f64, k: &Self, out: &mut Self) {
+        for i in 0..N {
+            out[i] = self[i] + c * k[i];
+        }
     }
 
     #[inline(always)]
@@ -94,11 +85,9 @@ impl<const N: usize> Rk4State for WithTangent<N> {
     }
 
     #[inline(always)]
-    fn offset(&self, c: f64, k: &Self) -> Self {
-        Self {
-            y: self.y.offset(c, &k.y),
-            v: self.v.offset(c, &k.v),
-        }
+    fn offset(&self, c: f64, k: &Self, out: &mut Self) {
+        self.y.offset(c, &k.y, &mut out.y);
+        self.v.offset(c, &k.v, &mut out.v);
     }
 
     #[inline(always)]
@@ -114,10 +103,14 @@ impl<const N: usize> Rk4State for WithTangent<N> {
 #[inline(always)]
 pub fn step<S: Rk4State>(y: &mut S, h: f64, mut derivative: impl FnMut(Node, &S, &mut S)) {
     let (mut k1, mut k2, mut k3, mut k4) = (S::zero(), S::zero(), S::zero(), S::zero());
+    let mut stage = S::zero();
     derivative(Node::Start, y, &mut k1);
-    derivative(Node::Middle, &y.offset(0.5 * h, &k1), &mut k2);
-    derivative(Node::Middle, &y.offset(0.5 * h, &k2), &mut k3);
-    derivative(Node::End, &y.offset(h, &k3), &mut k4);
+    y.offset(0.5 * h, &k1, &mut stage);
+    derivative(Node::Middle, &stage, &mut k2);
+    y.offset(0.5 * h, &k2, &mut stage);
+    derivative(Node::Middle, &stage, &mut k3);
+    y.offset(h, &k3, &mut stage);
+    derivative(Node::End, &stage, &mut k4);
     y.combine(h, [&k1, &k2, &k3, &k4]);
 }
 
@@ -209,19 +202,30 @@ impl<const N: usize, S: PeriodicForcing<N>> Rk4Grid<N, S> {
         (2 * (n % self.steps_per_period as u64)) as usize
     }
 
-    /// The tabulated excitation at `node` of the step from grid point `n`.
+    /// The tabulated excitation at the start, middle and end of the step from grid point
+    /// `n`, by [`Node`].
     #[inline(always)]
-    fn forcing_of(&self, j: usize, node: Node) -> &S::Forcing {
-        &self.table[(j + node.half_steps()) % self.table.len()]
+    fn nodes<'a>(&'a self, n: u64) -> impl Fn(Node) -> &'a S::Forcing + 'a {
+        let j = self.half_step_index(n);
+        let (start, middle, end) = (
+            &self.table[j],
+            &self.table[j + 1],
+            &self.table[(j + 2) % self.table.len()],
+        );
+        move |node| match node {
+            Node::Start => start,
+            Node::Middle => middle,
+            Node::End => end,
+        }
     }
 
     /// One step from grid point `n` to `n + 1`, in place.
     #[inline]
     pub fn step(&self, n: u64, y: &mut [f64; N]) {
-        let j = self.half_step_index(n);
+        let forcing = self.nodes(n);
         let sys = &self.system;
         step(y, self.step, |node, x, dx| {
-            sys.rhs_forced(x, self.forcing_of(j, node), dx);
+            sys.rhs_forced(x, forcing(node), dx)
         });
     }
 
@@ -252,10 +256,10 @@ impl<const N: usize, S: LinearizedForcing<N>> Rk4Grid<N, S> {
     /// equations with the tabulated excitation).
     #[inline]
     pub fn step_with_tangent(&self, n: u64, x: &mut WithTangent<N>) {
-        let j = self.half_step_index(n);
+        let forcing = self.nodes(n);
         let sys = &self.system;
         step(x, self.step, |node, s, ds| {
-            let forcing = self.forcing_of(j, node);
+            let forcing = forcing(node);
             sys.rhs_forced(&s.y, forcing, &mut ds.y);
             sys.tangent_forced(&s.y, &s.v, forcing, &mut ds.v);
         });

@@ -16,7 +16,7 @@ use crate::scenario::text::{brief, parse_value};
 use crate::scenario::{Key, PRESETS, Scenario};
 use crate::schema::{Control, Section, Shape, Shown, Value, Widget, short_number};
 
-use super::shared::{Command, Snapshot};
+use super::shared::{Command, Snapshot, buttons};
 
 /// The keys shown in `section`, in schema order, with their controls.
 pub fn keys_in(section: Section) -> impl Iterator<Item = (Key, Control)> {
@@ -100,20 +100,21 @@ impl Controls {
         ui.heading("Presets");
         command.keep(self.preset_picker(ui, snap));
         ui.horizontal(|ui| {
-            if ui
-                .button("Save preset…")
-                .on_hover_text("Save the current parameters as a preset file (.toml)")
-                .clicked()
-            {
-                command = Command::SavePresetFile;
-            }
-            if ui
-                .button("Open preset…")
-                .on_hover_text("Load a preset file (.toml)")
-                .clicked()
-            {
-                command = Command::OpenPresetFile;
-            }
+            command.keep(buttons(
+                ui,
+                [
+                    (
+                        "Save preset…",
+                        "Save the current parameters as a preset file (.toml)",
+                        Command::SavePresetFile,
+                    ),
+                    (
+                        "Open preset…",
+                        "Load a preset file (.toml)",
+                        Command::OpenPresetFile,
+                    ),
+                ],
+            ));
         });
         ui.separator();
 

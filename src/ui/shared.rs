@@ -301,6 +301,17 @@ impl PhaseAxes {
     }
 }
 
+/// A row of buttons, each with its hover text and the command a click gives.
+pub fn buttons<const K: usize>(ui: &mut egui::Ui, row: [(&str, &str, Command); K]) -> Command {
+    let mut command = Command::Nothing;
+    for (label, hint, clicked) in row {
+        if ui.button(label).on_hover_text(hint).clicked() {
+            command = clicked;
+        }
+    }
+    command
+}
+
 /// Data units per screen pixel along x and y of a plot (the phase portrait simplifies in pixels).
 #[must_use]
 pub fn data_per_pixel(transform: &egui_plot::PlotTransform) -> [f64; 2] {

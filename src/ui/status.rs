@@ -5,7 +5,7 @@ use egui::{RichText, Ui};
 
 use crate::analysis::Classification;
 
-use super::shared::{Command, Snapshot, run_color, value_unit};
+use super::shared::{Command, Snapshot, buttons, run_color, value_unit};
 
 /// The status strip.
 #[derive(Default)]
@@ -54,23 +54,18 @@ impl StatusStrip {
         let mut command = Command::Nothing;
         ui.horizontal_wrapped(|ui| {
             let pause = if snap.paused { "Resume" } else { "Pause" };
-            if ui.button(pause).on_hover_text("Pause or resume (space)").clicked() {
-                command = Command::TogglePause;
-            }
-            if ui
-                .button("Reset")
-                .on_hover_text("Restart from the static equilibrium (r)")
-                .clicked()
-            {
-                command = Command::Reset;
-            }
-            if ui
-                .button("Continue")
-                .on_hover_text("Restart from the current state with the current parameters")
-                .clicked()
-            {
-                command = Command::ContinueNow;
-            }
+            command = buttons(
+                ui,
+                [
+                    (pause, "Pause or resume (space)", Command::TogglePause),
+                    ("Reset", "Restart from the static equilibrium (r)", Command::Reset),
+                    (
+                        "Continue",
+                        "Restart from the current state with the current parameters",
+                        Command::ContinueNow,
+                    ),
+                ],
+            );
             ui.separator();
             for (k, run) in snap.runs.iter().enumerate() {
                 let color = match run.status.as_ref().map(|s| s.classification) {

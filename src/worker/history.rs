@@ -227,6 +227,16 @@ impl RunInfo {
         }
     }
 
+    /// The columns of this run's tables in `units` (every observable).
+    #[must_use]
+    pub fn columns(&self, units: crate::model::UnitSystem) -> crate::export::Columns<'_> {
+        crate::export::Columns {
+            observables: &self.observables,
+            scales: self.scales(),
+            units,
+        }
+    }
+
     /// Mesh period of pair 1 (τ).
     #[must_use]
     pub fn mesh_period(&self) -> f64 {

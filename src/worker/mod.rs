@@ -40,7 +40,7 @@ pub type Wake = Arc<dyn Fn() + Send + Sync>;
 /// Where a (re)start begins.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum StartFrom {
-    /// The static equilibrium (MODEL.md §4, initial state).
+    /// The static equilibrium (docs/model.md §3, "Initial state").
     #[default]
     Equilibrium,
     /// The current state of the running sessions ("continue"), when the model keeps its shape.

@@ -1,12 +1,15 @@
 //! geardyn's integration tests, in one binary (one link instead of one per file): each module
 //! is one concern, named for it.
 
+mod atomic;
 mod cli;
+mod edges;
 mod lyapunov;
 mod model_numbers;
 mod presets;
 mod properties;
 mod scenario;
+mod schema;
 mod solver_accuracy;
 mod ui_app;
 mod ui_screenshot;

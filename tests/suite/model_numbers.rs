@@ -1,9 +1,10 @@
-//! Every number of MODEL.md §3–§5, to 5 significant digits.
+//! Every reference number of the specification (the table in docs/model.md §2 and the
+//! natural frequencies of §9), to 5 significant digits.
 
 use geardyn::model::{Coefficients, CouplingForm, Geometry, Params, Supports, build, coupling};
 
-/// Asserts `actual` matches MODEL.md's `expected` (as printed) to 5 significant digits, or to
-/// the last printed digit where MODEL.md prints fewer.
+/// Asserts `actual` matches the reference `expected` (as printed) to 5 significant digits, or to
+/// the last printed digit where the reference prints fewer.
 fn assert_sig5(name: &str, actual: f64, expected: &str) {
     let value: f64 = expected.parse().expect("a number");
     let digits = expected
@@ -18,7 +19,7 @@ fn assert_sig5(name: &str, actual: f64, expected: &str) {
     };
     assert!(
         (actual - value).abs() <= tolerance,
-        "{name}: {actual} differs from MODEL.md's {expected} by more than {tolerance:e}"
+        "{name}: {actual} differs from the reference {expected} by more than {tolerance:e}"
     );
 }
 

@@ -4,7 +4,7 @@ use egui::Ui;
 use egui_plot::PlotPoint;
 
 use crate::analysis::Strobe;
-use crate::export::{self, Columns};
+use crate::export;
 use crate::ui::raster::{RasterTextures, Style};
 use crate::ui::shared::{Command, PhaseAxes, Snapshot, per_run};
 use crate::worker::{Ring, RunHistory};
@@ -72,11 +72,7 @@ impl Panel for Poincare {
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
         per_run_files(snap, |k| {
             let run = &snap.runs[k];
-            let columns = Columns {
-                observables: &run.info.observables,
-                scales: run.info.scales(),
-                units: snap.units,
-            };
+            let columns = run.info.columns(snap.units);
             let strobes = run.strobes.as_slice();
             (!strobes.is_empty())
                 .then(|| export::poincare_csv(&columns, strobes, run.info.strobe_period))

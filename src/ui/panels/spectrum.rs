@@ -5,7 +5,7 @@ use egui::Ui;
 use egui_plot::{PlotPoint, VLine};
 use serde::{Deserialize, Serialize};
 
-use crate::export::{self, Columns};
+use crate::export;
 use crate::ui::shared::{Command, Snapshot, axis_label, value_unit};
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
@@ -64,11 +64,7 @@ impl Panel for SpectrumPanel {
         per_run_files(snap, |k| {
             let (run, spectrum) = (&snap.runs[k], snap.spectra.get(k)?);
             let observable = run.info.observable_index(&snap.scenario.run.observable)?;
-            let columns = Columns {
-                observables: &run.info.observables,
-                scales: run.info.scales(),
-                units: snap.units,
-            };
+            let columns = run.info.columns(snap.units);
             let speed = run.info.coefficients.speed;
             (!spectrum.frequency.is_empty())
                 .then(|| export::spectrum_csv(&columns, observable, spectrum, speed))

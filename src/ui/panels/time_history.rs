@@ -4,7 +4,7 @@
 use egui::Ui;
 use serde::{Deserialize, Serialize};
 
-use crate::export::{self, Columns};
+use crate::export;
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
 use crate::ui::shared::{
@@ -69,11 +69,7 @@ impl Panel for TimeHistory {
         per_run_files(snap, |k| {
             let run = &snap.runs[k];
             let chunk = run.chunk();
-            let columns = Columns {
-                observables: &run.info.observables,
-                scales: run.info.scales(),
-                units: snap.units,
-            };
+            let columns = run.info.columns(snap.units);
             let values: Vec<&[f64]> = chunk.values.iter().map(Vec::as_slice).collect();
             (!chunk.tau.is_empty()).then(|| export::history_csv(&columns, &chunk.tau, &values))
         })
