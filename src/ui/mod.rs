@@ -98,7 +98,7 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
     eframe::run_native(
         "geardyn",
         options,
-        Box::new(move |cc| Ok(Box::new(App::with_options(cc, app_options)))),
+        Box::new(move |cc| Ok(Box::new(App::with_options(&cc.egui_ctx, app_options)))),
     )
     .map_err(|e| LaunchError::Input(format!("no display ({e}): {HEADLESS_HINT}")))?;
     let failure = outcome.lock().ok().and_then(|mut o| o.take());

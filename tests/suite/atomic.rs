@@ -3,7 +3,6 @@
 //! geardyn writes: exports, scenario files, the window's settings, PNGs) and is killed
 //! mid-write; the old file must be intact.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};

@@ -10,6 +10,7 @@ mod presets;
 mod properties;
 mod scenario;
 mod schema;
+mod software_renderer;
 mod solver_accuracy;
 mod ui_app;
 mod ui_screenshot;

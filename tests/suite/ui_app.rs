@@ -20,6 +20,8 @@ use geardyn::ui::dialog::FixedDialog;
 use geardyn::ui::{App, AppOptions, Settings};
 use geardyn::worker::{Event, Progress, RunInfo, Status};
 
+use super::software_renderer::SoftwareRenderer;
+
 /// A short, quickly integrated variant of a preset (strobe every mesh period).
 fn quick(name: &str, extra: &[&str]) -> Scenario {
     let mut assignments = vec![
@@ -72,9 +74,56 @@ impl Doorbell {
     }
 }
 
+/// The app as the harness drives it: made on the first frame, on the harness's context, then
+/// driven as eframe drives it (the logic, then the frame).
+struct Hosted {
+    options: Option<AppOptions>,
+    app: Option<App>,
+}
+
+impl Hosted {
+    fn frame(&mut self, ui: &mut egui::Ui) {
+        let app = match (&mut self.app, self.options.take()) {
+            (Some(app), _) => app,
+            (None, Some(options)) => self.app.insert(App::with_options(ui.ctx(), options)),
+            (None, None) => return,
+        };
+        app.logic(ui.ctx());
+        app.ui(ui, None);
+    }
+
+    fn app(&self) -> &App {
+        self.app.as_ref().expect("made on the first frame")
+    }
+
+    fn app_mut(&mut self) -> &mut App {
+        self.app.as_mut().expect("made on the first frame")
+    }
+}
+
+/// The app in a harness of the default window size.
+fn hosted(options: AppOptions) -> Harness<'static, Hosted> {
+    hosted_with(Harness::<Hosted>::builder(), options)
+}
+
+fn hosted_with(
+    builder: egui_kittest::HarnessBuilder<Hosted>,
+    options: AppOptions,
+) -> Harness<'static, Hosted> {
+    // egui_kittest frames a hosted ui with an 8-point margin: the app gets the window's
+    // default 1280 × 820.
+    builder.with_size(egui::vec2(1296.0, 836.0)).build_ui_state(
+        |ui, hosted: &mut Hosted| hosted.frame(ui),
+        Hosted {
+            options: Some(options),
+            app: None,
+        },
+    )
+}
+
 /// The app in a harness, with its doorbell.
 struct Window {
-    h: Harness<'static, App>,
+    h: Harness<'static, Hosted>,
     bell: Arc<Doorbell>,
 }
 
@@ -83,10 +132,14 @@ impl Window {
         let bell = Arc::new(Doorbell::default());
         let ringer = bell.clone();
         options.wake = Some(Arc::new(move || ringer.ring()));
-        let h = Harness::builder()
-            .with_size(egui::vec2(1280.0, 820.0))
-            .build_eframe(move |cc| App::with_options(cc, options));
-        Self { h, bell }
+        Self {
+            h: hosted(options),
+            bell,
+        }
+    }
+
+    fn app(&self) -> &App {
+        self.h.state().app()
     }
 
     fn of(scenario: &Scenario, pace: Option<f64>, dialog: FixedDialog) -> Self {
@@ -104,7 +157,7 @@ impl Window {
         loop {
             let seen = self.bell.rings();
             self.h.step();
-            if done(self.h.state()) {
+            if done(self.app()) {
                 return;
             }
             assert!(Instant::now() < deadline, "timed out waiting for {what}");
@@ -126,17 +179,17 @@ fn toggling_coupled_changes_the_model_the_worker_runs() {
     let scenario = quick("paper-fig4", &["coupled=true"]);
     let mut w = Window::of(&scenario, Some(500.0), FixedDialog::default());
     w.pump("coupled data", has_data);
-    assert_eq!(w.h.state().runs()[0].info.coefficients.meshes.len(), 2);
-    let before = w.h.state().generation();
+    assert_eq!(w.app().runs()[0].info.coefficients.meshes.len(), 2);
+    let before = w.app().generation();
 
     w.h.get_by_role_and_label(Role::CheckBox, "Coupled").click();
     w.h.step();
-    assert!(w.h.state().generation() > before, "the run restarted");
-    assert!(!w.h.state().scenario().params.coupled);
+    assert!(w.app().generation() > before, "the run restarted");
+    assert!(!w.app().scenario().params.coupled);
     w.pump("uncoupled data", |app| {
         has_data(app) && app.runs()[0].info.coefficients.meshes.len() == 1
     });
-    let run = &w.h.state().runs()[0];
+    let run = &w.app().runs()[0];
     assert_eq!(run.info.observables.len(), 10, "3-DOF uncoupled model");
     assert!(!run.info.scenario.params.coupled);
 }
@@ -146,16 +199,16 @@ fn moving_the_speed_slider_restarts_the_run_and_the_poincare_panel_fills() {
     let scenario = quick("paper-fig4", &["coupled=false"]);
     let mut w = Window::of(&scenario, None, FixedDialog::default());
     w.pump("first data", has_data);
-    let before = w.h.state().generation();
+    let before = w.app().generation();
 
     w.h.get_by_role_and_label(Role::Slider, "Speed Ω")
         .set_value_accesskit(0.5);
     w.h.step();
     assert!(
-        w.h.state().generation() > before,
+        w.app().generation() > before,
         "the slider restarted the run"
     );
-    assert_eq!(w.h.state().scenario().params.speed, Some(0.5));
+    assert_eq!(w.app().scenario().params.speed, Some(0.5));
     w.pump("Poincaré points at the new speed", |app| {
         app.runs().first().is_some_and(|r| {
             (r.info.coefficients.speed - 0.5).abs() < 1e-9 && r.strobes.len() >= 20
@@ -170,8 +223,8 @@ fn the_status_strip_shows_the_streamed_runs_analysis() {
     w.pump("the status", |app| {
         app.runs().first().is_some_and(|r| r.status.is_some())
     });
-    let status = w.h.state().runs()[0].status.clone().expect("a status");
-    let report = run(&w.h.state().runs()[0].info.scenario, &Quiet).expect("engine run");
+    let status = w.app().runs()[0].status.clone().expect("a status");
+    let report = run(&w.app().runs()[0].info.scenario, &Quiet).expect("engine run");
     assert_eq!(status.classification, report.classification());
     assert_eq!(status.lyapunov_per_period, report.lyapunov_per_period());
     w.h.step();
@@ -197,10 +250,10 @@ fn exporting_the_time_history_writes_the_engines_own_csv() {
     });
     w.h.get_by_role_and_label(Role::Button, "Pause").click();
     w.h.step();
-    assert!(w.h.state().paused());
+    assert!(w.app().paused());
     // The worker's confirmation comes after every chunk it sent: then all have arrived.
     w.pump("the worker's pause", App::worker_paused);
-    let len = w.h.state().runs()[0].tau.len();
+    let len = w.app().runs()[0].tau.len();
     let first_csv = w.h.get_all_by_label("CSV").next().expect("a CSV button");
     first_csv.click();
     w.h.step();
@@ -208,7 +261,7 @@ fn exporting_the_time_history_writes_the_engines_own_csv() {
 
     // The same window from the engine alone: the live view streams its transient too, so the
     // engine records exactly as many periods from the start.
-    let run_info = &w.h.state().runs()[0].info;
+    let run_info = &w.app().runs()[0].info;
     let periods = len / 64;
     assert_eq!(len % 64, 0, "whole periods were streamed");
     let engine_scenario = run_info
@@ -226,7 +279,7 @@ fn exporting_the_time_history_writes_the_engines_own_csv() {
         &report.history.tau,
         &values,
     );
-    assert_eq!(w.h.state().settings().units, UnitSystem::Physical);
+    assert_eq!(w.app().settings().units, UnitSystem::Physical);
     assert_eq!(
         String::from_utf8_lossy(&written).lines().next(),
         String::from_utf8_lossy(&expected).lines().next()
@@ -280,7 +333,7 @@ fn loading_a_preset_file_sets_every_control() {
     w.h.get_by_role_and_label(Role::Button, "Open preset…")
         .click();
     w.h.step();
-    assert_eq!(w.h.state().scenario(), &custom);
+    assert_eq!(w.app().scenario(), &custom);
     w.h.get_by_label("Advanced").click();
     w.h.run_steps(3);
 
@@ -354,9 +407,9 @@ fn a_typed_value_in_all_parameters_sets_its_key_in_si_units() {
         .type_text("0.41");
     w.h.key_press(egui::Key::Enter);
     w.h.run_steps(2);
-    assert_eq!(w.h.state().scenario().params.mass_1p, 0.41);
+    assert_eq!(w.app().scenario().params.mass_1p, 0.41);
     assert_eq!(
-        w.h.state().scenario().get(key("mass_1p")),
+        w.app().scenario().get(key("mass_1p")),
         geardyn::schema::Value::Real(0.41)
     );
 }
@@ -373,8 +426,8 @@ fn the_paper_figure_buttons_load_their_presets() {
         .click();
     w.h.step();
     let expected = preset("paper-fig3").expect("preset");
-    assert_eq!(w.h.state().scenario(), &expected);
-    assert_eq!(w.h.state().settings().preset.as_deref(), Some("paper-fig3"));
+    assert_eq!(w.app().scenario(), &expected);
+    assert_eq!(w.app().settings().preset.as_deref(), Some("paper-fig3"));
     w.h.run_steps(2);
     let speed = key("speed").shown_value(&expected).expect("Ω");
     assert_eq!(
@@ -392,7 +445,7 @@ fn a_bad_typed_value_names_the_field_and_range() {
         FixedDialog::default(),
     );
     w.h.step();
-    let before = w.h.state().scenario().clone();
+    let before = w.app().scenario().clone();
     for (typed, expected) in [("50000", "[0, 0.01]"), ("fifty", "not a number")] {
         w.h.get_by_role_and_label(Role::TextInput, "Backlash b")
             .click();
@@ -402,8 +455,8 @@ fn a_bad_typed_value_names_the_field_and_range() {
             .type_text(typed);
         w.h.key_press(egui::Key::Enter);
         w.h.run_steps(2);
-        assert_eq!(w.h.state().scenario(), &before, "the scenario is unchanged");
-        let message = w.h.state().messages().last().expect("a message").clone();
+        assert_eq!(w.app().scenario(), &before, "the scenario is unchanged");
+        let message = w.app().messages().last().expect("a message").clone();
         assert!(message.error);
         assert!(
             message.text.contains("Backlash b") && message.text.contains(expected),
@@ -422,9 +475,9 @@ fn corrupt_saved_settings_fall_back_to_defaults_with_a_message() {
         autostart: false,
         ..AppOptions::default()
     });
-    assert_eq!(w.h.state().settings(), &Settings::default());
+    assert_eq!(w.app().settings(), &Settings::default());
     assert!(
-        w.h.state()
+        w.app()
             .messages()
             .iter()
             .any(|m| m.error && m.text.contains("saved settings"))
@@ -432,7 +485,7 @@ fn corrupt_saved_settings_fall_back_to_defaults_with_a_message() {
 }
 
 /// Feeds the app a deterministic engine run instead of the live worker.
-fn inject_engine_run(h: &mut Harness<'_, App>, scenario: &Scenario) {
+fn inject_engine_run(h: &mut Harness<'_, Hosted>, scenario: &Scenario) {
     let mut session = Session::new(scenario).expect("session");
     session.advance(64 * 40).expect("transient");
     let chunk = session.record(64 * 48, 1);
@@ -441,8 +494,8 @@ fn inject_engine_run(h: &mut Harness<'_, App>, scenario: &Scenario) {
         scenario,
         &session,
     );
-    let generation = h.state().generation();
-    let app = h.state_mut();
+    let generation = h.state().app().generation();
+    let app = h.state_mut().app_mut();
     app.apply_event(Event::Started {
         generation,
         runs: vec![info],
@@ -476,19 +529,17 @@ fn inject_engine_run(h: &mut Harness<'_, App>, scenario: &Scenario) {
 #[test]
 fn main_window_snapshot() {
     let scenario = quick("paper-fig4", &[]);
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 820.0))
+    let options = AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(settings_json(&scenario, None)),
+        settings_file: None,
+        autostart: false,
+        ..AppOptions::default()
+    };
+    let builder = Harness::<Hosted>::builder()
         .with_render_cursor(false)
-        .build_eframe({
-            let options = AppOptions {
-                dialog: Box::new(FixedDialog::default()),
-                settings_json: Some(settings_json(&scenario, None)),
-                settings_file: None,
-                autostart: false,
-                ..AppOptions::default()
-            };
-            move |cc| App::with_options(cc, options)
-        });
+        .renderer(SoftwareRenderer::default());
+    let mut h = hosted_with(builder, options);
     h.step();
     inject_engine_run(&mut h, &scenario);
     h.run_steps(6);

@@ -120,12 +120,13 @@ impl App {
     /// The window's app: rfd dialogs, the user's settings file.
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        Self::with_options(cc, AppOptions::default())
+        Self::with_options(&cc.egui_ctx, AppOptions::default())
     }
 
-    /// The app with injected dialogs, settings and start-up options.
+    /// The app on `ctx` with injected dialogs, settings and start-up options (the window passes
+    /// eframe's context, the tests egui_kittest's).
     #[must_use]
-    pub fn with_options(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Self {
+    pub fn with_options(ctx: &egui::Context, options: AppOptions) -> Self {
         let stored = options
             .settings_json
             .clone()
@@ -148,10 +149,10 @@ impl App {
             }
         }
         let scenario = Scenario::from_toml(&settings.scenario_toml, "settings").unwrap_or_default();
-        let ctx = cc.egui_ctx.clone();
+        let repaint = ctx.clone();
         let wake = options.wake.clone();
         let worker = Worker::spawn(move || {
-            ctx.request_repaint();
+            repaint.request_repaint();
             if let Some(wake) = &wake {
                 wake();
             }
@@ -188,7 +189,7 @@ impl App {
                 && app.settings.show_bifurcation
                 && let Some(spec) = app.panels.bifurcation.settings.spec()
             {
-                app.apply(&cc.egui_ctx, Command::ComputeSweep(spec));
+                app.apply(ctx, Command::ComputeSweep(spec));
             }
         }
         app
@@ -427,8 +428,10 @@ fn snapshot<'a>(
     }
 }
 
-impl eframe::App for App {
-    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+impl App {
+    /// A frame's work outside drawing: the worker's events, the spectra, the shortcuts, a
+    /// capture in progress, the instrumentation's report.
+    pub fn logic(&mut self, ctx: &egui::Context) {
         self.apply_style(ctx);
         self.drain(ctx);
         self.live.refresh_spectra(&self.scenario);
@@ -443,8 +446,10 @@ impl eframe::App for App {
         }
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
-        self.perf.frame_start(frame.info().cpu_usage);
+    /// Draws a frame and applies its commands; `frame_time` is eframe's time of the previous
+    /// frame (for the instrumentation).
+    pub fn ui(&mut self, ui: &mut egui::Ui, frame_time: Option<f32>) {
+        self.perf.frame_start(frame_time);
         self.frame += 1;
         let ctx = ui.ctx().clone();
         let commands = self.layout(ui);
@@ -460,13 +465,28 @@ impl eframe::App for App {
         self.perf.frame_end(self.panels.time_history.drawn.1, shown);
     }
 
-    fn save(&mut self, _storage: &mut dyn eframe::Storage) {
+    /// Saves the settings to their file, whole or not at all.
+    pub fn save_settings(&mut self) {
         self.settings.views = self.panels.views();
         if let Some(file) = &self.settings_file
             && let Err(e) = file.save(&self.settings)
         {
             self.note(format!("cannot save the settings: {e}"), true);
         }
+    }
+}
+
+impl eframe::App for App {
+    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        App::logic(self, ctx);
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        App::ui(self, ui, frame.info().cpu_usage);
+    }
+
+    fn save(&mut self, _storage: &mut dyn eframe::Storage) {
+        self.save_settings();
     }
 
     fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
