@@ -6,6 +6,7 @@
 
 mod commands;
 mod export;
+mod layout;
 mod live;
 pub mod screenshot;
 pub mod settings;
@@ -288,117 +289,6 @@ impl App {
             ctx.set_theme(egui::Theme::Dark);
             ctx.set_zoom_factor(1.0);
         }
-    }
-
-    /// Draws every panel and returns their commands.
-    fn layout(&mut self, ui: &mut egui::Ui) -> Vec<Command> {
-        let mut commands = vec![
-            egui::Panel::top("toolbar")
-                .show(ui, |ui| {
-                    toolbar::toolbar(ui, &self.settings, &self.scenario)
-                })
-                .inner,
-        ];
-        let Self {
-            side,
-            panels,
-            panel_rects,
-            settings,
-            scenario,
-            live,
-            messages,
-            worker,
-            ..
-        } = self;
-        let snap = snapshot(settings, scenario, live, messages, worker.generation());
-        commands.push(
-            egui::Panel::bottom("status")
-                .show(ui, |ui| side.status.ui(ui, &snap))
-                .inner,
-        );
-        commands.push(
-            egui::Panel::left("controls")
-                .resizable(true)
-                .default_size(340.0)
-                // Narrower, a slider row's label and slider would overlap.
-                .size_range(300.0..=560.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .show(ui, |ui| side.controls.ui(ui, &snap))
-                        .inner
-                })
-                .inner,
-        );
-        if settings.show_teaching {
-            egui::Panel::right("teaching")
-                .resizable(true)
-                .default_size(420.0)
-                .show(ui, |ui| side.teaching.ui(ui));
-        }
-        let bifurcation = settings.show_bifurcation;
-        commands.push(
-            egui::CentralPanel::default()
-                .show(ui, |ui| panels.layout(ui, &snap, bifurcation, panel_rects))
-                .inner,
-        );
-        if settings.show_help {
-            let mut open = true;
-            egui::Window::new("Help")
-                .open(&mut open)
-                .default_width(420.0)
-                .show(ui.ctx(), |ui| side.help.ui(ui));
-            if !open {
-                commands.push(Command::ShowHelp(false));
-            }
-        }
-        commands
-    }
-
-    /// Advances the screenshot mode or a PNG capture: request it when due, finish it when
-    /// the image has arrived.
-    fn drive_capture(&mut self, ctx: &egui::Context) {
-        let due = match &self.screenshot_mode {
-            // After the frames, once the analysis has arrived (or after a long wait).
-            Some(mode) => {
-                let runs = &self.live.runs;
-                let analysed = !runs.is_empty()
-                    && runs
-                        .iter()
-                        .all(|r| r.status.is_some() || r.diverged.is_some())
-                    && !self.live.sweep.running;
-                let waited = self.perf.since_launch() > SCREENSHOT_WAIT;
-                self.frame >= u64::from(mode.frames) && (analysed || waited)
-            }
-            None => true,
-        };
-        let Some(capture) = &mut self.capture else {
-            return;
-        };
-        if due {
-            capture.request(ctx);
-        }
-        if let Some(result) = capture.finished() {
-            let path = capture.path().display().to_string();
-            self.capture = None;
-            match result {
-                Ok(()) => self.note(format!("saved {path}"), false),
-                Err(e) => {
-                    self.note(format!("screenshot failed: {e}"), true);
-                    if let Some(mode) = &self.screenshot_mode
-                        && let Ok(mut outcome) = mode.outcome.lock()
-                    {
-                        *outcome = Some(format!("screenshot failed: {e}"));
-                    }
-                }
-            }
-            if self.screenshot_mode.is_some() {
-                if self.perf.enabled {
-                    eprintln!("{}", self.perf.report());
-                }
-                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-            }
-        }
-        ctx.request_repaint();
     }
 }
 

@@ -6,6 +6,8 @@ use std::sync::{Arc, Mutex};
 
 use crate::files;
 
+use super::{App, SCREENSHOT_WAIT};
+
 /// A PNG being captured.
 pub struct Capture {
     path: PathBuf,
@@ -90,4 +92,53 @@ pub fn save_png(image: &egui::ColorImage, path: &Path) -> Result<(), String> {
         .write_to(&mut bytes, image::ImageFormat::Png)
         .map_err(|e| e.to_string())?;
     files::write_atomic(path, bytes.get_ref()).map_err(|e| e.to_string())
+}
+
+impl App {
+    /// Advances the screenshot mode or a PNG capture: request it when due, finish it when
+    /// the image has arrived.
+    pub(super) fn drive_capture(&mut self, ctx: &egui::Context) {
+        let due = match &self.screenshot_mode {
+            // After the frames, once the analysis has arrived (or after a long wait).
+            Some(mode) => {
+                let runs = &self.live.runs;
+                let analysed = !runs.is_empty()
+                    && runs
+                        .iter()
+                        .all(|r| r.status.is_some() || r.diverged.is_some())
+                    && !self.live.sweep.running;
+                let waited = self.perf.since_launch() > SCREENSHOT_WAIT;
+                self.frame >= u64::from(mode.frames) && (analysed || waited)
+            }
+            None => true,
+        };
+        let Some(capture) = &mut self.capture else {
+            return;
+        };
+        if due {
+            capture.request(ctx);
+        }
+        if let Some(result) = capture.finished() {
+            let path = capture.path().display().to_string();
+            self.capture = None;
+            match result {
+                Ok(()) => self.note(format!("saved {path}"), false),
+                Err(e) => {
+                    self.note(format!("screenshot failed: {e}"), true);
+                    if let Some(mode) = &self.screenshot_mode
+                        && let Ok(mut outcome) = mode.outcome.lock()
+                    {
+                        *outcome = Some(format!("screenshot failed: {e}"));
+                    }
+                }
+            }
+            if self.screenshot_mode.is_some() {
+                if self.perf.enabled {
+                    eprintln!("{}", self.perf.report());
+                }
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+        }
+        ctx.request_repaint();
+    }
 }

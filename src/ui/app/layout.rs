@@ -1,0 +1,71 @@
+//! The frame's layout: the toolbar, the status strip, the controls, the teaching panel, the
+//! plot panels and the help window, each returning its command.
+
+use super::super::shared::Command;
+use super::{App, snapshot, toolbar};
+
+impl App {
+    /// Draws every panel and returns their commands.
+    pub(super) fn layout(&mut self, ui: &mut egui::Ui) -> Vec<Command> {
+        let mut commands = vec![
+            egui::Panel::top("toolbar")
+                .show(ui, |ui| {
+                    toolbar::toolbar(ui, &self.settings, &self.scenario)
+                })
+                .inner,
+        ];
+        let Self {
+            side,
+            panels,
+            panel_rects,
+            settings,
+            scenario,
+            live,
+            messages,
+            worker,
+            ..
+        } = self;
+        let snap = snapshot(settings, scenario, live, messages, worker.generation());
+        commands.push(
+            egui::Panel::bottom("status")
+                .show(ui, |ui| side.status.ui(ui, &snap))
+                .inner,
+        );
+        commands.push(
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(340.0)
+                // Narrower, a slider row's label and slider would overlap.
+                .size_range(300.0..=560.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .show(ui, |ui| side.controls.ui(ui, &snap))
+                        .inner
+                })
+                .inner,
+        );
+        if settings.show_teaching {
+            egui::Panel::right("teaching")
+                .resizable(true)
+                .default_size(420.0)
+                .show(ui, |ui| side.teaching.ui(ui));
+        }
+        let bifurcation = settings.show_bifurcation;
+        commands.push(
+            egui::CentralPanel::default()
+                .show(ui, |ui| panels.layout(ui, &snap, bifurcation, panel_rects))
+                .inner,
+        );
+        if settings.show_help {
+            let mut open = true;
+            egui::Window::new("Help")
+                .open(&mut open)
+                .default_width(420.0)
+                .show(ui.ctx(), |ui| side.help.ui(ui));
+            if !open {
+                commands.push(Command::ShowHelp(false));
+            }
+        }
+        commands
+    }
+}
