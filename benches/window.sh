@@ -25,14 +25,14 @@ trap 'kill $xvfb 2>/dev/null || true' EXIT
 export DISPLAY=$display
 sleep 1.5
 
-# A settings file: the default layout, with both models overlaid at full pace and the whole
-# buffer in view (`full`), or the defaults (`default`).
+# A settings file: the default layout, with both models overlaid and the whole buffer in view
+# (`full`; `fill` also at full pace instead of 5000 mesh periods/s), or the defaults.
 settings() {
-  if [ "$1" = full ]; then
-    echo '{"overlay": true, "pace": null, "views": {"time_history": {"whole_buffer": true}}}'
-  else
-    echo '{}'
-  fi >"$work/settings.json"
+  case "$1" in
+    fill) echo '{"overlay": true, "pace": null, "views": {"time_history": {"whole_buffer": true}}}' ;;
+    full) echo '{"overlay": true, "views": {"time_history": {"whole_buffer": true}}}' ;;
+    *) echo '{}' ;;
+  esac >"$work/settings.json"
   echo "$work/settings.json"
 }
 
@@ -40,14 +40,20 @@ case "${1:-fill}" in
   fill)
     echo "baseline (an empty window, examples/empty_window.rs):"
     GEARDYN_PERF=1 timeout 12 target/release/examples/empty_window 2>&1 | grep "geardyn perf" | tail -1 || true
-    GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 --settings "$(settings full)" >"$work/perf.log" 2>&1 &
+    GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 --settings "$(settings fill)" >"$work/perf.log" 2>&1 &
     app=$!
     sleep 20 # both models fill their buffers (2 × 2^18 samples) at full pace
-    xdotool key space
-    sleep 25
+    # Pause (Space) with the keyboard focus on the window (Xvfb has no window manager).
+    xdotool search --name "geardyn: gear transmission explorer" windowfocus --sync key space
+    sleep 1
+    before=$(grep -c "geardyn perf" "$work/perf.log" || true)
+    # A paused window draws only when something happens: a key that does nothing (Shift), with
+    # the pointer outside the window, gives the frames (300 of them make a report line).
+    xdotool mousemove 1590 990
+    for i in $(seq 0 400); do xdotool key shift; sleep 0.02; done
     kill "$app"
     echo "full view, worker paused:"
-    grep "geardyn perf" "$work/perf.log" | tail -1
+    grep "geardyn perf" "$work/perf.log" | tail -n +$((before + 1)) | tail -1
     ;;
   drag)
     GEARDYN_PERF=1 "$bin" gui --preset "${2:-paper-fig4}" --settings "$(settings default)" >"$work/perf.log" 2>&1 &
