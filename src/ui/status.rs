@@ -40,12 +40,23 @@ pub fn status_text(run: &crate::worker::RunHistory, units: crate::model::UnitSys
         let (factor, unit) = value_unit(&scales, run.info.observables[i].quantity, units);
         let unit = if unit == "um" { "µm" } else { unit };
         parts.push(format!(
-            "{} p-p {:.4} {unit}",
+            "{} p-p {} {unit}",
             status.observable,
-            status.amplitude * factor
+            significant(status.amplitude * factor, 4)
         ));
     }
     parts.join(" · ")
+}
+
+/// `value` with `digits` significant digits (no exponent: amplitudes stay readable).
+fn significant(value: f64, digits: i32) -> String {
+    let magnitude = if value == 0.0 || !value.is_finite() {
+        0
+    } else {
+        value.abs().log10().floor() as i32
+    };
+    let decimals = (digits - 1 - magnitude).clamp(0, 12) as usize;
+    format!("{value:.decimals$}")
 }
 
 impl StatusStrip {
