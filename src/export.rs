@@ -38,7 +38,8 @@ impl Columns<'_> {
     }
 
     /// Headers with units and the display factor of each observable.
-    fn headers(&self) -> (Vec<String>, Vec<f64>) {
+    #[must_use]
+    pub fn headers(&self) -> (Vec<String>, Vec<f64>) {
         self.observables
             .iter()
             .map(|o| {
@@ -54,11 +55,20 @@ impl Columns<'_> {
 /// A CSV table as text: a header row, then rows of numbers.
 #[must_use]
 pub fn csv_text(headers: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Vec<u8> {
+    csv_rows(
+        headers,
+        rows.map(|row| row.iter().map(|v| format!("{v:.10e}")).collect()),
+    )
+}
+
+/// A CSV table as text: a header row, then rows of fields.
+#[must_use]
+pub fn csv_rows(headers: &[String], rows: impl Iterator<Item = Vec<String>>) -> Vec<u8> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     // Writing into a Vec cannot fail.
     let _ = writer.write_record(headers);
     for row in rows {
-        let _ = writer.write_record(row.iter().map(|v| format!("{v:.10e}")));
+        let _ = writer.write_record(row);
     }
     writer.into_inner().unwrap_or_default()
 }

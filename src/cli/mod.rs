@@ -5,6 +5,7 @@
 //! value, a file, an output path), 3 the run diverged (files are still written,
 //! `classification = "diverged"`).
 
+mod continuation;
 mod info;
 mod out;
 mod run;
@@ -47,6 +48,16 @@ pub enum Command {
         #[command(flatten)]
         request: sweep::Request,
         /// Output CSV file.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Periodic orbits followed in one parameter: stability, folds, period doubling, grazing.
+    Continue {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        request: continuation::Request,
+        /// Output CSV file (the special points go to the same name with .json).
         #[arg(long)]
         out: PathBuf,
     },
@@ -168,6 +179,11 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             request,
             out,
         }) => sweep::sweep(&input.scenario()?, &request, &out),
+        Some(Command::Continue {
+            input,
+            request,
+            out,
+        }) => continuation::run(&input.scenario()?, &request, &out),
         Some(Command::Info { input, json, keys }) => {
             if keys {
                 info::keys()

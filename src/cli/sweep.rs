@@ -44,7 +44,7 @@ pub struct Request {
 }
 
 /// The swept key: a real-valued one.
-fn swept_key(name: &str) -> Result<Key, Failure> {
+pub(super) fn swept_key(name: &str) -> Result<Key, Failure> {
     let key = Key::named(name).map_err(|e| Failure::Input(format!("--param: {e}")))?;
     if key.shape() != Shape::Real {
         return Err(Failure::Input(format!(

@@ -32,11 +32,19 @@ pub fn backlash(x: f64, b: f64) -> f64 {
 }
 
 /// Slope of [`backlash`]: 1 in contact, 0 inside the gap (1 everywhere when b = 0, where
-/// f_b is the identity).
+/// f_b is the identity). On a contact boundary (|x| = b, where an integrator that locates the
+/// kinks ends its steps) the slope is the one on the side the motion goes to: `rate` (x') away
+/// from the gap means contact. The variational equations then stay exact across the kink.
 #[inline(always)]
 #[must_use]
-pub fn backlash_slope(x: f64, b: f64) -> f64 {
-    if x.abs() >= b { 1.0 } else { 0.0 }
+pub fn backlash_slope(x: f64, rate: f64, b: f64) -> f64 {
+    let gap = x.abs() - b;
+    let boundary = 1e-9 * b;
+    if b == 0.0 || gap > boundary || (gap >= -boundary && x * rate > 0.0) {
+        1.0
+    } else {
+        0.0
+    }
 }
 
 /// One mesh's time-varying excitation at an instant.
@@ -231,14 +239,15 @@ impl<const N: usize, const NM: usize> LinearizedForcing<N> for GearTrain<N, NM> 
     ) {
         let n = Self::COORDINATES;
         let forces: [f64; NM] = std::array::from_fn(|i| {
-            let deflection = self.mesh_state(i, y, &forcing[i]).deflection;
+            let state = self.mesh_state(i, y, &forcing[i]);
             let (mut d, mut r) = (0.0, 0.0);
             for j in 0..n {
                 d += self.gap_map[i][j] * v[j];
                 r += self.gap_map[i][j] * v[n + j];
             }
             let mesh = &self.meshes[i];
-            forcing[i].stiffness * backlash_slope(deflection, mesh.backlash) * d + mesh.damping * r
+            forcing[i].stiffness * backlash_slope(state.deflection, state.rate, mesh.backlash) * d
+                + mesh.damping * r
         });
         self.accelerations(v, &forces, false, dv);
     }

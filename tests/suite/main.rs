@@ -4,8 +4,10 @@
 mod atomic;
 mod cli;
 mod edges;
+mod linear;
 mod lyapunov;
 mod model_numbers;
+mod orbits;
 mod presets;
 mod properties;
 mod scenario;

@@ -6,8 +6,9 @@ use geardyn::scenario::{Integrator, RunSettings};
 use geardyn::simulation::Integration;
 use geardyn::solver::dopri5::{Dopri5, Tolerances, fixed_step};
 use geardyn::solver::rk4::rk4_integrate;
-use geardyn::solver::{Linearized, OdeSystem, PeriodicForcing};
-use nalgebra::{Complex, DMatrix, DVector};
+use geardyn::solver::{OdeSystem, PeriodicForcing};
+
+use super::linear::{Steady, linear};
 
 /// y' = −3t² e^y, y(0) = 0: y(t) = −ln(1 + t³).
 struct Cubic;
@@ -131,97 +132,11 @@ fn events_land_on_the_backlash_boundaries() {
     assert!(solver.stats().events >= 11, "{:?}", solver.stats());
 }
 
-fn linear(params: Params) -> Params {
-    Params {
-        backlash: 0.0,
-        stiffness_amplitude: 0.0,
-        mesh_damping: 1625.0,
-        speed: Some(0.5),
-        paper_speed: None,
-        ..params
-    }
-}
-
-/// Constant Jacobian J, static part c and, per mesh i, the forcing `u_i sin Ω_iτ + w_i cos Ω_iτ`
-/// of a linear train (each mesh's share found with the other meshes' error switched off).
-/// Static part and per-mesh (Ω_i, u_i, w_i) of a linear train's forcing.
-type Forcing = (DVector<f64>, Vec<(f64, DVector<f64>, DVector<f64>)>);
-
-fn linear_parts<const N: usize, const NM: usize>(
-    sys: &GearTrain<N, NM>,
-) -> (DMatrix<f64>, Forcing) {
-    let jacobian = DMatrix::from_fn(N, N, |i, j| {
-        let mut v = [0.0; N];
-        v[j] = 1.0;
-        let mut dv = [0.0; N];
-        sys.tangent(0.0, &sys.equilibrium, &v, &mut dv);
-        dv[i]
-    });
-    let rhs_at = |system: &GearTrain<N, NM>, tau: f64| {
-        let mut dy = [0.0; N];
-        system.rhs(tau, &[0.0; N], &mut dy);
-        DVector::from_column_slice(&dy)
-    };
-    let mut unexcited = sys.clone();
-    unexcited
-        .meshes
-        .iter_mut()
-        .for_each(|m| m.error_harmonics.clear());
-    let constant = rhs_at(&unexcited, 0.0);
-    let harmonics = (0..NM)
-        .map(|i| {
-            let mut alone = sys.clone();
-            for (k, mesh) in alone.meshes.iter_mut().enumerate() {
-                if k != i {
-                    mesh.error_harmonics.clear();
-                }
-            }
-            let omega = alone.meshes[i].frequency;
-            let quarter = 0.5 * std::f64::consts::PI / omega;
-            let (r0, r_quarter, r_half) = (
-                rhs_at(&alone, 0.0),
-                rhs_at(&alone, quarter),
-                rhs_at(&alone, 2.0 * quarter),
-            );
-            let cosine = (&r0 - &r_half) * 0.5;
-            let sine = &r_quarter - (&r0 + &r_half) * 0.5;
-            (omega, sine, cosine)
-        })
-        .collect();
-    (jacobian, (constant, harmonics))
-}
-
 /// Max relative deviation of the integrated steady state from the closed form over one
 /// excitation period.
 fn steady_state_error<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>) -> f64 {
-    let (jacobian, (constant, harmonics)) = linear_parts(sys);
-    let mean = -jacobian
-        .clone()
-        .lu()
-        .solve(&constant)
-        .expect("J is invertible");
-    // (iΩ − J) Y = w − i u, so that u sin + w cos = Re[(w − iu) e^{iΩτ}]; one Y per mesh.
-    let responses: Vec<(f64, DVector<Complex<f64>>)> = harmonics
-        .iter()
-        .map(|(omega, sine, cosine)| {
-            let lhs = DMatrix::<Complex<f64>>::from_fn(N, N, |i, j| {
-                Complex::new(-jacobian[(i, j)], if i == j { *omega } else { 0.0 })
-            });
-            let rhs = DVector::<Complex<f64>>::from_fn(N, |i, _| Complex::new(cosine[i], -sine[i]));
-            (*omega, lhs.lu().solve(&rhs).expect("not at resonance"))
-        })
-        .collect();
-    let closed_form = |tau: f64| -> Vec<f64> {
-        (0..N)
-            .map(|i| {
-                mean[i]
-                    + responses
-                        .iter()
-                        .map(|(w, y)| (y[i] * Complex::new(0.0, w * tau).exp()).re)
-                        .sum::<f64>()
-            })
-            .collect()
-    };
+    let steady = Steady::of(sys);
+    let jacobian = &steady.jacobian;
     // Integrate until the slowest mode has decayed by e^-25.
     let slowest = jacobian
         .complex_eigenvalues()
@@ -237,15 +152,12 @@ fn steady_state_error<const N: usize, const NM: usize>(sys: &GearTrain<N, NM>) -
     let mut run = Integration::new(sys.clone(), &settings, sys.equilibrium, 0);
     run.advance(512 * transient_periods, |_, _| {})
         .expect("bounded");
-    let scale = responses
-        .iter()
-        .flat_map(|(_, y)| y.iter().map(|a| a.norm()))
-        .fold(0.0, f64::max);
+    let scale = steady.scale();
     let step = run.step_size();
     let cycle = (sys.excitation_period / step).round() as u64;
     let mut worst = 0.0_f64;
     run.advance(cycle, |n, y| {
-        let exact = closed_form(n as f64 * step);
+        let exact = steady.at(n as f64 * step);
         for i in 0..N {
             worst = worst.max((y[i] - exact[i]).abs() / scale);
         }

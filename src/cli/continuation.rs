@@ -1,0 +1,277 @@
+//! `geardyn continue`: periodic orbits followed in one parameter, with their stability and
+//! special points; one CSV row per branch point and a JSON file of the special points.
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::export::{Columns, csv_rows};
+use crate::model::observables::{Dimension, Scales};
+use crate::model::{Coefficients, build};
+use crate::orbits::{Branch, ContinuationSpec, OrbitError, Special, continue_range};
+use crate::scenario::Scenario;
+use crate::schema::short_number;
+
+use super::sweep::swept_key;
+use super::{Failure, Progress, out};
+
+/// What the command line asks a continuation for.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Request {
+    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...).
+    #[arg(long, default_value = "speed")]
+    pub param: String,
+    /// Where to start: the orbit a run settles on there.
+    #[arg(long)]
+    pub from: f64,
+    /// Where the branch heads for.
+    #[arg(long)]
+    pub to: f64,
+    /// Period of the start orbit, in excitation periods.
+    #[arg(long, default_value_t = 1)]
+    pub period: u32,
+    /// Most points per branch.
+    #[arg(long, default_value_t = 300)]
+    pub max_points: usize,
+    /// First step, in the key's units (default: 1/100 of the range).
+    #[arg(long)]
+    pub step: Option<f64>,
+}
+
+/// Most points per branch.
+const MAX_POINTS: usize = 100_000;
+
+/// Continues the orbit a run settles on at `request.from` and writes `path` (CSV) and its
+/// `.json` beside it.
+///
+/// # Errors
+/// Bad input, no orbit at the start, an unwritable path (exit 2).
+pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
+    let key = swept_key(&request.param)?;
+    if !(2..=MAX_POINTS).contains(&request.max_points) {
+        return Err(Failure::Input(format!(
+            "--max-points = {} is outside the allowed range [2, {MAX_POINTS}]",
+            request.max_points
+        )));
+    }
+    if !(1..=64).contains(&request.period) {
+        return Err(Failure::Input(format!(
+            "--period = {} is outside the allowed range [1, 64]",
+            request.period
+        )));
+    }
+    let base = scenario
+        .with_value(key, request.from)
+        .map_err(Failure::input)?;
+    scenario
+        .with_value(key, request.to)
+        .map_err(Failure::input)?;
+    let coefficients = Coefficients::new(&base.params);
+    let spec = ContinuationSpec {
+        key,
+        from: request.from,
+        to: request.to,
+        max_points: request.max_points,
+        step: request
+            .step
+            .unwrap_or((request.to - request.from).abs() / 100.0),
+        samples: base.run.steps_per_period * coefficients.common_period_meshes,
+    };
+    let started = std::time::Instant::now();
+    let progress = Progress::new(Some("continue"));
+    let branches =
+        continue_range(scenario, &spec, request.period, &progress).map_err(|e| match e {
+            OrbitError::Run(e) => Failure::input(e),
+            e => Failure::Input(format!(
+                "no period-{} orbit where a run settles at {} = {}: {e}",
+                request.period,
+                key.name(),
+                short_number(request.from)
+            )),
+        })?;
+    drop(progress);
+    let scales = Scales::new(&coefficients, &base.params);
+    let observables = build(&coefficients).observables();
+    let columns = Columns {
+        observables: &observables,
+        scales,
+        units: base.run.units,
+    };
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        out::create_dir(parent)?;
+    }
+    out::write(path, &branch_csv(key.name(), &columns, &branches))?;
+    let json = serde_json::to_string_pretty(&Summary::of(&base, key.name(), &branches))
+        .map_err(anyhow::Error::from)?;
+    let json_path = path.with_extension("json");
+    out::write(&json_path, json.as_bytes())?;
+    let points: usize = branches.iter().map(|b| b.points.len()).sum();
+    let special = branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .filter_map(|p| {
+            p.special
+                .map(|s| format!("{} at {}", s.word(), short_number(p.param)))
+        })
+        .collect::<Vec<_>>();
+    out::line(format_args!(
+        "{} branch{} of {} points in {:.2} s ({}); {}; written to {} and {}",
+        branches.len(),
+        if branches.len() == 1 { "" } else { "es" },
+        points,
+        started.elapsed().as_secs_f64(),
+        branches
+            .iter()
+            .map(|b| format!(
+                "period {}: {}",
+                b.points.first().map_or(0, |p| p.orbit.period),
+                b.end
+            ))
+            .collect::<Vec<_>>()
+            .join("; "),
+        if special.is_empty() {
+            "no special points".to_string()
+        } else {
+            special.join(", ")
+        },
+        path.display(),
+        json_path.display()
+    ))
+}
+
+/// The branch CSV: one row per point.
+fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<u8> {
+    let dim = branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .map(|p| p.orbit.multipliers.len())
+        .max()
+        .unwrap_or(0);
+    let meshes = branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .map(|p| p.sample.contact.len())
+        .max()
+        .unwrap_or(0);
+    let (length_factor, length_unit) = columns.scales.unit(Dimension::Length, columns.units);
+    let (state_headers, factors) = columns.headers();
+    let mut headers = vec![
+        key.to_string(),
+        "branch".to_string(),
+        "period".to_string(),
+        "stable".to_string(),
+        "max_multiplier".to_string(),
+    ];
+    for k in 1..=dim {
+        headers.push(format!("mu{k}_re"));
+        headers.push(format!("mu{k}_im"));
+    }
+    headers.extend(state_headers);
+    headers.push(format!("dte_rms [{length_unit}]"));
+    headers.push(format!("dte_peak_to_peak [{length_unit}]"));
+    for mesh in 1..=meshes {
+        headers.push(format!("contact{mesh}"));
+    }
+    headers.push("bifurcation".to_string());
+    let factors = &factors;
+    let rows = branches.iter().enumerate().flat_map(|(b, branch)| {
+        branch.points.iter().map(move |p| {
+            let number = |v: f64| format!("{v:.10e}");
+            let mut row = vec![
+                number(p.param),
+                b.to_string(),
+                p.orbit.period.to_string(),
+                p.orbit.stable().to_string(),
+                number(p.orbit.max_multiplier()),
+            ];
+            for k in 0..dim {
+                let mu = p.orbit.multipliers.get(k);
+                row.push(mu.map(|m| number(m.re)).unwrap_or_default());
+                row.push(mu.map(|m| number(m.im)).unwrap_or_default());
+            }
+            row.extend(p.observed.iter().zip(factors).map(|(v, f)| number(v * f)));
+            row.push(number(p.sample.dte_rms * length_factor));
+            row.push(number(p.sample.dte_peak_to_peak * length_factor));
+            for mesh in 0..meshes {
+                row.push(
+                    p.sample
+                        .contact
+                        .get(mesh)
+                        .map(|c| c.regime.label().to_string())
+                        .unwrap_or_default(),
+                );
+            }
+            row.push(p.special.map(|s| s.word().to_string()).unwrap_or_default());
+            row
+        })
+    });
+    csv_rows(&headers, rows)
+}
+
+/// `FILE.json`: the scenario, and each branch's special points with their multipliers.
+#[derive(Debug, Serialize)]
+struct Summary {
+    key: String,
+    scenario: String,
+    branches: Vec<BranchSummary>,
+}
+
+#[derive(Debug, Serialize)]
+struct BranchSummary {
+    period: u32,
+    points: usize,
+    end: String,
+    neutral_directions: usize,
+    special_points: Vec<SpecialPoint>,
+}
+
+#[derive(Debug, Serialize)]
+struct SpecialPoint {
+    kind: &'static str,
+    mesh: Option<usize>,
+    value: f64,
+    stable: bool,
+    multipliers: Vec<[f64; 2]>,
+    state: Vec<f64>,
+}
+
+impl Summary {
+    fn of(scenario: &Scenario, key: &str, branches: &[Branch]) -> Self {
+        Self {
+            key: key.to_string(),
+            scenario: scenario.to_toml(),
+            branches: branches
+                .iter()
+                .map(|b| BranchSummary {
+                    period: b.points.first().map_or(0, |p| p.orbit.period),
+                    points: b.points.len(),
+                    end: b.end.clone(),
+                    neutral_directions: b.points.iter().map(|p| p.orbit.neutral).max().unwrap_or(0),
+                    special_points: b
+                        .points
+                        .iter()
+                        .filter_map(|p| {
+                            let kind = p.special?;
+                            Some(SpecialPoint {
+                                kind: kind.word(),
+                                mesh: match kind {
+                                    Special::Grazing { mesh } => Some(mesh + 1),
+                                    _ => None,
+                                },
+                                value: p.param,
+                                stable: p.orbit.stable(),
+                                multipliers: p
+                                    .orbit
+                                    .multipliers
+                                    .iter()
+                                    .map(|m| [m.re, m.im])
+                                    .collect(),
+                                state: p.orbit.state.clone(),
+                            })
+                        })
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
+}
