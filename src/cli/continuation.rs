@@ -12,21 +12,22 @@ use crate::orbits::{Branch, ContinuationSpec, OrbitError, Special, continue_rang
 use crate::scenario::Scenario;
 use crate::schema::short_number;
 
-use super::sweep::swept_key;
+use super::sweep::study;
 use super::{Failure, Progress, out};
 
 /// What the command line asks a continuation for.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...).
-    #[arg(long, default_value = "speed")]
-    pub param: String,
-    /// Where to start: the orbit a run settles on there.
+    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...; default: the
+    /// scenario's study_key).
     #[arg(long)]
-    pub from: f64,
-    /// Where the branch heads for.
+    pub param: Option<String>,
+    /// Where to start: the orbit a run settles on there (default: the scenario's study_from).
     #[arg(long)]
-    pub to: f64,
+    pub from: Option<f64>,
+    /// Where the branch heads for (default: the scenario's study_to).
+    #[arg(long)]
+    pub to: Option<f64>,
     /// Period of the start orbit, in excitation periods.
     #[arg(long, default_value_t = 1)]
     pub period: u32,
@@ -41,13 +42,13 @@ pub struct Request {
 /// Most points per branch.
 const MAX_POINTS: usize = 100_000;
 
-/// Continues the orbit a run settles on at `request.from` and writes `path` (CSV) and its
+/// Continues the orbit a run settles on at `from` and writes `path` (CSV) and its
 /// `.json` beside it.
 ///
 /// # Errors
 /// Bad input, no orbit at the start, an unwritable path (exit 2).
 pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let key = swept_key(&request.param)?;
+    let (key, from, to) = study(scenario, request.param.as_deref(), request.from, request.to)?;
     if !(2..=MAX_POINTS).contains(&request.max_points) {
         return Err(Failure::Input(format!(
             "--max-points = {} is outside the allowed range [2, {MAX_POINTS}]",
@@ -61,20 +62,20 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         )));
     }
     let base = scenario
-        .with_value(key, request.from)
+        .with_value(key, from)
         .map_err(Failure::input)?;
     scenario
-        .with_value(key, request.to)
+        .with_value(key, to)
         .map_err(Failure::input)?;
     let coefficients = Coefficients::new(&base.params);
     let spec = ContinuationSpec {
         key,
-        from: request.from,
-        to: request.to,
+        from,
+        to,
         max_points: request.max_points,
         step: request
             .step
-            .unwrap_or((request.to - request.from).abs() / 100.0),
+            .unwrap_or((to - from).abs() / 100.0),
         samples: base.run.steps_per_period * coefficients.common_period_meshes,
     };
     let started = std::time::Instant::now();
@@ -86,7 +87,7 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
                 "no period-{} orbit where a run settles at {} = {}: {e}",
                 request.period,
                 key.name(),
-                short_number(request.from)
+                short_number(from)
             )),
         })?;
     drop(progress);
@@ -111,7 +112,7 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         .flat_map(|b| &b.points)
         .filter_map(|p| {
             p.special
-                .map(|s| format!("{} at {}", s.word(), short_number(p.param)))
+                .map(|s| format!("{} at {:.4}", s.word(), p.param))
         })
         .collect::<Vec<_>>();
     out::line(format_args!(

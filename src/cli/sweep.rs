@@ -17,15 +17,16 @@ const MAX_VALUES: usize = 100_000;
 /// What the command line asks a sweep for.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...).
-    #[arg(long, default_value = "speed")]
-    pub param: String,
-    /// First value.
+    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...; default: the
+    /// scenario's study_key).
     #[arg(long)]
-    pub from: f64,
-    /// Last value.
+    pub param: Option<String>,
+    /// First value (default: the scenario's study_from).
     #[arg(long)]
-    pub to: f64,
+    pub from: Option<f64>,
+    /// Last value (default: the scenario's study_to).
+    #[arg(long)]
+    pub to: Option<f64>,
     /// Number of values.
     #[arg(long, default_value_t = 200)]
     pub steps: usize,
@@ -41,6 +42,34 @@ pub struct Request {
     /// Start of each value: continuation from the previous one, or equilibrium (parallel).
     #[arg(long, default_value = "continuation", value_parser = out::choice::<Start>())]
     pub start: Start,
+}
+
+/// The range a sweep or a continuation covers: the command line's, or the scenario's study range.
+///
+/// # Errors
+/// No range given by either, or a key that is not real-valued.
+pub(super) fn study(
+    scenario: &Scenario,
+    param: Option<&str>,
+    from: Option<f64>,
+    to: Option<f64>,
+) -> Result<(Key, f64, f64), Failure> {
+    let run = &scenario.run;
+    let key = swept_key(param.unwrap_or(&run.study_key))?;
+    let same_key = param.is_none_or(|p| p == run.study_key);
+    let end = |given: Option<f64>, preset: Option<f64>, flag: &str, name: &str| {
+        given.or(preset.filter(|_| same_key)).ok_or_else(|| {
+            Failure::Input(format!(
+                "no {flag}: give it, or set {name} in the scenario (with study_key = {})",
+                key.name()
+            ))
+        })
+    };
+    Ok((
+        key,
+        end(from, run.study_from, "--from", "study_from")?,
+        end(to, run.study_to, "--to", "study_to")?,
+    ))
 }
 
 /// The swept key: a real-valued one.
@@ -60,7 +89,7 @@ pub(super) fn swept_key(name: &str) -> Result<Key, Failure> {
 /// # Errors
 /// Bad input or an unwritable path (exit 2).
 pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let key = swept_key(&request.param)?;
+    let (key, from, to) = study(scenario, request.param.as_deref(), request.from, request.to)?;
     if !(2..=MAX_VALUES).contains(&request.steps) {
         return Err(Failure::Input(format!(
             "--steps = {} is outside the allowed range [2, {MAX_VALUES}]",
@@ -82,8 +111,8 @@ pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), 
     let scenario = scenario.with(&lengths).map_err(Failure::input)?;
     let spec = SweepSpec {
         key,
-        from: request.from,
-        to: request.to,
+        from,
+        to,
         steps: request.steps,
         direction: request.direction,
         start: request.start,

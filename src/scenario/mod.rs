@@ -245,6 +245,27 @@ impl Scenario {
             }
         }
         let r = &self.run;
+        let study = Key::named(&r.study_key).map_err(|e| {
+            ScenarioError::Conflict(format!("study_key: {e}"))
+        })?;
+        if study.shape() != Shape::Real {
+            return conflict(format!(
+                "study_key = {}: a sweep varies real-valued keys only",
+                text::brief(&r.study_key)
+            ));
+        }
+        for (name, value) in [("study_from", r.study_from), ("study_to", r.study_to)] {
+            if let (Some(v), Some(range)) = (value, study.range())
+                && !range.contains(v)
+            {
+                return conflict(format!(
+                    "{name} = {} is outside {} = {}'s range {range}",
+                    short_number(v),
+                    "study_key",
+                    study.name()
+                ));
+            }
+        }
         let steps = f64::from(r.steps_per_period)
             * (f64::from(r.transient_periods)
                 + f64::from(r.record_periods)

@@ -19,6 +19,9 @@ choice! {
 
 const PERIODS: Range = Range::closed(0.0, 1e6);
 
+/// Any value a study range may take (the key's own range is checked with the scenario).
+const STUDY: Range = Range::closed(-1e12, 1e12);
+
 schema_struct! {
     /// How a run integrates and analyses. Lengths of stretches count mesh periods of pair 1.
     #[derive(Debug, Clone, PartialEq)]
@@ -65,6 +68,17 @@ schema_struct! {
         max_period: u32 = 32,
             Info::new("", "", "longest period n the classifier looks for")
                 .range(Range::closed(1.0, 1024.0));
+        /// The real-valued key sweeps and continuations vary unless told otherwise.
+        study_key: String = "speed".to_string(),
+            Info::new("", "", "the real-valued key a sweep or a continuation varies by default");
+        /// Where a sweep or a continuation starts unless told otherwise (in study_key's unit).
+        study_from: Option<f64> = None,
+            Info::new("", "", "where a sweep or a continuation starts by default (study_key's unit)")
+                .range(STUDY);
+        /// Where it ends unless told otherwise.
+        study_to: Option<f64> = None,
+            Info::new("", "", "where a sweep or a continuation ends by default (study_key's unit)")
+                .range(STUDY);
         /// A run whose |y|₁ exceeds this (in b_c) has diverged.
         divergence_bound: f64 = 1e6,
             Info::new("", "b_c", "|y|₁ beyond which a run has diverged").range(Range::positive(1e12));
