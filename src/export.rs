@@ -7,8 +7,10 @@ use serde::Serialize;
 
 use crate::analysis::Spectrum;
 use crate::model::derived::speed_from_paper;
+use crate::model::observables::Dimension;
 use crate::model::observables::Scales;
 use crate::model::{Observable, UnitSystem};
+use crate::orbits::Branch;
 use crate::simulation::RunReport;
 use crate::sweep::SweepPoint;
 
@@ -376,4 +378,77 @@ pub fn sweep_csv(
         }
     }
     writer.into_inner().unwrap_or_default()
+}
+
+/// A continuation as CSV (`geardyn continue`, the window's frequency response): one row per
+/// branch point: the parameter, the branch, period, stability, the largest and every
+/// multiplier, the Poincaré state (the columns of `poincare.csv`), the DTE, the contact regime
+/// of each mesh and the special point's name.
+#[must_use]
+pub fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<u8> {
+    let dim = branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .map(|p| p.orbit.multipliers.len())
+        .max()
+        .unwrap_or(0);
+    let meshes = branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .map(|p| p.sample.contact.len())
+        .max()
+        .unwrap_or(0);
+    let (length_factor, length_unit) = columns.scales.unit(Dimension::Length, columns.units);
+    let (state_headers, factors) = columns.headers();
+    let mut headers = vec![
+        key.to_string(),
+        "branch".to_string(),
+        "period".to_string(),
+        "stable".to_string(),
+        "max_multiplier".to_string(),
+    ];
+    for k in 1..=dim {
+        headers.push(format!("mu{k}_re"));
+        headers.push(format!("mu{k}_im"));
+    }
+    headers.extend(state_headers);
+    headers.push(format!("dte_rms [{length_unit}]"));
+    headers.push(format!("dte_peak_to_peak [{length_unit}]"));
+    for mesh in 1..=meshes {
+        headers.push(format!("contact{mesh}"));
+    }
+    headers.push("bifurcation".to_string());
+    let factors = &factors;
+    let rows = branches.iter().enumerate().flat_map(|(b, branch)| {
+        branch.points.iter().map(move |p| {
+            let number = |v: f64| format!("{v:.10e}");
+            let mut row = vec![
+                number(p.param),
+                b.to_string(),
+                p.orbit.period.to_string(),
+                p.orbit.stable().to_string(),
+                number(p.orbit.max_multiplier()),
+            ];
+            for k in 0..dim {
+                let mu = p.orbit.multipliers.get(k);
+                row.push(mu.map(|m| number(m.re)).unwrap_or_default());
+                row.push(mu.map(|m| number(m.im)).unwrap_or_default());
+            }
+            row.extend(p.observed.iter().zip(factors).map(|(v, f)| number(v * f)));
+            row.push(number(p.sample.dte_rms * length_factor));
+            row.push(number(p.sample.dte_peak_to_peak * length_factor));
+            for mesh in 0..meshes {
+                row.push(
+                    p.sample
+                        .contact
+                        .get(mesh)
+                        .map(|c| c.regime.label().to_string())
+                        .unwrap_or_default(),
+                );
+            }
+            row.push(p.special.map(|s| s.word().to_string()).unwrap_or_default());
+            row
+        })
+    });
+    csv_rows(&headers, rows)
 }

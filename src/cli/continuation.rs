@@ -5,8 +5,8 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::export::{Columns, csv_rows};
-use crate::model::observables::{Dimension, Scales};
+use crate::export::{self, Columns};
+use crate::model::observables::Scales;
 use crate::model::{Coefficients, build};
 use crate::orbits::{Branch, ContinuationSpec, OrbitError, Special, continue_range};
 use crate::scenario::Scenario;
@@ -61,21 +61,15 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
             request.period
         )));
     }
-    let base = scenario
-        .with_value(key, from)
-        .map_err(Failure::input)?;
-    scenario
-        .with_value(key, to)
-        .map_err(Failure::input)?;
+    let base = scenario.with_value(key, from).map_err(Failure::input)?;
+    scenario.with_value(key, to).map_err(Failure::input)?;
     let coefficients = Coefficients::new(&base.params);
     let spec = ContinuationSpec {
         key,
         from,
         to,
         max_points: request.max_points,
-        step: request
-            .step
-            .unwrap_or((to - from).abs() / 100.0),
+        step: request.step.unwrap_or((to - from).abs() / 100.0),
         samples: base.run.steps_per_period * coefficients.common_period_meshes,
     };
     let started = std::time::Instant::now();
@@ -101,7 +95,7 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }
-    out::write(path, &branch_csv(key.name(), &columns, &branches))?;
+    out::write(path, &export::branch_csv(key.name(), &columns, &branches))?;
     let json = serde_json::to_string_pretty(&Summary::of(&base, key.name(), &branches))
         .map_err(anyhow::Error::from)?;
     let json_path = path.with_extension("json");
@@ -110,10 +104,7 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     let special = branches
         .iter()
         .flat_map(|b| &b.points)
-        .filter_map(|p| {
-            p.special
-                .map(|s| format!("{} at {:.4}", s.word(), p.param))
-        })
+        .filter_map(|p| p.special.map(|s| format!("{} at {:.4}", s.word(), p.param)))
         .collect::<Vec<_>>();
     out::line(format_args!(
         "{} branch{} of {} points in {:.2} s ({}); {}; written to {} and {}",
@@ -138,75 +129,6 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         path.display(),
         json_path.display()
     ))
-}
-
-/// The branch CSV: one row per point.
-fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<u8> {
-    let dim = branches
-        .iter()
-        .flat_map(|b| &b.points)
-        .map(|p| p.orbit.multipliers.len())
-        .max()
-        .unwrap_or(0);
-    let meshes = branches
-        .iter()
-        .flat_map(|b| &b.points)
-        .map(|p| p.sample.contact.len())
-        .max()
-        .unwrap_or(0);
-    let (length_factor, length_unit) = columns.scales.unit(Dimension::Length, columns.units);
-    let (state_headers, factors) = columns.headers();
-    let mut headers = vec![
-        key.to_string(),
-        "branch".to_string(),
-        "period".to_string(),
-        "stable".to_string(),
-        "max_multiplier".to_string(),
-    ];
-    for k in 1..=dim {
-        headers.push(format!("mu{k}_re"));
-        headers.push(format!("mu{k}_im"));
-    }
-    headers.extend(state_headers);
-    headers.push(format!("dte_rms [{length_unit}]"));
-    headers.push(format!("dte_peak_to_peak [{length_unit}]"));
-    for mesh in 1..=meshes {
-        headers.push(format!("contact{mesh}"));
-    }
-    headers.push("bifurcation".to_string());
-    let factors = &factors;
-    let rows = branches.iter().enumerate().flat_map(|(b, branch)| {
-        branch.points.iter().map(move |p| {
-            let number = |v: f64| format!("{v:.10e}");
-            let mut row = vec![
-                number(p.param),
-                b.to_string(),
-                p.orbit.period.to_string(),
-                p.orbit.stable().to_string(),
-                number(p.orbit.max_multiplier()),
-            ];
-            for k in 0..dim {
-                let mu = p.orbit.multipliers.get(k);
-                row.push(mu.map(|m| number(m.re)).unwrap_or_default());
-                row.push(mu.map(|m| number(m.im)).unwrap_or_default());
-            }
-            row.extend(p.observed.iter().zip(factors).map(|(v, f)| number(v * f)));
-            row.push(number(p.sample.dte_rms * length_factor));
-            row.push(number(p.sample.dte_peak_to_peak * length_factor));
-            for mesh in 0..meshes {
-                row.push(
-                    p.sample
-                        .contact
-                        .get(mesh)
-                        .map(|c| c.regime.label().to_string())
-                        .unwrap_or_default(),
-                );
-            }
-            row.push(p.special.map(|s| s.word().to_string()).unwrap_or_default());
-            row
-        })
-    });
-    csv_rows(&headers, rows)
 }
 
 /// `FILE.json`: the scenario, and each branch's special points with their multipliers.

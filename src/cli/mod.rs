@@ -94,6 +94,10 @@ pub struct GuiArgs {
     /// measurement); the screenshot mode only reads one when given.
     #[arg(long)]
     pub settings: Option<PathBuf>,
+    /// With --screenshot: capture only this panel (history, phase, poincare, spectrum,
+    /// bifurcation).
+    #[arg(long, value_parser = out::choice::<crate::ui::PanelId>())]
+    pub panel: Option<crate::ui::PanelId>,
 }
 
 /// Where the scenario comes from.
@@ -202,6 +206,7 @@ impl From<GuiArgs> for crate::ui::Launch {
             screenshot: args.screenshot,
             frames: args.frames,
             settings: args.settings,
+            panel: args.panel,
         }
     }
 }

@@ -245,9 +245,8 @@ impl Scenario {
             }
         }
         let r = &self.run;
-        let study = Key::named(&r.study_key).map_err(|e| {
-            ScenarioError::Conflict(format!("study_key: {e}"))
-        })?;
+        let study = Key::named(&r.study_key)
+            .map_err(|e| ScenarioError::Conflict(format!("study_key: {e}")))?;
         if study.shape() != Shape::Real {
             return conflict(format!(
                 "study_key = {}: a sweep varies real-valued keys only",

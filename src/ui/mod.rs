@@ -39,6 +39,8 @@ pub struct Launch {
     pub frames: u32,
     /// A settings file to use instead of the user's.
     pub settings: Option<PathBuf>,
+    /// Capture only this panel.
+    pub panel: Option<PanelId>,
 }
 
 /// Why the window did not open or ended badly.
@@ -90,6 +92,7 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
     let app_options = AppOptions {
         preset: launch.preset.clone(),
         screenshot: launch.screenshot.clone(),
+        screenshot_panel: launch.panel,
         frames: launch.frames,
         outcome: outcome.clone(),
         settings_file,

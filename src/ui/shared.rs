@@ -8,10 +8,12 @@ use crate::analysis::Spectrum;
 use crate::analysis::decimate::{Decimated, per_column};
 use crate::model::UnitSystem;
 use crate::model::observables::{Quantity, Scales};
+use crate::orbits::{Branch, ContinuationSpec};
 use crate::scenario::{Key, Scenario};
 use crate::schema::Value;
 use crate::sweep::{SweepPoint, SweepSpec};
 use crate::worker::RunHistory;
+use crate::worker::StudyKind;
 
 use super::panels::PanelId;
 
@@ -57,8 +59,24 @@ pub enum Command {
     ScreenshotPanel(PanelId),
     /// Compute a bifurcation diagram.
     ComputeSweep(SweepSpec),
-    /// Cancel it.
-    CancelSweep,
+    /// Continue the periodic orbits of period `period` over a range.
+    ComputeContinuation {
+        /// The range.
+        spec: ContinuationSpec,
+        /// Period of the start orbit.
+        period: u32,
+    },
+    /// Cancel a running study.
+    CancelStudy(StudyKind),
+    /// Run the live view from an orbit: set the keys, start from its Poincaré point.
+    StartFromOrbit {
+        /// The control's label, for a message.
+        label: &'static str,
+        /// The keys and their values at the orbit.
+        changes: Vec<(Key, Value)>,
+        /// Its state at τ = 0.
+        state: Vec<f64>,
+    },
     /// Display units.
     Units(UnitSystem),
     /// Presentation mode on or off.
@@ -81,21 +99,49 @@ impl Command {
     }
 }
 
-/// The state of the bifurcation sweep.
+/// How a background study stands.
 #[derive(Debug, Clone, Default)]
-pub struct SweepView {
+pub struct StudyState {
     /// Running now.
     pub running: bool,
-    /// Progress of the running sweep.
+    /// Progress of the running study.
     pub fraction: f64,
-    /// The swept key.
+    /// The key it varies.
     pub key: Option<Key>,
+    /// Why the last one failed.
+    pub error: Option<String>,
+}
+
+impl StudyState {
+    /// A study of `key` starts.
+    pub fn start(&mut self, key: Key) {
+        *self = Self {
+            running: true,
+            fraction: 0.0,
+            key: Some(key),
+            error: None,
+        };
+    }
+}
+
+/// The bifurcation sweep.
+#[derive(Debug, Clone, Default)]
+pub struct SweepView {
+    /// How it stands.
+    pub state: StudyState,
     /// The last finished points.
     pub points: Vec<SweepPoint>,
     /// The observable of the points.
     pub observable: String,
-    /// Why the last sweep failed.
-    pub error: Option<String>,
+}
+
+/// The continued branches of periodic orbits.
+#[derive(Debug, Clone, Default)]
+pub struct BranchesView {
+    /// How it stands.
+    pub state: StudyState,
+    /// The last finished branches.
+    pub branches: Vec<Branch>,
 }
 
 /// Everything the panels draw from (read-only).
@@ -122,6 +168,8 @@ pub struct Snapshot<'a> {
     pub pace: Option<f64>,
     /// The bifurcation sweep.
     pub sweep: &'a SweepView,
+    /// The continued branches.
+    pub continuation: &'a BranchesView,
     /// Messages (newest last).
     pub messages: &'a [Message],
     /// The preset last loaded.

@@ -64,6 +64,27 @@ impl Teaching {
                  period-n. A closed curve: quasi-periodic. A cloud with structure: chaos \
                  (λ > 0 in the status strip).",
             );
+            ui.add_space(6.0);
+            ui.heading("Periodic orbits and their stability");
+            ui.label(
+                "A periodic orbit comes back to the same Poincaré point every n excitation \
+                 periods. Its Floquet multipliers μ say what becomes of a small disturbance \
+                 after one return: it is multiplied by μ. All |μ| < 1: the orbit is stable, the \
+                 motion settles on it; one |μ| > 1: it is unstable, the motion leaves it.",
+            );
+            ui.label(
+                "As the speed changes, a multiplier can leave the unit circle. Through +1 the \
+                 branch of orbits folds back (a fold): a sweep jumps to another branch there and \
+                 jumps back at another fold, so up and down sweeps differ (hysteresis). Through \
+                 −1 the period doubles: the Poincaré map shows 2 points, then 4, … on the way to \
+                 chaos. A complex pair through the circle starts a quasi-periodic motion \
+                 (Neimark–Sacker). Grazing: the teeth start or stop touching.",
+            );
+            ui.label(
+                "The bifurcation panel's frequency-response view (Continue orbits) draws the \
+                 branches: stable solid, unstable dashed, the special points marked; click a \
+                 branch to run from that orbit.",
+            );
         });
     }
 }

@@ -15,36 +15,39 @@
 //! Each stream goes through the stages of a run ([`Staged`]: transient, record, Lyapunov) as it
 //! streams, so the analysis of the status strip (classification, λ, contact regime) comes from
 //! the samples shown, with exactly the numbers `geardyn run` reports, and arrives as
-//! [`Event::Status`] when the Lyapunov stretch ends. A sweep ([`crate::sweep::sweep`]) runs on a
-//! helper thread, cancelled by the next sweep.
+//! [`Event::Status`] when the Lyapunov stretch ends. Studies of many runs (a sweep, a
+//! continuation of periodic orbits: [`study`]) run on helper threads, each cancelled by the
+//! next of its kind.
 
 pub mod history;
+pub mod study;
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU32, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::model::Coefficients;
 use crate::scenario::Scenario;
-use crate::simulation::{Chunk, Monitor, Samples, Session, Stage, Staged};
-use crate::sweep::{self, SweepPoint, SweepSpec};
-
+use crate::simulation::{Chunk, Samples, Session, Stage, Staged};
 pub use history::{HISTORY_CAP, Progress, Ring, RunHistory, RunInfo, STROBE_CAP, Status};
+pub use study::{Study, StudyKind, StudyResult};
 
 /// The closure the worker calls after each event.
 pub type Wake = Arc<dyn Fn() + Send + Sync>;
 
 /// Where a (re)start begins.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub enum StartFrom {
     /// The static equilibrium (docs/model.md §3, "Initial state").
     #[default]
     Equilibrium,
     /// The current state of the running sessions ("continue"), when the model keeps its shape.
     Current,
+    /// A given state at τ = 0 (a periodic orbit's Poincaré point), for the first run.
+    State(Vec<f64>),
 }
 
 /// What the worker is asked to do.
@@ -67,17 +70,17 @@ pub enum Cmd {
     Resume,
     /// Wall-clock pace in mesh periods per second (`None`: as fast as possible).
     Pace(Option<f64>),
-    /// Compute a bifurcation diagram in the background.
-    Sweep {
-        /// Generation of the sweep.
+    /// Compute a study in the background.
+    Study {
+        /// Generation of the study (per kind).
         generation: u64,
         /// Base scenario.
         scenario: Scenario,
-        /// What to sweep.
-        spec: SweepSpec,
+        /// What to compute.
+        study: Study,
     },
-    /// Cancel a running sweep.
-    CancelSweep,
+    /// Cancel the running study of a kind.
+    CancelStudy(StudyKind),
     /// Panic inside the worker (to test that the panic is reported and survived).
     #[doc(hidden)]
     Panic,
@@ -140,23 +143,27 @@ pub enum Event {
     },
     /// Pause state changed.
     Paused(bool),
-    /// Sweep progress, `fraction ∈ [0, 1]`.
-    SweepProgress {
-        /// Generation of the sweep.
+    /// Study progress, `fraction ∈ [0, 1]`.
+    StudyProgress {
+        /// Its kind.
+        kind: StudyKind,
+        /// Generation of the study.
         generation: u64,
         /// Done so far.
         fraction: f64,
     },
-    /// The sweep finished (or was cancelled, with the points done so far).
-    SweepDone {
-        /// Generation of the sweep.
+    /// A study finished (or was cancelled, with what was done so far).
+    StudyDone {
+        /// Generation of the study.
         generation: u64,
-        /// The points.
-        points: Vec<SweepPoint>,
+        /// What it found.
+        result: StudyResult,
     },
-    /// The sweep could not run.
-    SweepFailed {
-        /// Generation of the sweep.
+    /// A study could not run.
+    StudyFailed {
+        /// Its kind.
+        kind: StudyKind,
+        /// Generation of the study.
         generation: u64,
         /// What is wrong.
         message: String,
@@ -175,7 +182,7 @@ pub struct Worker {
     pending: Arc<AtomicUsize>,
     thread: Option<JoinHandle<()>>,
     generation: u64,
-    sweep_generation: u64,
+    study_generations: [u64; 2],
 }
 
 impl Worker {
@@ -201,7 +208,7 @@ impl Worker {
             pending,
             thread,
             generation: 0,
-            sweep_generation: 0,
+            study_generations: [0; 2],
         }
     }
 
@@ -222,15 +229,17 @@ impl Worker {
         self.generation
     }
 
-    /// Starts a sweep with a new sweep generation, which it returns.
-    pub fn sweep(&mut self, scenario: &Scenario, spec: SweepSpec) -> u64 {
-        self.sweep_generation += 1;
-        self.send(Cmd::Sweep {
-            generation: self.sweep_generation,
+    /// Starts a study with a new generation of its kind, which it returns.
+    pub fn study(&mut self, scenario: &Scenario, study: Study) -> u64 {
+        let slot = &mut self.study_generations[study.kind().index()];
+        *slot += 1;
+        let generation = *slot;
+        self.send(Cmd::Study {
+            generation,
             scenario: scenario.clone(),
-            spec,
+            study,
         });
-        self.sweep_generation
+        generation
     }
 
     /// Generation of the latest start.
@@ -239,10 +248,10 @@ impl Worker {
         self.generation
     }
 
-    /// Generation of the latest sweep.
+    /// Generation of the latest study of `kind`.
     #[must_use]
-    pub fn sweep_generation(&self) -> u64 {
-        self.sweep_generation
+    pub fn study_generation(&self, kind: StudyKind) -> u64 {
+        self.study_generations[kind.index()]
     }
 
     /// The next event, if one is waiting (never blocks).
@@ -310,30 +319,6 @@ impl Outbox {
     }
 }
 
-/// Cancels a helper thread and reports its progress.
-struct HelperMonitor {
-    cancel: Arc<AtomicBool>,
-    progress: Option<(Outbox, u64, AtomicU32)>,
-}
-
-impl Monitor for HelperMonitor {
-    fn cancelled(&self) -> bool {
-        self.cancel.load(Ordering::Relaxed)
-    }
-
-    fn progress(&self, _stage: Stage, fraction: f64) {
-        if let Some((outbox, generation, last)) = &self.progress {
-            let percent = (fraction * 100.0).floor() as u32;
-            if last.fetch_max(percent, Ordering::Relaxed) < percent {
-                outbox.send(Event::SweepProgress {
-                    generation: *generation,
-                    fraction,
-                });
-            }
-        }
-    }
-}
-
 /// A panic payload as text.
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
@@ -365,7 +350,8 @@ struct Live {
     pace: Option<f64>,
     paced_since: Instant,
     paced_periods: f64,
-    sweep_cancel: Arc<AtomicBool>,
+    /// Cancel flags of the running studies, per kind.
+    study_cancels: [Arc<AtomicBool>; 2],
 }
 
 /// Wait between checks while the receiver is [`MAX_PENDING_CHUNKS`] behind.
@@ -384,7 +370,7 @@ impl Live {
             pace: Some(DEFAULT_PACE),
             paced_since: Instant::now(),
             paced_periods: 0.0,
-            sweep_cancel: Arc::new(AtomicBool::new(false)),
+            study_cancels: [(); 2].map(|()| Arc::new(AtomicBool::new(false))),
         }
     }
 
@@ -448,7 +434,9 @@ impl Live {
                 }
             }
         }
-        self.sweep_cancel.store(true, Ordering::Relaxed);
+        for cancel in &self.study_cancels {
+            cancel.store(true, Ordering::Relaxed);
+        }
     }
 
     /// How long to wait before the next chunk to hold the pace, if at all.
@@ -485,12 +473,19 @@ impl Live {
                 self.pace = pace.filter(|p| p.is_finite() && *p > 0.0);
                 self.restart_pace();
             }
-            Cmd::Sweep {
+            Cmd::Study {
                 generation,
                 scenario,
-                spec,
-            } => self.start_sweep(generation, scenario, spec),
-            Cmd::CancelSweep => self.sweep_cancel.store(true, Ordering::Relaxed),
+                study,
+            } => {
+                let cancel = &mut self.study_cancels[study.kind().index()];
+                cancel.store(true, Ordering::Relaxed);
+                *cancel = Arc::new(AtomicBool::new(false));
+                study::spawn(&self.outbox, cancel.clone(), generation, scenario, study);
+            }
+            Cmd::CancelStudy(kind) => {
+                self.study_cancels[kind.index()].store(true, Ordering::Relaxed);
+            }
             Cmd::Panic => panic!("panic requested by Cmd::Panic"),
             Cmd::Shutdown => {}
         }
@@ -525,7 +520,18 @@ impl Live {
             if !scenario.params.coupled && scenario.run.observable.ends_with('2') {
                 scenario.run.observable = "delta1".to_string();
             }
-            let resumed = match (from, previous.get(k)) {
+            let resumed = match (&from, previous.get(k)) {
+                (StartFrom::State(state), _) if k == 0 => {
+                    match Session::resume(&scenario, state, 0) {
+                        Ok(session) => Some(session),
+                        Err(e) => {
+                            note = Some(format!(
+                                "cannot start there ({e}); started from the equilibrium"
+                            ));
+                            None
+                        }
+                    }
+                }
                 (StartFrom::Current, Some(old)) if !old.stopped => {
                     let session = old.staged.session();
                     match Session::resume(&scenario, &session.state(), session.index()) {
@@ -570,41 +576,6 @@ impl Live {
             runs: infos,
             note,
         });
-    }
-
-    fn start_sweep(&mut self, generation: u64, scenario: Scenario, spec: SweepSpec) {
-        self.sweep_cancel.store(true, Ordering::Relaxed);
-        self.sweep_cancel = Arc::new(AtomicBool::new(false));
-        let outbox = self.outbox.clone();
-        let cancel = self.sweep_cancel.clone();
-        let spawned = std::thread::Builder::new()
-            .name("geardyn-sweep".into())
-            .spawn(move || {
-                let monitor = HelperMonitor {
-                    cancel,
-                    progress: Some((outbox.clone(), generation, AtomicU32::new(0))),
-                };
-                let result = catch_unwind(AssertUnwindSafe(|| {
-                    sweep::sweep(&scenario, &spec, &monitor)
-                }));
-                match result {
-                    Ok(Ok(points)) => outbox.send(Event::SweepDone { generation, points }),
-                    Ok(Err(e)) => outbox.send(Event::SweepFailed {
-                        generation,
-                        message: e.to_string(),
-                    }),
-                    Err(payload) => outbox.send(Event::SweepFailed {
-                        generation,
-                        message: format!("the sweep panicked: {}", panic_message(payload.as_ref())),
-                    }),
-                }
-            });
-        if let Err(e) = spawned {
-            self.outbox.send(Event::SweepFailed {
-                generation,
-                message: format!("cannot start the sweep thread: {e}"),
-            });
-        }
     }
 
     /// Advances every stream by one chunk (a few milliseconds of work).

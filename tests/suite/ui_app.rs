@@ -548,3 +548,120 @@ fn main_window_snapshot() {
         &SnapshotOptions::new().threshold(1.0).max_failed_pixels(50),
     );
 }
+
+/// The jump-phenomenon preset with the frequency-response view over its study range.
+fn response_window() -> Window {
+    let scenario = preset("jump-phenomenon").expect("preset");
+    let mut settings = Settings {
+        scenario_toml: scenario.to_toml(),
+        preset: None,
+        ..Settings::default()
+    };
+    let bifurcation = &mut settings.views.bifurcation;
+    (bifurcation.from, bifurcation.to) = (0.6, 1.3);
+    bifurcation.view = geardyn::ui::panels::bifurcation::View::ResponseRms;
+    Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(serde_json::to_string(&settings).expect("settings")),
+        settings_file: None,
+        ..AppOptions::default()
+    })
+}
+
+#[test]
+fn the_frequency_response_continues_the_orbits_and_exports_the_branches() {
+    let mut w = response_window();
+    w.h.get_by_role_and_label(Role::Button, "Continue orbits")
+        .click();
+    w.h.step();
+    assert!(w.app().continuation().state.running);
+    w.pump("the continuation", |app| {
+        !app.continuation().state.running && !app.continuation().branches.is_empty()
+    });
+    // The same computation by the library.
+    let scenario = w.app().scenario().clone();
+    let samples = scenario.run.steps_per_period;
+    let spec = w
+        .app()
+        .settings()
+        .views
+        .bifurcation
+        .continuation(samples)
+        .expect("a spec");
+    assert_eq!((spec.from, spec.to, spec.key), (0.6, 1.3, key("speed")));
+    let branches = geardyn::orbits::continue_range(&scenario, &spec, 1, &Quiet).expect("continues");
+    let summary = |b: &[geardyn::orbits::Branch]| -> Vec<(usize, u32, String)> {
+        b.iter()
+            .map(|b| (b.points.len(), b.points[0].orbit.period, b.end.clone()))
+            .collect()
+    };
+    assert_eq!(
+        summary(&w.app().continuation().branches),
+        summary(&branches)
+    );
+    assert!(
+        w.app().continuation().branches == branches,
+        "the window's branches differ"
+    );
+    let files = w.app().panel_csv(geardyn::ui::PanelId::Bifurcation);
+    let info = &w.app().runs()[0].info;
+    let expected = export::branch_csv("speed", &info.columns(UnitSystem::Physical), &branches);
+    assert!(
+        files == vec![(String::new(), expected)],
+        "the window's CSV differs"
+    );
+}
+
+#[test]
+fn a_stable_orbit_keeps_the_live_run_and_an_unstable_one_is_left() {
+    let scenario = preset("jump-phenomenon").expect("preset");
+    let spec = geardyn::orbits::ContinuationSpec {
+        key: key("speed"),
+        from: 0.6,
+        to: 1.3,
+        max_points: 300,
+        step: 0.007,
+        samples: 256,
+    };
+    let branches = geardyn::orbits::continue_range(&scenario, &spec, 1, &Quiet).expect("continues");
+    let points = &branches[0].points;
+    let stable = points
+        .iter()
+        .find(|p| p.orbit.stable() && p.param > 0.65)
+        .expect("stable");
+    let unstable = points
+        .iter()
+        .find(|p| p.orbit.max_multiplier() > 2.0)
+        .expect("unstable");
+    for (point, stays) in [(stable, true), (unstable, false)] {
+        let mut w = response_window();
+        w.pump("the first run", has_data);
+        let ctx = w.h.ctx.clone();
+        w.h.state_mut().app_mut().apply(
+            &ctx,
+            geardyn::ui::Command::StartFromOrbit {
+                label: "Orbit",
+                changes: vec![(key("speed"), geardyn::schema::Value::Real(point.param))],
+                state: point.orbit.state.clone(),
+            },
+        );
+        assert_eq!(w.app().scenario().params.speed, Some(point.param));
+        w.pump("40 strobes from the orbit", |app| {
+            app.runs().first().is_some_and(|r| {
+                (r.info.coefficients.speed - point.param).abs() < 1e-12 && r.strobes.len() >= 40
+            })
+        });
+        let run = &w.app().runs()[0];
+        let (_, _, last) = run.strobes.as_slice().last().expect("a strobe");
+        let apart = last
+            .iter()
+            .zip(&point.orbit.state)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if stays {
+            assert!(apart < 1e-3, "the stable orbit was left: {apart}");
+        } else {
+            assert!(apart > 1e-1, "the unstable orbit held: {apart}");
+        }
+    }
+}

@@ -3,7 +3,7 @@
 
 use crate::scenario::{self, Key, Scenario};
 use crate::schema::Value;
-use crate::worker::{Cmd, StartFrom};
+use crate::worker::{Cmd, StartFrom, Study};
 
 use super::super::shared::Command;
 use super::App;
@@ -80,10 +80,29 @@ impl App {
             Command::ScreenshotWindow => self.ask_capture(None),
             Command::ScreenshotPanel(panel) => self.ask_capture(Some(panel)),
             Command::ComputeSweep(spec) => self.compute_sweep(spec),
-            Command::CancelSweep => {
-                self.worker.send(Cmd::CancelSweep);
-                self.live.sweep.running = false;
+            Command::ComputeContinuation { spec, period } => {
+                self.live.continuation.state.start(spec.key);
+                let _ = self
+                    .worker
+                    .study(&self.scenario, Study::Continuation { spec, period });
             }
+            Command::CancelStudy(kind) => {
+                self.worker.send(Cmd::CancelStudy(kind));
+                self.live.study(kind).running = false;
+            }
+            Command::StartFromOrbit {
+                label,
+                changes,
+                state,
+            } => match self.scenario.with(&changes) {
+                Ok(s) => {
+                    self.settings.scenario_toml = s.to_toml();
+                    self.settings.preset = None;
+                    self.scenario = s;
+                    self.restart(StartFrom::State(state));
+                }
+                Err(e) => self.note(format!("{label}: {e}"), true),
+            },
             Command::Units(units) => self.settings.units = units,
             Command::Presentation(on) => {
                 self.settings.presentation = on;
@@ -110,14 +129,11 @@ impl App {
         let sweep = &mut self.live.sweep;
         match base {
             Ok(base) => {
-                sweep.running = true;
-                sweep.fraction = 0.0;
-                sweep.error = None;
-                sweep.key = Some(spec.key);
+                sweep.state.start(spec.key);
                 sweep.observable.clone_from(&base.run.observable);
-                let _ = self.worker.sweep(&base, spec);
+                let _ = self.worker.study(&base, Study::Sweep(spec));
             }
-            Err(e) => sweep.error = Some(e.to_string()),
+            Err(e) => sweep.state.error = Some(e.to_string()),
         }
     }
 }

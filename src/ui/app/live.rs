@@ -5,10 +5,10 @@ use std::time::Instant;
 
 use crate::analysis::Spectrum;
 use crate::scenario::Scenario;
-use crate::worker::{Event, RunHistory};
+use crate::worker::{Event, RunHistory, StudyKind, StudyResult};
 
 use super::super::panels::spectrum::SPECTRUM_SAMPLES;
-use super::super::shared::SweepView;
+use super::super::shared::{BranchesView, StudyState, SweepView};
 use super::{App, DRAIN_BUDGET};
 
 /// How often the live spectra are recomputed.
@@ -29,9 +29,19 @@ pub struct Live {
     pub worker_paused: bool,
     /// The bifurcation sweep.
     pub sweep: SweepView,
+    /// The continued branches.
+    pub continuation: BranchesView,
 }
 
 impl Live {
+    /// How the study of `kind` stands.
+    pub fn study(&mut self, kind: StudyKind) -> &mut StudyState {
+        match kind {
+            StudyKind::Sweep => &mut self.sweep.state,
+            StudyKind::Continuation => &mut self.continuation.state,
+        }
+    }
+
     /// Forgets the runs of an older generation.
     pub fn clear(&mut self) {
         self.runs.clear();
@@ -78,7 +88,6 @@ impl App {
     /// Applies one event of the worker; events of older generations are dropped.
     pub fn apply_event(&mut self, event: Event) {
         let current = self.worker.generation();
-        let sweep_current = self.worker.sweep_generation();
         let live = &mut self.live;
         match event {
             Event::Started {
@@ -141,21 +150,36 @@ impl App {
                 true,
             ),
             Event::Paused(paused) => live.worker_paused = paused,
-            Event::SweepProgress {
+            Event::StudyProgress {
+                kind,
                 generation,
                 fraction,
-            } if generation == sweep_current => live.sweep.fraction = fraction,
-            Event::SweepDone { generation, points } if generation == sweep_current => {
-                live.sweep.points = points;
-                live.sweep.running = false;
-                live.sweep.fraction = 1.0;
+            } if generation == self.worker.study_generation(kind) => {
+                live.study(kind).fraction = fraction;
             }
-            Event::SweepFailed {
+            Event::StudyDone { generation, result } => {
+                let kind = match &result {
+                    StudyResult::Sweep(_) => StudyKind::Sweep,
+                    StudyResult::Branches(_) => StudyKind::Continuation,
+                };
+                if generation == self.worker.study_generation(kind) {
+                    let state = live.study(kind);
+                    state.running = false;
+                    state.fraction = 1.0;
+                    match result {
+                        StudyResult::Sweep(points) => live.sweep.points = points,
+                        StudyResult::Branches(branches) => live.continuation.branches = branches,
+                    }
+                }
+            }
+            Event::StudyFailed {
+                kind,
                 generation,
                 message,
-            } if generation == sweep_current => {
-                live.sweep.running = false;
-                live.sweep.error = Some(message);
+            } if generation == self.worker.study_generation(kind) => {
+                let state = live.study(kind);
+                state.running = false;
+                state.error = Some(message);
             }
             _ => {}
         }

@@ -24,7 +24,8 @@ use super::dialog::{FileDialog, RfdDialog};
 use super::help::Help;
 use super::panels::{PanelId, Panels};
 use super::perf::Perf;
-use super::shared::{Command, Message, Snapshot, SweepView};
+use super::shared::{BranchesView, Message, Snapshot, SweepView};
+
 use super::status::StatusStrip;
 use super::teaching::Teaching;
 
@@ -53,6 +54,8 @@ pub struct AppOptions {
     pub preset: Option<String>,
     /// Save a PNG here after `frames` frames, then close.
     pub screenshot: Option<PathBuf>,
+    /// Capture only this panel's cell (else the whole window).
+    pub screenshot_panel: Option<PanelId>,
     /// Frames before the screenshot.
     pub frames: u32,
     /// Where the screenshot mode reports a failure.
@@ -71,6 +74,7 @@ impl Default for AppOptions {
             settings_json: None,
             preset: None,
             screenshot: None,
+            screenshot_panel: None,
             frames: 60,
             outcome: Arc::new(Mutex::new(None)),
             autostart: true,
@@ -82,6 +86,7 @@ impl Default for AppOptions {
 /// The screenshot mode: capture after some frames, then close.
 struct ScreenshotMode {
     frames: u32,
+    panel: Option<PanelId>,
     outcome: Arc<Mutex<Option<String>>>,
 }
 
@@ -160,6 +165,7 @@ impl App {
         });
         let screenshot_mode = options.screenshot.as_ref().map(|_| ScreenshotMode {
             frames: options.frames,
+            panel: options.screenshot_panel,
             outcome: options.outcome.clone(),
         });
         let mut app = Self {
@@ -185,12 +191,11 @@ impl App {
         app.worker.send(Cmd::Pace(app.settings.pace));
         if options.autostart {
             app.restart(StartFrom::Equilibrium);
-            // The screenshot mode shows a computed bifurcation diagram too.
-            if app.screenshot_mode.is_some()
-                && app.settings.show_bifurcation
-                && let Some(spec) = app.panels.bifurcation.settings.spec()
-            {
-                app.apply(ctx, Command::ComputeSweep(spec));
+            // The screenshot mode shows the bifurcation panel computed too.
+            if app.screenshot_mode.is_some() && app.settings.show_bifurcation {
+                for command in app.panels.bifurcation.studies(&app.scenario) {
+                    app.apply(ctx, command);
+                }
             }
         }
         app
@@ -230,6 +235,12 @@ impl App {
     #[must_use]
     pub fn sweep(&self) -> &SweepView {
         &self.live.sweep
+    }
+
+    /// The continued branches of periodic orbits.
+    #[must_use]
+    pub fn continuation(&self) -> &BranchesView {
+        &self.live.continuation
     }
 
     /// Whether the live run is paused (as asked).
@@ -312,6 +323,7 @@ fn snapshot<'a>(
         continue_on_change: settings.continue_on_change,
         pace: settings.pace,
         sweep: &live.sweep,
+        continuation: &live.continuation,
         messages,
         preset: settings.preset.as_deref(),
         presentation: settings.presentation,

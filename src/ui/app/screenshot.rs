@@ -35,6 +35,13 @@ impl Capture {
         &self.path
     }
 
+    /// Crops the capture to `rect` (points), unless it has been asked for already.
+    pub fn crop_to(&mut self, rect: egui::Rect) {
+        if !self.requested {
+            self.crop = Some(rect);
+        }
+    }
+
     /// Asks egui for the frame's image (once); the PNG is written when it arrives.
     pub fn request(&mut self, ctx: &egui::Context) {
         if self.requested {
@@ -106,15 +113,21 @@ impl App {
                     && runs
                         .iter()
                         .all(|r| r.status.is_some() || r.diverged.is_some())
-                    && !self.live.sweep.running;
+                    && !self.live.sweep.state.running
+                    && !self.live.continuation.state.running;
                 let waited = self.perf.since_launch() > SCREENSHOT_WAIT;
                 self.frame >= u64::from(mode.frames) && (analysed || waited)
             }
             None => true,
         };
+        let panel = self.screenshot_mode.as_ref().and_then(|m| m.panel);
+        let crop = panel.and_then(|p| self.panel_rects.iter().find(|(id, _)| *id == p));
         let Some(capture) = &mut self.capture else {
             return;
         };
+        if let Some((_, rect)) = crop {
+            capture.crop_to(*rect);
+        }
         if due {
             capture.request(ctx);
         }

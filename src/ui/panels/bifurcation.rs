@@ -1,20 +1,40 @@
-//! Bifurcation diagram over Ω, computed in the background with a progress bar; a click on the
-//! diagram jumps the live run to that speed.
+//! The bifurcation panel over Ω, in two views: the bifurcation diagram (the Poincaré points a
+//! sweep settles on at each Ω) and the frequency response (the DTE of each value of the sweep,
+//! with the continued branches of periodic orbits over it: stable solid, unstable dashed, the
+//! special points marked). Both are computed in the background with progress and cancel; a
+//! click on the diagram runs the live view at that speed, a click on a branch starts it from
+//! that orbit.
 
 use egui::Ui;
 use egui_plot::{PlotPoint, VLine};
 
 use crate::export;
 use crate::model::observables::Dimension;
+use crate::orbits::ContinuationSpec;
 use crate::scenario::Key;
 use crate::schema::{Choice, Value};
 use crate::sweep::{Direction, Start, SweepSpec};
 use crate::ui::raster::{RasterTextures, Style};
-use crate::ui::shared::{Command, Snapshot, axis_label, run_color, value_unit};
+use crate::ui::shared::{Command, Snapshot, StudyState, axis_label, run_color, value_unit};
+use crate::worker::StudyKind;
 
+use super::response::Response;
 use super::{CsvFile, Panel, PanelId};
 
-/// What the next sweep computes.
+crate::choice! {
+    /// What the bifurcation panel shows.
+    pub enum View {
+        /// The Poincaré points of the sweep against Ω.
+        #[default]
+        Diagram = "diagram" / "bifurcation diagram",
+        /// The DTE's RMS against Ω, with the continued branches.
+        ResponseRms = "rms" / "frequency response: DTE RMS",
+        /// The DTE's peak-to-peak against Ω, with the continued branches.
+        ResponsePeakToPeak = "peak-to-peak" / "frequency response: DTE peak-to-peak",
+    }
+}
+
+/// What the next sweep and continuation compute, and what the panel shows.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct SweepSettings {
@@ -32,6 +52,10 @@ pub struct SweepSettings {
     pub direction: Direction,
     /// Continuation or equilibrium start.
     pub start: Start,
+    /// Period of the orbit a continuation starts from.
+    pub orbit_period: u32,
+    /// What the panel shows.
+    pub view: View,
 }
 
 impl SweepSettings {
@@ -47,6 +71,20 @@ impl SweepSettings {
             start: self.start,
         })
     }
+
+    /// The continuation of the orbits over Ω these settings describe, `samples` points per
+    /// excitation period.
+    #[must_use]
+    pub fn continuation(&self, samples: u32) -> Option<ContinuationSpec> {
+        Some(ContinuationSpec {
+            key: Key::named("speed").ok()?,
+            from: self.from,
+            to: self.to,
+            max_points: 300,
+            step: (self.to - self.from).abs() / 100.0,
+            samples,
+        })
+    }
 }
 
 impl Default for SweepSettings {
@@ -59,6 +97,8 @@ impl Default for SweepSettings {
             record: 64,
             direction: Direction::Up,
             start: Start::Continuation,
+            orbit_period: 1,
+            view: View::Diagram,
         }
     }
 }
@@ -71,6 +111,7 @@ pub struct Bifurcation {
     /// Number of points of the last drawing, to rebuild only on change.
     built_from: (usize, usize),
     textures: RasterTextures,
+    response: Response,
 }
 
 impl Bifurcation {
@@ -82,6 +123,7 @@ impl Bifurcation {
             points: Vec::new(),
             built_from: (0, 0),
             textures: RasterTextures::default(),
+            response: Response::default(),
         }
     }
 }
@@ -95,18 +137,28 @@ impl Panel for Bifurcation {
         "Bifurcation diagram"
     }
 
-    /// The last finished sweep (the engine's sweep CSV).
+    /// The view shown: the sweep, or the continued branches (`geardyn continue`'s CSV).
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
-        let sweep = snap.sweep;
-        let Some(first) = snap.runs.first().filter(|_| !sweep.points.is_empty()) else {
-            return Vec::new();
-        };
-        let Some(key) = sweep.key else {
+        let Some(first) = snap.runs.first() else {
             return Vec::new();
         };
         let info = &first.info;
         let scales = info.scales();
-        let Some(index) = info.observable_index(&sweep.observable) else {
+        let branches = &snap.continuation.branches;
+        if self.settings.view != View::Diagram
+            && let Some(key) = snap.continuation.state.key.filter(|_| !branches.is_empty())
+        {
+            let columns = info.columns(snap.units);
+            return vec![(
+                String::new(),
+                export::branch_csv(key.name(), &columns, branches),
+            )];
+        }
+        let sweep = snap.sweep;
+        let (Some(key), Some(index)) = (
+            sweep.state.key.filter(|_| !sweep.points.is_empty()),
+            info.observable_index(&sweep.observable),
+        ) else {
             return Vec::new();
         };
         let unit = value_unit(&scales, info.observables[index].quantity, snap.units);
@@ -118,79 +170,189 @@ impl Panel for Bifurcation {
     }
 
     fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let mut command = Command::Nothing;
+        ui.horizontal_wrapped(|ui| command.keep(controls(ui, &mut self.settings, snap)));
+        for state in [&snap.sweep.state, &snap.continuation.state] {
+            study_status(ui, state);
+        }
+        command.keep(if self.settings.view == View::Diagram {
+            self.diagram(ui, snap)
+        } else {
+            let peak_to_peak = self.settings.view == View::ResponsePeakToPeak;
+            self.response.ui(ui, snap, &self.settings, peak_to_peak)
+        });
+        command
+    }
+}
+
+/// The row of settings, the view and the buttons.
+fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> Command {
+    let mut command = Command::Nothing;
+    egui::ComboBox::from_id_salt("bifurcation_view")
+        .selected_text(settings.view.label())
+        .show_ui(ui, |ui| {
+            for view in View::VARIANTS {
+                ui.selectable_value(&mut settings.view, *view, view.label());
+            }
+        })
+        .response
+        .on_hover_text("What the panel shows");
+    let label = ui.label("Ω from");
+    ui.add(
+        egui::DragValue::new(&mut settings.from)
+            .range(0.001..=50.0)
+            .speed(0.01),
+    )
+    .labelled_by(label.id);
+    let label = ui.label("to");
+    ui.add(
+        egui::DragValue::new(&mut settings.to)
+            .range(0.001..=50.0)
+            .speed(0.01),
+    )
+    .labelled_by(label.id);
+    let label = ui.label("values");
+    ui.add(egui::DragValue::new(&mut settings.steps).range(2..=2000))
+        .labelled_by(label.id);
+    let label = ui.label("transient");
+    ui.add(egui::DragValue::new(&mut settings.transient).range(0..=100_000))
+        .labelled_by(label.id)
+        .on_hover_text("Mesh periods discarded at each value");
+    let label = ui.label("record");
+    ui.add(egui::DragValue::new(&mut settings.record).range(1..=100_000))
+        .labelled_by(label.id)
+        .on_hover_text("Mesh periods recorded at each value");
+    egui::ComboBox::from_label("sweep")
+        .selected_text(settings.direction.label())
+        .show_ui(ui, |ui| {
+            for direction in Direction::VARIANTS {
+                ui.selectable_value(&mut settings.direction, *direction, direction.label());
+            }
+        });
+    let mut continuation = settings.start == Start::Continuation;
+    if ui
+        .checkbox(&mut continuation, "continuation")
+        .on_hover_text(
+            "Each value starts from the previous one's end state (shows jumps and hysteresis); off: each from the equilibrium, in parallel",
+        )
+        .changed()
+    {
+        settings.start = if continuation {
+            Start::Continuation
+        } else {
+            Start::Equilibrium
+        };
+    }
+    command.keep(study_button(
+        ui,
+        &snap.sweep.state,
+        StudyKind::Sweep,
+        (
+            "Compute",
+            "Compute the bifurcation diagram (a sweep) in the background",
+        ),
+        || settings.spec().map(Command::ComputeSweep),
+    ));
+    if settings.view != View::Diagram {
+        let label = ui.label("orbit period");
+        ui.add(egui::DragValue::new(&mut settings.orbit_period).range(1..=16))
+            .labelled_by(label.id)
+            .on_hover_text(
+                "Period of the orbit the continuation starts from, in excitation periods",
+            );
+        let samples = snap.runs.first().map_or(256, |r| {
+            r.info.scenario.run.steps_per_period * r.info.coefficients.common_period_meshes
+        });
+        command.keep(study_button(
+            ui,
+            &snap.continuation.state,
+            StudyKind::Continuation,
+            (
+                "Continue orbits",
+                "Follow the periodic orbits over the range: stable and unstable branches, folds, period doublings (docs/model.md §10)",
+            ),
+            || {
+                settings
+                    .continuation(samples)
+                    .map(|spec| Command::ComputeContinuation {
+                        spec,
+                        period: settings.orbit_period,
+                    })
+            },
+        ));
+    }
+    command
+}
+
+/// A study's button: start it, or cancel it while it runs.
+fn study_button(
+    ui: &mut Ui,
+    state: &StudyState,
+    kind: StudyKind,
+    (label, hint): (&str, &str),
+    start: impl FnOnce() -> Option<Command>,
+) -> Command {
+    if state.running {
+        if ui
+            .button(format!("Cancel {}", kind.name()))
+            .on_hover_text(format!("Stop the running {}", kind.name()))
+            .clicked()
+        {
+            return Command::CancelStudy(kind);
+        }
+    } else if ui.button(label).on_hover_text(hint).clicked() {
+        return start().unwrap_or(Command::Nothing);
+    }
+    Command::Nothing
+}
+
+/// A study's progress bar while it runs, and its error.
+fn study_status(ui: &mut Ui, state: &StudyState) {
+    if state.running {
+        ui.add(
+            egui::ProgressBar::new(state.fraction as f32)
+                .show_percentage()
+                .desired_height(12.0),
+        );
+    }
+    if let Some(error) = &state.error {
+        ui.colored_label(ui.visuals().error_fg_color, error);
+    }
+}
+
+impl Bifurcation {
+    /// The studies its view shows, as commands: the sweep, and for a frequency response the
+    /// continuation too.
+    #[must_use]
+    pub fn studies(&self, scenario: &crate::scenario::Scenario) -> Vec<Command> {
+        let settings = &self.settings;
+        let samples = scenario.run.steps_per_period
+            * crate::model::Coefficients::new(&scenario.params).common_period_meshes;
+        let mut commands: Vec<Command> = settings
+            .spec()
+            .map(Command::ComputeSweep)
+            .into_iter()
+            .collect();
+        if settings.view != View::Diagram {
+            commands.extend(settings.continuation(samples).map(|spec| {
+                Command::ComputeContinuation {
+                    spec,
+                    period: settings.orbit_period,
+                }
+            }));
+        }
+        commands
+    }
+
+    /// The bifurcation diagram: the sweep's Poincaré points against Ω.
+    fn diagram(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
         let Self {
             settings,
             points,
             built_from,
             textures,
+            ..
         } = self;
-        let mut command = Command::Nothing;
-        ui.horizontal_wrapped(|ui| {
-            let label = ui.label("Ω from");
-            ui.add(
-                egui::DragValue::new(&mut settings.from)
-                    .range(0.001..=50.0)
-                    .speed(0.01),
-            )
-            .labelled_by(label.id);
-            let label = ui.label("to");
-            ui.add(egui::DragValue::new(&mut settings.to).range(0.001..=50.0).speed(0.01))
-                .labelled_by(label.id);
-            let label = ui.label("values");
-            ui.add(egui::DragValue::new(&mut settings.steps).range(2..=2000))
-                .labelled_by(label.id);
-            let label = ui.label("transient");
-            ui.add(egui::DragValue::new(&mut settings.transient).range(0..=100_000))
-                .labelled_by(label.id)
-                .on_hover_text("Mesh periods discarded at each value");
-            let label = ui.label("record");
-            ui.add(egui::DragValue::new(&mut settings.record).range(1..=100_000))
-                .labelled_by(label.id)
-                .on_hover_text("Mesh periods recorded at each value");
-            egui::ComboBox::from_label("sweep")
-                .selected_text(settings.direction.label())
-                .show_ui(ui, |ui| {
-                    for direction in Direction::VARIANTS {
-                        ui.selectable_value(&mut settings.direction, *direction, direction.label());
-                    }
-                });
-            let mut continuation = settings.start == Start::Continuation;
-            if ui
-                .checkbox(&mut continuation, "continuation")
-                .on_hover_text(
-                    "Each value starts from the previous one's end state (shows jumps and hysteresis); off: each from the equilibrium, in parallel",
-                )
-                .changed()
-            {
-                settings.start = if continuation {
-                    Start::Continuation
-                } else {
-                    Start::Equilibrium
-                };
-            }
-            if snap.sweep.running {
-                if ui.button("Cancel").clicked() {
-                    command = Command::CancelSweep;
-                }
-            } else if ui
-                .button("Compute")
-                .on_hover_text("Compute the bifurcation diagram in the background")
-                .clicked()
-                && let Some(spec) = settings.spec()
-            {
-                command = Command::ComputeSweep(spec);
-            }
-        });
-        if snap.sweep.running {
-            ui.add(
-                egui::ProgressBar::new(snap.sweep.fraction as f32)
-                    .show_percentage()
-                    .desired_height(12.0),
-            );
-        }
-        if let Some(error) = &snap.sweep.error {
-            ui.colored_label(ui.visuals().error_fg_color, error);
-        }
         let observable = if snap.sweep.observable.is_empty() {
             &snap.scenario.run.observable
         } else {
@@ -256,18 +418,15 @@ impl Panel for Bifurcation {
                 None
             }
         });
-        if let Some(point) = response.inner
-            && point.x > 0.0
-            && let Ok(speed) = Key::named("speed")
-        {
-            command = Command::Set {
-                label: "Speed Ω",
-                changes: vec![(speed, Value::Real(point.x))],
-            };
-        }
         response
             .response
             .on_hover_text("Click to run the live view at that speed");
-        command
+        match (response.inner, Key::named("speed")) {
+            (Some(point), Ok(speed)) if point.x > 0.0 => Command::Set {
+                label: "Speed Ω",
+                changes: vec![(speed, Value::Real(point.x))],
+            },
+            _ => Command::Nothing,
+        }
     }
 }

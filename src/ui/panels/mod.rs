@@ -6,6 +6,7 @@
 pub mod bifurcation;
 pub mod phase;
 pub mod poincare;
+pub mod response;
 pub mod spectrum;
 pub mod time_history;
 
@@ -20,32 +21,28 @@ pub use poincare::Poincare;
 pub use spectrum::SpectrumPanel;
 pub use time_history::TimeHistory;
 
-/// The plot panels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum PanelId {
-    /// Time history.
-    TimeHistory,
-    /// Phase portrait.
-    Phase,
-    /// Poincaré map.
-    Poincare,
-    /// Amplitude spectrum.
-    Spectrum,
-    /// Bifurcation diagram.
-    Bifurcation,
+crate::choice! {
+    /// The plot panels (the word is the file-name stem of their exports).
+    pub enum PanelId {
+        /// Time history.
+        #[default]
+        TimeHistory = "history" / "Time history",
+        /// Phase portrait.
+        Phase = "phase" / "Phase portrait",
+        /// Poincaré map.
+        Poincare = "poincare" / "Poincaré map",
+        /// Amplitude spectrum.
+        Spectrum = "spectrum" / "Spectrum (FFT)",
+        /// Bifurcation diagram.
+        Bifurcation = "bifurcation" / "Bifurcation diagram",
+    }
 }
 
 impl PanelId {
     /// A file-name stem.
     #[must_use]
     pub fn stem(self) -> &'static str {
-        match self {
-            Self::TimeHistory => "history",
-            Self::Phase => "phase",
-            Self::Poincare => "poincare",
-            Self::Spectrum => "spectrum",
-            Self::Bifurcation => "bifurcation",
-        }
+        crate::schema::Choice::word(self)
     }
 }
 
