@@ -12,22 +12,16 @@ use crate::orbits::{Branch, ContinuationSpec, OrbitError, Special, continue_rang
 use crate::scenario::Scenario;
 use crate::schema::short_number;
 
-use super::sweep::study;
+use super::sweep::{StudyRange, study};
 use super::{Failure, Progress, out};
 
 /// What the command line asks a continuation for.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...; default: the
-    /// scenario's study_key).
-    #[arg(long)]
-    pub param: Option<String>,
-    /// Where to start: the orbit a run settles on there (default: the scenario's study_from).
-    #[arg(long)]
-    pub from: Option<f64>,
-    /// Where the branch heads for (default: the scenario's study_to).
-    #[arg(long)]
-    pub to: Option<f64>,
+    /// The key and its range: the branches start from the orbits a run settles on at either
+    /// end.
+    #[command(flatten)]
+    pub range: StudyRange,
     /// Period of the start orbit, in excitation periods.
     #[arg(long, default_value_t = 1)]
     pub period: u32,
@@ -48,7 +42,7 @@ const MAX_POINTS: usize = 100_000;
 /// # Errors
 /// Bad input, no orbit at the start, an unwritable path (exit 2).
 pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let (key, from, to) = study(scenario, request.param.as_deref(), request.from, request.to)?;
+    let (key, from, to) = study(scenario, &request.range)?;
     if !(2..=MAX_POINTS).contains(&request.max_points) {
         return Err(Failure::Input(format!(
             "--max-points = {} is outside the allowed range [2, {MAX_POINTS}]",
@@ -107,18 +101,23 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         .filter_map(|p| p.special.map(|s| format!("{} at {:.4}", s.word(), p.param)))
         .collect::<Vec<_>>();
     out::line(format_args!(
-        "{} branch{} of {} points in {:.2} s ({}); {}; written to {} and {}",
+        "{} branch{}, {} points in all, in {:.2} s ({}); {}; written to {} and {}",
         branches.len(),
         if branches.len() == 1 { "" } else { "es" },
         points,
         started.elapsed().as_secs_f64(),
         branches
             .iter()
-            .map(|b| format!(
-                "period {}: {}",
-                b.points.first().map_or(0, |p| p.orbit.period),
-                b.end
-            ))
+            .map(|b| match b.points.first() {
+                Some(start) => format!(
+                    "period {} from {:.4}{}: {}",
+                    start.orbit.period,
+                    start.param,
+                    neutral_words(neutral_directions(b)),
+                    b.end
+                ),
+                None => b.end.to_string(),
+            })
             .collect::<Vec<_>>()
             .join("; "),
         if special.is_empty() {
@@ -129,6 +128,25 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         path.display(),
         json_path.display()
     ))
+}
+
+/// The most neutral directions (multipliers 1 of a free coordinate) an orbit of the branch has.
+fn neutral_directions(branch: &Branch) -> usize {
+    branch
+        .points
+        .iter()
+        .map(|p| p.orbit.neutral)
+        .max()
+        .unwrap_or(0)
+}
+
+/// How the line says that an orbit is not isolated (docs/model.md §10, the anchor condition).
+fn neutral_words(neutral: usize) -> String {
+    match neutral {
+        0 => String::new(),
+        1 => ", 1 neutral direction (a free coordinate) fixed by an anchor condition".into(),
+        n => format!(", {n} neutral directions (free coordinates) fixed by anchor conditions"),
+    }
 }
 
 /// `FILE.json`: the scenario, and each branch's special points with their multipliers.
@@ -169,7 +187,7 @@ impl Summary {
                     period: b.points.first().map_or(0, |p| p.orbit.period),
                     points: b.points.len(),
                     end: b.end.clone(),
-                    neutral_directions: b.points.iter().map(|p| p.orbit.neutral).max().unwrap_or(0),
+                    neutral_directions: neutral_directions(b),
                     special_points: b
                         .points
                         .iter()

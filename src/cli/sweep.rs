@@ -14,19 +14,27 @@ use super::{Failure, Progress, out};
 /// Most values of one sweep.
 const MAX_VALUES: usize = 100_000;
 
-/// What the command line asks a sweep for.
+/// The range a sweep or a continuation covers, as the command line gives it.
 #[derive(Debug, Clone, clap::Args)]
-pub struct Request {
+pub struct StudyRange {
     /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...; default: the
     /// scenario's study_key).
     #[arg(long)]
     pub param: Option<String>,
-    /// First value (default: the scenario's study_from).
+    /// Start of the range (default: the scenario's study_from).
     #[arg(long)]
     pub from: Option<f64>,
-    /// Last value (default: the scenario's study_to).
+    /// End of the range (default: the scenario's study_to).
     #[arg(long)]
     pub to: Option<f64>,
+}
+
+/// What the command line asks a sweep for.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Request {
+    /// The key and its range.
+    #[command(flatten)]
+    pub range: StudyRange,
     /// Number of values.
     #[arg(long, default_value_t = 200)]
     pub steps: usize,
@@ -48,12 +56,9 @@ pub struct Request {
 ///
 /// # Errors
 /// No range given by either, or a key that is not real-valued.
-pub(super) fn study(
-    scenario: &Scenario,
-    param: Option<&str>,
-    from: Option<f64>,
-    to: Option<f64>,
-) -> Result<(Key, f64, f64), Failure> {
+pub(super) fn study(scenario: &Scenario, range: &StudyRange) -> Result<(Key, f64, f64), Failure> {
+    let StudyRange { param, from, to } = range;
+    let (param, from, to) = (param.as_deref(), *from, *to);
     let run = &scenario.run;
     let key = swept_key(param.unwrap_or(&run.study_key))?;
     let same_key = param.is_none_or(|p| p == run.study_key);
@@ -89,7 +94,7 @@ pub(super) fn swept_key(name: &str) -> Result<Key, Failure> {
 /// # Errors
 /// Bad input or an unwritable path (exit 2).
 pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let (key, from, to) = study(scenario, request.param.as_deref(), request.from, request.to)?;
+    let (key, from, to) = study(scenario, &request.range)?;
     if !(2..=MAX_VALUES).contains(&request.steps) {
         return Err(Failure::Input(format!(
             "--steps = {} is outside the allowed range [2, {MAX_VALUES}]",

@@ -221,17 +221,9 @@ impl Problem<'_> {
         }
         // The last row is zero: it makes the matrix at least square, so the SVD has the null
         // vector among its right singular vectors.
-        let svd = a.svd(false, true);
-        let Some(v_t) = svd.v_t else {
+        let Some(mut t) = least_singular_vector(a) else {
             return DVector::zeros(n + 1);
         };
-        let smallest = svd
-            .singular_values
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.total_cmp(b.1))
-            .map_or(0, |(i, _)| i);
-        let mut t = v_t.row(smallest).transpose();
         let sign = match along {
             Some(previous) => t.dot(previous),
             None => t[n] * direction,
@@ -568,18 +560,12 @@ pub fn switch_period_doubling(
         scale: ((spec.to - spec.from).abs() / 10.0).max(1e-12),
         dim: n,
     };
+    // The flip's direction: the eigenvector of the multiplier −1, the null vector of M + I.
     let plus_identity = &point.orbit.monodromy + DMatrix::identity(n, n);
-    let svd = plus_identity.svd(false, true);
-    let Some(v_t) = svd.v_t else {
+    let Some(flip) = least_singular_vector(plus_identity) else {
         return Ok(None);
     };
-    let smallest = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .map_or(0, |(i, _)| i);
-    let v = v_t.row(smallest).transpose().push(0.0).normalize();
+    let v = flip.push(0.0).normalize();
     let x = DVector::from_column_slice(&point.orbit.state).push(point.param / problem.scale);
     let monodromy = problem.linearise(&x)?.monodromy;
     let orbit = Orbit {
@@ -602,4 +588,18 @@ pub fn switch_period_doubling(
     // The first point is the period-doubling point itself; a branch that found nothing more
     // did not switch.
     Ok((branch.points.len() > 1).then_some(branch))
+}
+
+/// The right singular vector of `a`'s smallest singular value (its null vector when `a` is
+/// singular and at least square).
+fn least_singular_vector(a: DMatrix<f64>) -> Option<DVector<f64>> {
+    let svd = a.svd(false, true);
+    let v_t = svd.v_t?;
+    let smallest = svd
+        .singular_values
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0, |(i, _)| i);
+    Some(v_t.row(smallest).transpose())
 }

@@ -2,18 +2,8 @@
 
 use egui::{RichText, Ui};
 
-/// The keyboard shortcuts, as (key, action).
-pub const SHORTCUTS: &[(&str, &str)] = &[
-    ("Space", "pause / resume the live run"),
-    ("R", "reset: restart from the static equilibrium"),
-    ("S", "save a screenshot of the window (PNG)"),
-    (
-        "P",
-        "presentation mode (large fonts, thick lines, light theme)",
-    ),
-    ("T", "teaching panel (equations and parameters)"),
-    ("F1 or H", "this help"),
-];
+use super::HEADLESS_HINT;
+use super::app::SHORTCUTS;
 
 /// The help panel.
 #[derive(Default)]
@@ -24,18 +14,20 @@ impl Help {
     pub fn ui(&mut self, ui: &mut Ui) {
         ui.heading("Keyboard shortcuts");
         egui::Grid::new("shortcuts").num_columns(2).show(ui, |ui| {
-            for (key, action) in SHORTCUTS {
-                ui.label(RichText::new(*key).monospace().strong());
-                ui.label(*action);
+            for shortcut in SHORTCUTS {
+                ui.label(RichText::new(shortcut.name).monospace().strong());
+                ui.label(shortcut.action);
                 ui.end_row();
             }
         });
         ui.add_space(8.0);
         ui.heading("Using the window");
-        ui.label(
+        ui.label(format!(
             "Move a slider or type a value and press Enter: the run restarts at once. \
-             Each panel has CSV and PNG buttons. The bifurcation diagram is computed in the \
-             background; click it to jump to that speed. Headless: geardyn run | sweep | info | presets.",
-        );
+             Each panel has CSV, PNG and Maximize buttons. The bifurcation diagram is computed \
+             in the background; click it to jump to that speed. Its frequency-response view \
+             continues the periodic orbits (stable solid, unstable dashed); click an orbit to \
+             run from it. For batch runs and figures, {HEADLESS_HINT}."
+        ));
     }
 }

@@ -26,7 +26,8 @@ pub use panels::PanelId;
 pub use shared::{Command, Snapshot};
 
 /// The one-line hint given when there is no display.
-pub const HEADLESS_HINT: &str = "use the headless commands: geardyn run | sweep | info | presets";
+pub const HEADLESS_HINT: &str =
+    "use the headless commands: geardyn run | sweep | continue | info | presets";
 
 /// How to open the window.
 #[derive(Debug, Clone, Default, PartialEq)]

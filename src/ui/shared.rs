@@ -87,6 +87,8 @@ pub enum Command {
     ShowHelp(bool),
     /// Show or hide the bifurcation diagram.
     ShowBifurcation(bool),
+    /// Let one plot panel fill the central area alone (`None`: all of them again).
+    Maximize(Option<PanelId>),
 }
 
 impl Command {
@@ -415,7 +417,8 @@ pub fn labelled_plot<'a>(
         .y_grid_spacer(grid_1_5)
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
-        .legend(egui_plot::Legend::default())
+        // In the order the items are drawn, not alphabetical.
+        .legend(egui_plot::Legend::default().follow_insertion_order(true))
         .x_axis_label(x_label)
         .y_axis_label(y_label)
 }

@@ -129,6 +129,32 @@ fn the_monodromy_matches_finite_differences_on_a_double_sided_impact_orbit() {
     }
 }
 
+#[test]
+fn a_free_idle_gear_is_one_neutral_direction_fixed_by_the_anchor() {
+    // paper-fig3: the idle pair 2 never touches, so z2 floats inside its backlash and every
+    // shift of it is another periodic orbit: one multiplier exactly 1. Its uncoupled twin has
+    // no idle gear and an isolated orbit.
+    for (name, neutral) in [("paper-fig3", 1), ("paper-fig3-uncoupled", 0)] {
+        let s = scenario(name, &[]);
+        let flow = flow_of_scenario(&s);
+        let orbit = settled_orbit(&s, 1).expect("an orbit");
+        assert_eq!(orbit.neutral, neutral, "{name}");
+        let at_one = orbit
+            .multipliers
+            .iter()
+            .filter(|m| (*m - 1.0).norm() <= 1e-6)
+            .count();
+        assert_eq!(at_one, neutral, "{name}: {:?}", orbit.multipliers);
+        assert!(orbit.stable(), "{name}: {:?}", orbit.multipliers);
+        // Still a periodic orbit: P(y) = y.
+        let image = flow.flow(&orbit.state, 1).expect("integrates");
+        let scale = orbit.state.iter().fold(1.0_f64, |m, y| m.max(y.abs()));
+        for (a, b) in image.iter().zip(&orbit.state) {
+            assert!((a - b).abs() <= 1e-9 * scale, "{name}: {a} vs {b}");
+        }
+    }
+}
+
 fn jump_branches() -> (Scenario, ContinuationSpec, Branch) {
     let s = scenario("jump-phenomenon", &["speed=0.6"]);
     let spec = ContinuationSpec {
@@ -407,6 +433,34 @@ fn continue_writes_the_branch_rows_and_the_special_points() {
             .as_str()
             .is_some_and(|s| s.contains("speed"))
     );
+}
+
+#[test]
+fn continue_says_when_an_orbit_has_a_neutral_direction() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let csv = dir.path().join("fig3.csv");
+    let o = geardyn(&[
+        "continue",
+        "--preset",
+        "paper-fig3",
+        "--param",
+        "paper_speed",
+        "--from",
+        "0.24",
+        "--to",
+        "0.25",
+        "--max-points",
+        "3",
+        "--out",
+        csv.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let line = String::from_utf8_lossy(&o.stdout);
+    assert!(line.contains("1 neutral direction"), "{line}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(csv.with_extension("json")).expect("json"))
+            .expect("valid JSON");
+    assert_eq!(json["branches"][0]["neutral_directions"], 1);
 }
 
 #[test]

@@ -665,3 +665,87 @@ fn a_stable_orbit_keeps_the_live_run_and_an_unstable_one_is_left() {
         }
     }
 }
+
+#[test]
+fn clicking_a_branch_point_in_the_plot_runs_the_live_view_from_that_orbit() {
+    let mut w = response_window();
+    w.h.get_by_role_and_label(Role::Button, "Continue orbits")
+        .click();
+    w.pump("the continuation", |app| {
+        !app.continuation().state.running && !app.continuation().branches.is_empty()
+    });
+    w.h.run_steps(2);
+    // An unstable point of the first branch, where the plot drew it last frame.
+    let point = w.app().continuation().branches[0]
+        .points
+        .iter()
+        .find(|p| !p.orbit.stable() && p.param < 0.7)
+        .expect("an unstable orbit")
+        .clone();
+    let transform = egui_plot::PlotMemory::load(&w.h.ctx, geardyn::ui::panels::response::plot_id())
+        .expect("the plot drawn")
+        .transform();
+    let (factor, _) = w.app().runs()[0].info.scales().unit(
+        geardyn::model::observables::Dimension::Length,
+        w.app().settings().units,
+    );
+    let rms = factor * point.sample.dte_rms;
+    let at = transform.position_from_point(&egui_plot::PlotPoint::new(point.param, rms));
+    // Three pixels off: a click need not hit the point exactly.
+    let at = at + egui::vec2(3.0, -2.0);
+    w.h.event(egui::Event::PointerMoved(at));
+    for pressed in [true, false] {
+        w.h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        w.h.step();
+    }
+    assert_eq!(w.app().scenario().params.speed, Some(point.param));
+    w.pump("the run from the orbit", |app| {
+        app.runs()
+            .first()
+            .is_some_and(|r| (r.info.coefficients.speed - point.param).abs() < 1e-12)
+    });
+}
+
+#[test]
+fn a_panel_maximizes_to_fill_the_plot_area_and_esc_restores_the_others() {
+    let mut w = Window::of(&quick("paper-fig4", &[]), None, FixedDialog::default());
+    w.h.run_steps(2);
+    assert_eq!(w.app().panel_rects().len(), 5);
+    let full = w
+        .app()
+        .panel_rects()
+        .iter()
+        .fold(egui::Rect::NOTHING, |r, (_, c)| r.union(*c));
+    let buttons: Vec<_> = w.h.get_all_by_label("Maximize").collect();
+    assert_eq!(buttons.len(), 5);
+    // The bifurcation diagram's is the lowest.
+    buttons
+        .iter()
+        .max_by(|a, b| a.rect().min.y.total_cmp(&b.rect().min.y))
+        .expect("a button")
+        .click();
+    w.h.run_steps(2);
+    assert_eq!(
+        w.app().settings().maximized,
+        Some(geardyn::ui::PanelId::Bifurcation)
+    );
+    let rects = w.app().panel_rects();
+    assert_eq!(rects.len(), 1);
+    assert_eq!(rects[0].0, geardyn::ui::PanelId::Bifurcation);
+    assert!(
+        (rects[0].1.height() - full.height()).abs() < 2.0
+            && (rects[0].1.width() - full.width()).abs() < 2.0,
+        "{:?} vs {full:?}",
+        rects[0].1
+    );
+    w.h.get_by_label("Restore");
+    w.h.key_press(egui::Key::Escape);
+    w.h.run_steps(2);
+    assert_eq!(w.app().settings().maximized, None);
+    assert_eq!(w.app().panel_rects().len(), 5);
+}

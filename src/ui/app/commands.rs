@@ -111,6 +111,7 @@ impl App {
             Command::ShowTeaching(on) => self.settings.show_teaching = on,
             Command::ShowHelp(on) => self.settings.show_help = on,
             Command::ShowBifurcation(on) => self.settings.show_bifurcation = on,
+            Command::Maximize(panel) => self.settings.maximized = panel,
         }
     }
 

@@ -1,6 +1,7 @@
 //! The frame's layout: the toolbar, the status strip, the controls, the teaching panel, the
 //! plot panels and the help window, each returning its command.
 
+use super::super::panels::Arrangement;
 use super::super::shared::Command;
 use super::{App, snapshot, toolbar};
 
@@ -50,10 +51,13 @@ impl App {
                 .default_size(420.0)
                 .show(ui, |ui| side.teaching.ui(ui));
         }
-        let bifurcation = settings.show_bifurcation;
+        let arrangement = Arrangement {
+            bifurcation: settings.show_bifurcation,
+            maximized: settings.maximized,
+        };
         commands.push(
             egui::CentralPanel::default()
-                .show(ui, |ui| panels.layout(ui, &snap, bifurcation, panel_rects))
+                .show(ui, |ui| panels.layout(ui, &snap, arrangement, panel_rects))
                 .inner,
         );
         if settings.show_help {

@@ -32,6 +32,7 @@ use super::teaching::Teaching;
 pub use live::Live;
 pub use screenshot::save_png;
 pub use settings::{Settings, SettingsFile};
+pub use toolbar::SHORTCUTS;
 
 /// Longest time `logic()` spends draining the worker's events per frame.
 pub const DRAIN_BUDGET: Duration = Duration::from_millis(10);
@@ -253,6 +254,12 @@ impl App {
     #[must_use]
     pub fn worker_paused(&self) -> bool {
         self.live.worker_paused
+    }
+
+    /// Where each plot panel was drawn in the last frame.
+    #[must_use]
+    pub fn panel_rects(&self) -> &[(PanelId, egui::Rect)] {
+        &self.panel_rects
     }
 
     /// Poincaré points drawn in the last frame (all runs).

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::files;
 use crate::model::UnitSystem;
 use crate::scenario::{self, Scenario};
-use crate::ui::panels::Views;
+use crate::ui::panels::{PanelId, Views};
 use crate::worker::DEFAULT_PACE;
 
 /// Largest settings file read.
@@ -39,6 +39,8 @@ pub struct Settings {
     pub show_help: bool,
     /// Bifurcation panel shown.
     pub show_bifurcation: bool,
+    /// The plot panel that fills the central area alone, if one does.
+    pub maximized: Option<PanelId>,
     /// What each plot panel shows (and the next sweep).
     pub views: Views,
 }
@@ -57,6 +59,7 @@ impl Default for Settings {
             show_teaching: false,
             show_help: false,
             show_bifurcation: true,
+            maximized: None,
             views: Views::default(),
         }
     }

@@ -154,21 +154,29 @@ impl Panels {
         }
     }
 
-    /// Lays the panels out in the central area (the bifurcation row when `bifurcation`),
-    /// each in a framed cell with its header; records each cell's rectangle in `rects`.
+    /// Lays the panels out in the central area as `arrangement` says, each in a cell with
+    /// its header; records each cell's rectangle in `rects`.
     pub fn layout(
         &mut self,
         ui: &mut Ui,
         snap: &Snapshot<'_>,
-        bifurcation: bool,
+        arrangement: Arrangement,
         rects: &mut Vec<(PanelId, egui::Rect)>,
     ) -> Command {
+        rects.clear();
+        if let Some(id) = arrangement.maximized {
+            let size = ui.available_size();
+            return self.cell(ui, snap, id, size, true, rects);
+        }
         let mut command = Command::Nothing;
         let full = ui.available_size();
         let gap = ui.spacing().item_spacing;
-        rects.clear();
         for (row, with, without) in ROWS {
-            let share = if bifurcation { with } else { without };
+            let share = if arrangement.bifurcation {
+                with
+            } else {
+                without
+            };
             if share == 0.0 {
                 continue;
             }
@@ -181,34 +189,64 @@ impl Panels {
             let size = egui::vec2((full.x - gap.x * (count - 1.0)) / count, height);
             ui.horizontal(|ui| {
                 for id in row {
-                    let panel = self.get_mut(*id);
-                    let layout = egui::Layout::top_down(egui::Align::Min);
-                    let cell = ui.allocate_ui_with_layout(size, layout, |ui| {
-                        ui.set_min_size(size);
-                        ui.set_max_size(size);
-                        let header = header(ui, panel.title(), *id);
-                        let body = panel.ui(ui, snap);
-                        if header == Command::Nothing {
-                            body
-                        } else {
-                            header
-                        }
-                    });
-                    rects.push((*id, cell.response.rect));
-                    command.keep(cell.inner);
+                    command.keep(self.cell(ui, snap, *id, size, false, rects));
                 }
             });
         }
         command
     }
+
+    /// One panel in a cell of `size` with its header (`maximized`: it fills the area alone).
+    fn cell(
+        &mut self,
+        ui: &mut Ui,
+        snap: &Snapshot<'_>,
+        id: PanelId,
+        size: egui::Vec2,
+        maximized: bool,
+        rects: &mut Vec<(PanelId, egui::Rect)>,
+    ) -> Command {
+        let panel = self.get_mut(id);
+        let layout = egui::Layout::top_down(egui::Align::Min);
+        let cell = ui.allocate_ui_with_layout(size, layout, |ui| {
+            ui.set_min_size(size);
+            ui.set_max_size(size);
+            let header = header(ui, panel.title(), id, maximized);
+            let body = panel.ui(ui, snap);
+            if header == Command::Nothing {
+                body
+            } else {
+                header
+            }
+        });
+        rects.push((id, cell.response.rect));
+        cell.inner
+    }
 }
 
-/// A panel's header row: its title and CSV/PNG buttons.
-fn header(ui: &mut Ui, title: &str, panel: PanelId) -> Command {
+/// Which panels the central area shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Arrangement {
+    /// The bifurcation row below the others.
+    pub bifurcation: bool,
+    /// One panel alone, filling the area.
+    pub maximized: Option<PanelId>,
+}
+
+/// A panel's header row: its title and the maximize/restore, CSV and PNG buttons.
+fn header(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command {
     let mut command = Command::Nothing;
     ui.horizontal(|ui| {
         ui.strong(title);
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            let (word, hint, next) = if maximized {
+                ("Restore", "Show every panel again (Esc)", None)
+            } else {
+                ("Maximize", "Let this panel fill the plot area", Some(panel))
+            };
+            if ui.small_button(word).on_hover_text(hint).clicked() {
+                command = Command::Maximize(next);
+            }
             if ui
                 .small_button("PNG")
                 .on_hover_text(format!("Save a PNG of the {title} panel"))

@@ -5,7 +5,9 @@
 //! to leave.
 
 use egui::Ui;
-use egui_plot::{Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, Points, VLine};
+use egui_plot::{
+    Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, PlotTransform, Points, VLine,
+};
 
 use crate::model::observables::Dimension;
 use crate::orbits::{BranchPoint, Special};
@@ -152,19 +154,11 @@ impl Response {
             "Ω = ω_h1 / ω_n",
             format!("δ1 {measure} [{unit}]"),
         )
+        .id(plot_id())
         .include_x(settings.from)
         .include_x(settings.to)
         .include_y(0.0)
         .show(ui, |plot_ui| {
-            for (k, (points, label)) in sweep.iter().zip(["sweep up", "sweep down"]).enumerate() {
-                if !points.is_empty() {
-                    plot_ui.points(
-                        Points::new(label, PlotPoints::Borrowed(points))
-                            .color(run_color(k).gamma_multiply(0.6))
-                            .radius(1.5 * snap.line_scale),
-                    );
-                }
-            }
             let text = plot_ui.ctx().global_style().visuals.text_color();
             for segment in segments.iter() {
                 let (label, style) = if segment.stable {
@@ -178,6 +172,16 @@ impl Response {
                         .style(style)
                         .width(width),
                 );
+            }
+            // Over the branches: where a simulation settles shows on the stable ones.
+            for (k, (points, label)) in sweep.iter().zip(["sweep up", "sweep down"]).enumerate() {
+                if !points.is_empty() {
+                    plot_ui.points(
+                        Points::new(label, PlotPoints::Borrowed(points))
+                            .color(run_color(k))
+                            .radius(2.5 * snap.line_scale),
+                    );
+                }
             }
             for (special, at) in specials.iter() {
                 let (shape, color) = match special {
@@ -212,15 +216,9 @@ impl Response {
                 .clicked()
                 .then(|| plot_ui.pointer_coordinate());
             let transform = *plot_ui.transform();
-            pointer.flatten().and_then(|pointer| {
-                let at = transform.position_from_point(&pointer);
-                picks
-                    .iter()
-                    .map(|(p, b, i)| (transform.position_from_point(p).distance(at), *b, *i))
-                    .filter(|(d, _, _)| *d <= PICK_DISTANCE)
-                    .min_by(|a, b| a.0.total_cmp(&b.0))
-                    .map(|(_, b, i)| (b, i))
-            })
+            pointer
+                .flatten()
+                .and_then(|pointer| nearest_pick(&transform, picks, pointer))
         });
         response
             .response
@@ -242,5 +240,57 @@ impl Response {
             changes: vec![(key, Value::Real(point.param))],
             state: point.orbit.state.clone(),
         }
+    }
+}
+
+/// The frequency-response plot's id (one per window): its memory holds where it was drawn.
+#[must_use]
+pub fn plot_id() -> egui::Id {
+    egui::Id::unique("frequency_response")
+}
+
+/// The branch point (branch, index) drawn nearest to a click at `at`, if one is within
+/// [`PICK_DISTANCE`] pixels on screen.
+fn nearest_pick(
+    transform: &PlotTransform,
+    picks: &[(PlotPoint, usize, usize)],
+    at: PlotPoint,
+) -> Option<(usize, usize)> {
+    let at = transform.position_from_point(&at);
+    picks
+        .iter()
+        .map(|(p, b, i)| (transform.position_from_point(p).distance(at), *b, *i))
+        .filter(|(d, _, _)| *d <= PICK_DISTANCE)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, b, i)| (b, i))
+}
+
+#[cfg(test)]
+mod tests {
+    use egui::{Rect, pos2};
+    use egui_plot::PlotBounds;
+
+    use super::*;
+
+    #[test]
+    fn a_click_picks_the_nearest_branch_point_within_reach_on_screen() {
+        // 100 px per unit in x, 10 px per unit in y: reach is measured in pixels.
+        let frame = Rect::from_min_max(pos2(0.0, 0.0), pos2(100.0, 100.0));
+        let bounds = PlotBounds::from_min_max([0.0, 0.0], [1.0, 10.0]);
+        let transform = PlotTransform::new(frame, bounds, false);
+        let picks = vec![
+            (PlotPoint::new(0.5, 5.0), 0, 7),
+            (PlotPoint::new(0.6, 5.0), 1, 3),
+        ];
+        let click = |x, y| nearest_pick(&transform, &picks, PlotPoint::new(x, y));
+        assert_eq!(click(0.52, 5.0), Some((0, 7)));
+        assert_eq!(click(0.57, 5.0), Some((1, 3)));
+        // 0.5 units up in y is 5 px: still that point; 0.2 in x is 20 px: nothing.
+        assert_eq!(click(0.5, 5.5), Some((0, 7)));
+        assert_eq!(click(0.3, 5.0), None);
+        assert_eq!(
+            nearest_pick(&transform, &[], PlotPoint::new(0.5, 5.0)),
+            None
+        );
     }
 }
