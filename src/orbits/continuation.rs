@@ -18,7 +18,7 @@
 //! regime changes). Each is located by the secant method in arclength, each trial point
 //! corrected onto the branch.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::scenario::{Key, Scenario};
 use crate::simulation::{Monitor, Stage};
@@ -315,22 +315,12 @@ impl Problem<'_> {
 
 /// Test functions of a point: dp/ds, det(M + I), ∏_{i<j}(μ_i μ_j − 1), and per mesh the
 /// extremes of δ against ±b.
-fn tests(point: &BranchPoint) -> Vec<(Special, f64)> {
-    let mu = &point.orbit.multipliers;
-    let det_plus: f64 = mu
-        .iter()
-        .fold(nalgebra::Complex::new(1.0, 0.0), |acc, m| acc * (m + 1.0))
-        .re;
-    let mut bialternate = nalgebra::Complex::new(1.0, 0.0);
-    for i in 0..mu.len() {
-        for j in i + 1..mu.len() {
-            bialternate *= mu[i] * mu[j] - 1.0;
-        }
-    }
+fn test_functions(point: &BranchPoint) -> Vec<(Special, f64)> {
+    let (det_plus, bialternate) = multiplier_tests(&point.orbit.multipliers);
     let mut out = vec![
         (Special::Fold, point.slope),
         (Special::PeriodDoubling, det_plus),
-        (Special::NeimarkSacker, bialternate.re),
+        (Special::NeimarkSacker, bialternate),
     ];
     for (mesh, (low, high, b)) in point.sample.extremes.iter().enumerate() {
         for value in [high - b, low - b, high + b, low + b] {
@@ -338,6 +328,24 @@ fn tests(point: &BranchPoint) -> Vec<(Special, f64)> {
         }
     }
     out
+}
+
+/// The multipliers' test functions (docs/model.md §10): det(M + I) = ∏(μ_i + 1), zero when a
+/// multiplier is −1 (period doubling), and ∏_{i<j}(μ_i μ_j − 1), zero when a complex pair is on
+/// the unit circle (Neimark–Sacker) or when two real multipliers multiply to 1 (a neutral
+/// saddle, which [`has_complex_pair_on_circle`] tells apart).
+fn multiplier_tests(mu: &[Complex<f64>]) -> (f64, f64) {
+    let det_plus = mu
+        .iter()
+        .fold(Complex::new(1.0, 0.0), |acc, m| acc * (m + 1.0))
+        .re;
+    let mut bialternate = Complex::new(1.0, 0.0);
+    for i in 0..mu.len() {
+        for j in i + 1..mu.len() {
+            bialternate *= mu[i] * mu[j] - 1.0;
+        }
+    }
+    (det_plus, bialternate.re)
 }
 
 /// Whether a Neimark–Sacker sign change is real: a complex pair on the unit circle.
@@ -483,7 +491,11 @@ fn located(
         let b = DVector::from_column_slice(&after.orbit.state).push(after.param / problem.scale);
         (b - a).norm()
     };
-    for (index, ((kind, g0), (_, g1))) in tests(before).into_iter().zip(tests(after)).enumerate() {
+    for (index, ((kind, g0), (_, g1))) in test_functions(before)
+        .into_iter()
+        .zip(test_functions(after))
+        .enumerate()
+    {
         if !(g0 * g1 < 0.0) {
             continue;
         }
@@ -527,7 +539,9 @@ fn locate(
             break;
         };
         let candidate = branch_point(problem, &point, spec)?;
-        let value = tests(&candidate).get(index).map_or(f64::NAN, |(_, v)| *v);
+        let value = test_functions(&candidate)
+            .get(index)
+            .map_or(f64::NAN, |(_, v)| *v);
         best = Some(BranchPoint {
             special: Some(kind),
             ..candidate
@@ -602,4 +616,64 @@ fn least_singular_vector(a: DMatrix<f64>) -> Option<DVector<f64>> {
         .min_by(|a, b| a.1.total_cmp(b.1))
         .map_or(0, |(i, _)| i);
     Some(v_t.row(smallest).transpose())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn polar(r: f64, theta: f64) -> Complex<f64> {
+        Complex::from_polar(r, theta)
+    }
+
+    #[test]
+    fn a_complex_pair_through_the_unit_circle_changes_the_neimark_sacker_test_alone() {
+        let real = Complex::new(0.3, 0.0);
+        let [inside, outside] = [0.98, 1.02].map(|r| vec![polar(r, 1.1), polar(r, -1.1), real]);
+        let (d0, ns0) = multiplier_tests(&inside);
+        let (d1, ns1) = multiplier_tests(&outside);
+        assert!(ns0 * ns1 < 0.0, "{ns0} {ns1}");
+        assert!(d0 * d1 > 0.0, "{d0} {d1}");
+        let orbit = |multipliers| Orbit {
+            state: vec![0.0; 3],
+            period: 1,
+            monodromy: DMatrix::zeros(3, 3),
+            multipliers,
+            neutral: 0,
+            residual: 0.0,
+            iterations: 0,
+        };
+        assert!(has_complex_pair_on_circle(&orbit(outside)));
+    }
+
+    #[test]
+    fn a_real_multiplier_through_minus_one_changes_the_period_doubling_test_alone() {
+        let pair = [polar(0.5, 0.7), polar(0.5, -0.7)];
+        let [before, after] = [-0.97, -1.03].map(|m| vec![Complex::new(m, 0.0), pair[0], pair[1]]);
+        let (d0, ns0) = multiplier_tests(&before);
+        let (d1, ns1) = multiplier_tests(&after);
+        assert!(d0 * d1 < 0.0, "{d0} {d1}");
+        assert!(ns0 * ns1 > 0.0, "{ns0} {ns1}");
+    }
+
+    #[test]
+    fn real_multipliers_that_multiply_to_one_are_no_neimark_sacker_point() {
+        // A saddle whose multipliers 2 and 1/2 multiply to 1: the test function vanishes
+        // there, but no pair is on the circle.
+        let [before, after] =
+            [0.49, 0.51].map(|m| vec![Complex::new(2.0, 0.0), Complex::new(m, 0.0)]);
+        let (_, ns0) = multiplier_tests(&before);
+        let (_, ns1) = multiplier_tests(&after);
+        assert!(ns0 * ns1 < 0.0);
+        let orbit = Orbit {
+            state: vec![0.0; 2],
+            period: 1,
+            monodromy: DMatrix::zeros(2, 2),
+            multipliers: after,
+            neutral: 0,
+            residual: 0.0,
+            iterations: 0,
+        };
+        assert!(!has_complex_pair_on_circle(&orbit));
+    }
 }
