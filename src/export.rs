@@ -211,7 +211,7 @@ pub struct ContactEntry {
 /// `summary.json`.
 #[derive(Debug, Serialize)]
 pub struct Summary {
-    /// periodic, quasi-periodic, chaotic or diverged.
+    /// periodic, quasi-periodic, chaotic, aperiodic (λ not computed) or diverged.
     pub classification: String,
     /// n, for a periodic response (in strobe periods).
     pub period: Option<usize>,
@@ -232,6 +232,9 @@ pub struct Summary {
     pub lyapunov_per_tau: Option<f64>,
     /// Contact per mesh.
     pub contact: Vec<ContactEntry>,
+    /// RMS of the dynamic transmission error δ1's fluctuation over the recorded window (in
+    /// `units`).
+    pub dte_rms: f64,
     /// Peak-to-peak of every observable over the recorded window (in `units`).
     pub amplitude: serde_json::Map<String, serde_json::Value>,
     /// Largest spectral peaks of the analysed observable.
@@ -285,6 +288,14 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         .collect();
     let dimension = report.observables[report.observable].quantity.dimension();
     let lambda = outcome.lyapunov_per_period();
+    let dte_rms = report
+        .observables
+        .iter()
+        .position(|o| o.key == "delta1")
+        .and_then(|k| outcome.stats.get(k))
+        .map_or(f64::NAN, |s| {
+            s.rms_fluctuation() * scales.unit(Dimension::Length, units).0
+        });
     Summary {
         classification: outcome.classification.name().to_string(),
         period: outcome.classification.period(),
@@ -307,6 +318,7 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
                 regime: s.regime.label().to_string(),
             })
             .collect(),
+        dte_rms,
         amplitude,
         dominant_frequencies: report
             .peaks

@@ -4,13 +4,14 @@
 //! The physics is a library with no UI: [`schema`] (how a parameter is declared),
 //! [`model`] (equations), [`solver`] (integrators), [`analysis`] (pure functions over
 //! trajectories and systems), [`simulation`] (a run: stages, cancel, progress, chunks),
-//! [`sweep`], [`orbits`] (periodic orbits, stability, continuation), [`scenario`] (keys, files, presets), [`export`] and [`files`], and [`worker`] (a
+//! [`sweep`], [`maps`] (regime maps and basins), [`orbits`] (periodic orbits, stability, continuation), [`scenario`] (keys, files, presets), [`export`] and [`files`], and [`worker`] (a
 //! background thread). The command line ([`cli`]) and the window ([`ui`]) are thin clients.
 
 pub mod analysis;
 pub mod cli;
 pub mod export;
 pub mod files;
+pub mod maps;
 pub mod model;
 pub mod orbits;
 pub mod scenario;

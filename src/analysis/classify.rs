@@ -1,4 +1,5 @@
-//! Classification of a response: periodic (period n), quasi-periodic, chaotic or diverged.
+//! Classification of a response: periodic (period n), quasi-periodic, chaotic, aperiodic (λ not
+//! computed) or diverged.
 
 use serde::Serialize;
 
@@ -13,6 +14,9 @@ pub enum Classification {
     },
     /// Not periodic within the window, λ not positive beyond its error.
     QuasiPeriodic,
+    /// Not periodic within the window, and λ was not computed (`lyapunov_periods = 0`):
+    /// quasi-periodic or chaotic, the run cannot tell.
+    Aperiodic,
     /// λ > 0 beyond its error.
     Chaotic,
     /// The integration left the bound or produced non-finite values.
@@ -26,6 +30,7 @@ impl Classification {
         match self {
             Self::Periodic { .. } => "periodic",
             Self::QuasiPeriodic => "quasi-periodic",
+            Self::Aperiodic => "aperiodic",
             Self::Chaotic => "chaotic",
             Self::Diverged => "diverged",
         }
@@ -81,6 +86,7 @@ pub fn classify(
         return Classification::Periodic { period };
     }
     match lyapunov_per_period {
+        None => Classification::Aperiodic,
         Some((lambda, error))
             if lambda > criterion.sigmas * error && lambda > criterion.min_exponent_per_period =>
         {

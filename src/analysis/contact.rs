@@ -54,6 +54,20 @@ impl ContactRegime {
             Self::DoubleSidedImpact => "double-sided impact",
         }
     }
+
+    /// Every regime.
+    pub const ALL: [Self; 4] = [
+        Self::NoImpact,
+        Self::NoContact,
+        Self::SingleSidedImpact,
+        Self::DoubleSidedImpact,
+    ];
+
+    /// The regime whose [`Self::label`] is `label`.
+    #[must_use]
+    pub fn from_label(label: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|r| r.label() == label)
+    }
 }
 
 /// Fractions of time in each contact state of one mesh.

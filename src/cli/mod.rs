@@ -7,6 +7,7 @@
 
 mod continuation;
 mod info;
+mod map;
 mod out;
 mod run;
 pub mod sweep;
@@ -58,6 +59,16 @@ pub enum Command {
         #[command(flatten)]
         request: continuation::Request,
         /// Output CSV file (the special points go to the same name with .json).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// A regime map: a plane of two keys, each cell classified (period, λ, contact, DTE).
+    Map {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        request: map::Request,
+        /// Output CSV file (a summary goes to the same name with .json).
         #[arg(long)]
         out: PathBuf,
     },
@@ -188,6 +199,11 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             request,
             out,
         }) => continuation::run(&input.scenario()?, &request, &out),
+        Some(Command::Map {
+            input,
+            request,
+            out,
+        }) => map::run(&input.scenario()?, &request, &out),
         Some(Command::Info { input, json, keys }) => {
             if keys {
                 info::keys()

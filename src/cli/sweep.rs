@@ -6,7 +6,7 @@ use crate::export;
 use crate::model::observables::{Dimension, Scales};
 use crate::model::{Coefficients, build};
 use crate::scenario::{Key, Scenario};
-use crate::schema::{Shape, Value};
+use crate::schema::Shape;
 use crate::sweep::{self, Direction, Start, SweepSpec};
 
 use super::{Failure, Progress, out};
@@ -101,19 +101,13 @@ pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), 
             request.steps
         )));
     }
-    let mut lengths = Vec::new();
-    for (name, periods) in [
-        ("transient_periods", request.transient),
-        ("record_periods", request.record),
-    ] {
-        if let Some(periods) = periods {
-            lengths.push((
-                Key::named(name).map_err(Failure::input)?,
-                Value::Integer(periods.into()),
-            ));
-        }
-    }
-    let scenario = scenario.with(&lengths).map_err(Failure::input)?;
+    let scenario = super::map::with_periods(
+        scenario,
+        &[
+            ("transient_periods", request.transient),
+            ("record_periods", request.record),
+        ],
+    )?;
     let spec = SweepSpec {
         key,
         from,

@@ -216,7 +216,7 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
     let observables = session.model().observables();
     let observable = session.observable();
     let outcome = staged.outcome().cloned().unwrap_or_else(|| Outcome {
-        classification: Classification::QuasiPeriodic,
+        classification: Classification::Aperiodic,
         lyapunov: None,
         strobe_period: session.strobe_steps(settings.strobe) as f64 * session.step_size(),
         contact: Vec::new(),

@@ -6,6 +6,7 @@ mod cli;
 mod edges;
 mod linear;
 mod lyapunov;
+mod maps;
 mod model_numbers;
 mod orbits;
 mod presets;

@@ -1,0 +1,315 @@
+//! `geardyn map`: a regime map of a scenario over a plane of two keys, as CSV (one row per
+//! cell), a JSON summary and optionally a PNG; resumable from its journal.
+
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::files;
+use crate::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
+use crate::model::observables::{Dimension, Scales};
+use crate::model::{Coefficients, build};
+use crate::scenario::{Key, Scenario};
+use crate::schema::{Shape, Value};
+use crate::sweep::Start;
+
+use super::{Failure, Progress, out};
+
+/// A plane of two axes, as the command line gives it.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Plane {
+    /// What varies along x.
+    #[arg(long)]
+    pub x: String,
+    /// First x value.
+    #[arg(long, allow_negative_numbers = true)]
+    pub x_from: f64,
+    /// Last x value.
+    #[arg(long, allow_negative_numbers = true)]
+    pub x_to: f64,
+    /// Number of x values.
+    #[arg(long, default_value_t = 100)]
+    pub x_steps: usize,
+    /// What varies along y.
+    #[arg(long)]
+    pub y: String,
+    /// First y value.
+    #[arg(long, allow_negative_numbers = true)]
+    pub y_from: f64,
+    /// Last y value.
+    #[arg(long, allow_negative_numbers = true)]
+    pub y_to: f64,
+    /// Number of y values.
+    #[arg(long, default_value_t = 100)]
+    pub y_steps: usize,
+}
+
+impl Plane {
+    /// The checked grid.
+    ///
+    /// # Errors
+    /// Same axis twice, too few steps, an empty range, too many cells.
+    pub fn grid(&self) -> Result<Grid, Failure> {
+        let axis = |name: &str, from, to, steps| Axis {
+            name: name.to_string(),
+            from,
+            to,
+            steps,
+        };
+        Grid::new(
+            axis(&self.x, self.x_from, self.x_to, self.x_steps),
+            axis(&self.y, self.y_from, self.y_to, self.y_steps),
+        )
+        .map_err(Failure::input)
+    }
+}
+
+/// What the command line asks a map for.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Request {
+    /// The plane: two real scenario keys and their ranges.
+    #[command(flatten)]
+    pub plane: Plane,
+    /// Transient mesh periods per cell (default: the scenario's).
+    #[arg(long)]
+    pub transient: Option<u32>,
+    /// Recorded mesh periods per cell (default: the scenario's).
+    #[arg(long)]
+    pub record: Option<u32>,
+    /// Mesh periods of the Lyapunov stretch per cell (0: not computed, so a non-periodic cell
+    /// reads "aperiodic"; it costs).
+    #[arg(long, default_value_t = 0)]
+    pub lyapunov: u32,
+    /// Start of each cell: the static equilibrium (cells in parallel), or continuation along
+    /// each row from its left neighbour (rows in parallel), so hysteresis shows.
+    #[arg(long, default_value = "equilibrium", value_parser = out::choice::<Start>())]
+    pub start: Start,
+    /// Also write the map as a PNG (what it shows is in its text chunks).
+    #[arg(long)]
+    pub png: Option<PathBuf>,
+    /// What the PNG's colours show.
+    #[arg(long, default_value = "period", value_parser = out::choice::<Colouring>())]
+    pub color: Colouring,
+    /// Resume from the journal an interrupted map left beside FILE (FILE.journal).
+    #[arg(long)]
+    pub resume: bool,
+}
+
+/// A scenario with the stage lengths the command line gives (`None`: the scenario's).
+///
+/// # Errors
+/// A length outside its key's range.
+pub(super) fn with_periods(
+    scenario: &Scenario,
+    lengths: &[(&str, Option<u32>)],
+) -> Result<Scenario, Failure> {
+    let mut assignments = Vec::new();
+    for (name, periods) in lengths {
+        if let Some(periods) = periods {
+            assignments.push((
+                Key::named(name).map_err(Failure::input)?,
+                Value::Integer((*periods).into()),
+            ));
+        }
+    }
+    scenario.with(&assignments).map_err(Failure::input)
+}
+
+/// The key named on `--x` or `--y`: a real-valued one.
+fn plane_key(flag: &str, name: &str) -> Result<Key, Failure> {
+    let key = Key::named(name).map_err(|e| Failure::Input(format!("--{flag}: {e}")))?;
+    if key.shape() != Shape::Real {
+        return Err(Failure::Input(format!(
+            "--{flag} {name}: a map varies real-valued keys ({name} takes {})",
+            key.expected()
+        )));
+    }
+    Ok(key)
+}
+
+/// Runs the map and writes `path`, its `.json` and the PNG if asked.
+///
+/// # Errors
+/// Bad input, a journal of another map, an unwritable path (exit 2).
+pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
+    let grid = request.plane.grid()?;
+    let spec = MapSpec {
+        x: plane_key("x", &grid.x.name)?,
+        y: plane_key("y", &grid.y.name)?,
+        grid,
+        start: request.start,
+    };
+    let base = with_periods(
+        scenario,
+        &[
+            ("transient_periods", request.transient),
+            ("record_periods", request.record),
+            ("lyapunov_periods", Some(request.lyapunov)),
+        ],
+    )?;
+    spec.check(&base).map_err(Failure::input)?;
+    let table = table(&base, &spec.grid);
+    let identity = identity(&base, &spec, &table);
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        out::create_dir(parent)?;
+    }
+    let journal_path = Journal::path_for(path);
+    let mut cells: Vec<Option<Cell>> = vec![None; spec.grid.len()];
+    let (mut journal, resumed) = if request.resume {
+        Journal::resume(&journal_path, identity, &table, &mut cells).map_err(Failure::Input)?
+    } else {
+        let journal = Journal::create(&journal_path, identity)
+            .map_err(|e| Failure::Input(format!("cannot write {}: {e}", journal_path.display())))?;
+        (journal, 0)
+    };
+    let started = std::time::Instant::now();
+    let progress = Progress::new(Some("map"));
+    let done: Vec<bool> = cells.iter().map(Option::is_some).collect();
+    maps::map(&base, &spec, &|c| done[c], &progress, &mut |batch| {
+        journal.append(&table, &batch)?;
+        for (index, cell) in batch {
+            cells[index] = Some(cell);
+        }
+        Ok(())
+    })
+    .map_err(|e| match e {
+        maps::MapError::Io(e) => {
+            Failure::Input(format!("cannot write {}: {e}", journal_path.display()))
+        }
+        e => Failure::input(e),
+    })?;
+    drop(progress);
+    files::write_atomic_with(path, |out| table.write(&cells, out)).map_err(Failure::input)?;
+    let summary = Summary::of(&base, &spec, &cells);
+    let json_path = path.with_extension("json");
+    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
+    out::write(&json_path, json.as_bytes())?;
+    if let Some(png_path) = &request.png {
+        write_png(
+            png_path,
+            &base,
+            &spec.grid,
+            &cells,
+            request.color,
+            table.length_unit,
+        )?;
+    }
+    journal
+        .remove()
+        .map_err(|e| Failure::Input(format!("cannot remove {}: {e}", journal_path.display())))?;
+    out::line(format_args!(
+        "{} cells of {} × {} in {:.2} s{}: {}; written to {} and {}",
+        spec.grid.len(),
+        spec.grid.x.name,
+        spec.grid.y.name,
+        started.elapsed().as_secs_f64(),
+        if resumed > 0 {
+            format!(" ({resumed} from the journal)")
+        } else {
+            String::new()
+        },
+        summary.shares(),
+        path.display(),
+        json_path.display()
+    ))
+}
+
+/// The CSV's columns for `base`'s model and units.
+pub(super) fn table(base: &Scenario, grid: &Grid) -> Table {
+    let coefficients = Coefficients::new(&base.params);
+    Table {
+        grid: grid.clone(),
+        meshes: build(&coefficients).mesh_count(),
+        length_unit: Scales::new(&coefficients, &base.params)
+            .unit(Dimension::Length, base.run.units)
+            .1,
+    }
+}
+
+/// What a journal belongs to: the geardyn version, the scenario, the grid, the start and
+/// the columns.
+fn identity(base: &Scenario, spec: &MapSpec, table: &Table) -> u64 {
+    maps::fnv1a(
+        format!(
+            "{}\n{}\n{:016x}\n{}\n{}",
+            env!("CARGO_PKG_VERSION"),
+            base.to_toml(),
+            spec.grid.hash(),
+            spec.start,
+            table.header()
+        )
+        .as_bytes(),
+    )
+}
+
+/// Writes the PNG of `cells` coloured by `colouring`, with the scenario in its text.
+pub(super) fn write_png(
+    path: &Path,
+    base: &Scenario,
+    grid: &Grid,
+    cells: &[Option<Cell>],
+    colouring: Colouring,
+    length_unit: &str,
+) -> Result<(), Failure> {
+    let (colours, legend) = maps::paint(cells, colouring, length_unit);
+    let title = format!(
+        "geardyn map: {} × {} coloured by {colouring}",
+        grid.x.name, grid.y.name
+    );
+    let bytes = maps::png(
+        grid,
+        &colours,
+        &legend,
+        &[("Title", title), ("Scenario", base.to_toml())],
+    )
+    .map_err(anyhow::Error::from)?;
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        out::create_dir(parent)?;
+    }
+    out::write(path, &bytes)
+}
+
+/// `FILE.json`: the plane, the counts of each classification and the scenario.
+#[derive(Debug, Serialize)]
+struct Summary {
+    grid: Grid,
+    start: String,
+    cells: usize,
+    /// Cells per classification label (`period-1`, `chaotic`, …), largest first.
+    classifications: Vec<(String, usize)>,
+    diverged: usize,
+    version: &'static str,
+    scenario: String,
+}
+
+impl Summary {
+    fn of(base: &Scenario, spec: &MapSpec, cells: &[Option<Cell>]) -> Self {
+        let mut counts: Vec<(String, usize)> = Vec::new();
+        for cell in cells.iter().flatten() {
+            let label = cell.classification.label();
+            match counts.iter_mut().find(|(l, _)| *l == label) {
+                Some((_, n)) => *n += 1,
+                None => counts.push((label, 1)),
+            }
+        }
+        counts.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+        Self {
+            grid: spec.grid.clone(),
+            start: spec.start.to_string(),
+            cells: cells.len(),
+            diverged: cells.iter().flatten().filter(|c| c.diverged()).count(),
+            classifications: counts,
+            version: env!("CARGO_PKG_VERSION"),
+            scenario: base.to_toml(),
+        }
+    }
+
+    /// "period-1 62 %, chaotic 20 %, …".
+    fn shares(&self) -> String {
+        self.classifications
+            .iter()
+            .map(|(label, n)| format!("{label} {:.0} %", 100.0 * *n as f64 / self.cells as f64))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}

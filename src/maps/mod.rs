@@ -1,0 +1,41 @@
+//! Two-parameter pictures of the dynamics: regime maps (a scenario over a plane of two keys,
+//! each cell classified) and basins of attraction (a plane of initial conditions on the
+//! Poincaré section, each cell labelled with the attractor it settles on).
+//!
+//! Both are grids ([`Grid`]) computed coarse to fine in parallel batches; a cell keeps a few
+//! numbers ([`Cell`]), never a time history, so a million-cell map stays small. A
+//! [`Journal`] of the finished cells lets an interrupted map resume where it stopped.
+
+mod cell;
+mod colour;
+mod driver;
+mod grid;
+mod journal;
+mod picture;
+mod regime;
+mod table;
+
+pub use cell::{Cell, Settled, settle};
+pub use colour::{Colouring, Legend, Rgb, paint};
+pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
+pub use journal::Journal;
+pub use picture::{legend_text, png};
+pub use regime::{MapSpec, map};
+pub use table::Table;
+
+/// Why a map stopped.
+#[derive(Debug, thiserror::Error)]
+pub enum MapError {
+    /// A cell could not run (an invalid value, a bad state).
+    #[error(transparent)]
+    Run(#[from] crate::simulation::RunError),
+    /// Writing the finished cells failed.
+    #[error("{0}")]
+    Io(#[from] std::io::Error),
+}
+
+impl From<crate::scenario::ScenarioError> for MapError {
+    fn from(e: crate::scenario::ScenarioError) -> Self {
+        Self::Run(e.into())
+    }
+}

@@ -1,0 +1,243 @@
+//! A map as text: the CSV columns of a cell, written and read back exactly (numbers in their
+//! shortest round-trip form), so a resumed map's file equals an uninterrupted one's.
+
+use crate::analysis::{Classification, ContactRegime};
+use crate::schema::short_number;
+
+use super::{Cell, Grid};
+
+/// The columns of a map's CSV.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// The grid (the first two columns are its axes' names).
+    pub grid: Grid,
+    /// Meshes of the model (1 or 2 contact columns).
+    pub meshes: usize,
+    /// Unit of the DTE columns (`b_c` or `um`).
+    pub length_unit: &'static str,
+}
+
+impl Table {
+    /// The header line (no newline).
+    #[must_use]
+    pub fn header(&self) -> String {
+        let mut columns = vec![
+            self.grid.x.name.clone(),
+            self.grid.y.name.clone(),
+            "classification".to_string(),
+            "period".to_string(),
+            "lyapunov_per_period".to_string(),
+            "lyapunov_error".to_string(),
+        ];
+        columns.extend((1..=self.meshes).map(|m| format!("contact{m}")));
+        columns.push(format!("dte_rms [{}]", self.length_unit));
+        columns.push(format!("dte_peak_to_peak [{}]", self.length_unit));
+        columns.push("diverged".to_string());
+        columns.join(",")
+    }
+
+    /// The row of cell `index` (no newline).
+    #[must_use]
+    pub fn row(&self, index: usize, cell: &Cell) -> String {
+        let (x, y) = self.grid.values(index);
+        let number = |v: f64| {
+            if v.is_finite() {
+                short_number(v)
+            } else {
+                String::new()
+            }
+        };
+        let mut fields = vec![
+            short_number(x),
+            short_number(y),
+            cell.classification.name().to_string(),
+            cell.classification
+                .period()
+                .map(|p| p.to_string())
+                .unwrap_or_default(),
+            cell.lyapunov.map(|l| number(l.0)).unwrap_or_default(),
+            cell.lyapunov.map(|l| number(l.1)).unwrap_or_default(),
+        ];
+        fields.extend(
+            cell.contact[..self.meshes]
+                .iter()
+                .map(|c| c.map(|r| r.label().to_string()).unwrap_or_default()),
+        );
+        fields.push(number(cell.dte_rms));
+        fields.push(number(cell.dte_peak_to_peak));
+        fields.push(cell.diverged().to_string());
+        fields.join(",")
+    }
+
+    /// Reads back a row written by [`Self::row`].
+    ///
+    /// # Errors
+    /// A row of another shape or with a field that does not read back (named).
+    pub fn parse(&self, row: &str) -> Result<Cell, String> {
+        let fields: Vec<&str> = row.split(',').collect();
+        let expected = 9 + self.meshes;
+        if fields.len() != expected {
+            return Err(format!(
+                "{} fields where a cell has {expected}",
+                fields.len()
+            ));
+        }
+        let real = |text: &str, what: &str| -> Result<f64, String> {
+            if text.is_empty() {
+                Ok(f64::NAN)
+            } else {
+                text.parse()
+                    .map_err(|_| format!("{what} = `{text}` is not a number"))
+            }
+        };
+        let period = if fields[3].is_empty() {
+            None
+        } else {
+            Some(
+                fields[3]
+                    .parse::<usize>()
+                    .map_err(|_| format!("period = `{}` is not a count", fields[3]))?,
+            )
+        };
+        let classification = match (fields[2], period) {
+            ("periodic", Some(period)) => Classification::Periodic { period },
+            ("quasi-periodic", None) => Classification::QuasiPeriodic,
+            ("aperiodic", None) => Classification::Aperiodic,
+            ("chaotic", None) => Classification::Chaotic,
+            ("diverged", None) => Classification::Diverged,
+            (other, _) => return Err(format!("classification = `{other}` is not one")),
+        };
+        let lyapunov = if fields[4].is_empty() && fields[5].is_empty() {
+            None
+        } else {
+            Some((
+                real(fields[4], "lyapunov_per_period")?,
+                real(fields[5], "lyapunov_error")?,
+            ))
+        };
+        let mut contact = [None; 2];
+        for (slot, text) in contact.iter_mut().zip(&fields[6..6 + self.meshes]) {
+            *slot = match *text {
+                "" => None,
+                label => Some(
+                    ContactRegime::from_label(label)
+                        .ok_or_else(|| format!("contact = `{label}` is not a regime"))?,
+                ),
+            };
+        }
+        let at = 6 + self.meshes;
+        Ok(Cell {
+            classification,
+            lyapunov,
+            contact,
+            dte_rms: real(fields[at], "dte_rms")?,
+            dte_peak_to_peak: real(fields[at + 1], "dte_peak_to_peak")?,
+        })
+    }
+
+    /// The whole CSV of `cells` (every cell present), streamed to `out`.
+    ///
+    /// # Errors
+    /// The writer's.
+    pub fn write(
+        &self,
+        cells: &[Option<Cell>],
+        out: &mut dyn std::io::Write,
+    ) -> std::io::Result<()> {
+        writeln!(out, "{}", self.header())?;
+        for (index, cell) in cells.iter().enumerate() {
+            if let Some(cell) = cell {
+                writeln!(out, "{}", self.row(index, cell))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::maps::Axis;
+
+    fn table(meshes: usize) -> Table {
+        let axis = |name: &str| Axis {
+            name: name.into(),
+            from: 0.1,
+            to: 0.7,
+            steps: 7,
+        };
+        Table {
+            grid: Grid::new(axis("speed"), axis("backlash")).expect("grid"),
+            meshes,
+            length_unit: "b_c",
+        }
+    }
+
+    #[test]
+    fn every_kind_of_cell_reads_back_exactly() {
+        let cells = [
+            Cell {
+                classification: Classification::Periodic { period: 2 },
+                lyapunov: Some((-0.123_456_789_012_345_6, 1e-17)),
+                contact: [
+                    Some(ContactRegime::SingleSidedImpact),
+                    Some(ContactRegime::NoContact),
+                ],
+                dte_rms: 0.1 + 0.2,
+                dte_peak_to_peak: 3.0e-300,
+            },
+            Cell {
+                classification: Classification::Diverged,
+                lyapunov: None,
+                contact: [Some(ContactRegime::DoubleSidedImpact), None],
+                dte_rms: f64::NAN,
+                dte_peak_to_peak: f64::NAN,
+            },
+            Cell {
+                classification: Classification::Aperiodic,
+                lyapunov: None,
+                contact: [Some(ContactRegime::NoImpact), Some(ContactRegime::NoImpact)],
+                dte_rms: 12.5,
+                dte_peak_to_peak: 40.0,
+            },
+            Cell {
+                classification: Classification::Chaotic,
+                lyapunov: Some((3.7, 0.2)),
+                contact: [Some(ContactRegime::DoubleSidedImpact); 2],
+                dte_rms: 1.0,
+                dte_peak_to_peak: 2.0,
+            },
+        ];
+        let table = table(2);
+        for (index, cell) in cells.iter().enumerate() {
+            let back = table.parse(&table.row(index, cell)).expect("reads back");
+            assert_eq!(table.row(index, &back), table.row(index, cell));
+            assert_eq!(back.classification, cell.classification);
+            assert_eq!(
+                back.lyapunov.map(|l| l.0.to_bits()),
+                cell.lyapunov.map(|l| l.0.to_bits())
+            );
+            if cell.dte_rms.is_nan() {
+                assert!(back.dte_rms.is_nan());
+            } else {
+                assert_eq!(back.dte_rms.to_bits(), cell.dte_rms.to_bits());
+            }
+        }
+        assert_eq!(
+            table.header().split(',').count(),
+            table.row(0, &cells[0]).split(',').count()
+        );
+        assert!(table.parse("1,2,periodic").is_err());
+        assert!(
+            table
+                .parse(&table.row(0, &cells[0]).replace("periodic", "wobbly"))
+                .is_err()
+        );
+    }
+
+    #[test]
+    fn a_cell_stays_small() {
+        // A 1000 × 1000 map keeps a million of these.
+        assert!(std::mem::size_of::<Option<Cell>>() <= 80);
+    }
+}
