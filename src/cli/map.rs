@@ -15,52 +15,82 @@ use crate::sweep::Start;
 
 use super::{Failure, Progress, out};
 
-/// A plane of two axes, as the command line gives it.
+/// A plane of two axes, as the command line gives it; what it leaves out comes from the
+/// scenario's `plane_*` keys.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Plane {
-    /// What varies along x.
+    /// What varies along x (default: the scenario's plane_x).
     #[arg(long)]
-    pub x: String,
-    /// First x value.
+    pub x: Option<String>,
+    /// First x value (default: the scenario's plane_x_from).
     #[arg(long, allow_negative_numbers = true)]
-    pub x_from: f64,
-    /// Last x value.
+    pub x_from: Option<f64>,
+    /// Last x value (default: the scenario's plane_x_to).
     #[arg(long, allow_negative_numbers = true)]
-    pub x_to: f64,
+    pub x_to: Option<f64>,
     /// Number of x values.
     #[arg(long, default_value_t = 100)]
     pub x_steps: usize,
-    /// What varies along y.
+    /// What varies along y (default: the scenario's plane_y).
     #[arg(long)]
-    pub y: String,
-    /// First y value.
+    pub y: Option<String>,
+    /// First y value (default: the scenario's plane_y_from).
     #[arg(long, allow_negative_numbers = true)]
-    pub y_from: f64,
-    /// Last y value.
+    pub y_from: Option<f64>,
+    /// Last y value (default: the scenario's plane_y_to).
     #[arg(long, allow_negative_numbers = true)]
-    pub y_to: f64,
+    pub y_to: Option<f64>,
     /// Number of y values.
     #[arg(long, default_value_t = 100)]
     pub y_steps: usize,
 }
 
 impl Plane {
-    /// The checked grid.
+    /// The checked grid: the command line's axes, else the scenario's plane.
     ///
     /// # Errors
-    /// Same axis twice, too few steps, an empty range, too many cells.
-    pub fn grid(&self) -> Result<Grid, Failure> {
-        let axis = |name: &str, from, to, steps| Axis {
-            name: name.to_string(),
-            from,
-            to,
-            steps,
-        };
-        Grid::new(
-            axis(&self.x, self.x_from, self.x_to, self.x_steps),
-            axis(&self.y, self.y_from, self.y_to, self.y_steps),
-        )
-        .map_err(Failure::input)
+    /// An axis given by neither, the same axis twice, too few steps, an empty range, too many
+    /// cells.
+    pub fn grid(&self, scenario: &Scenario) -> Result<Grid, Failure> {
+        let run = &scenario.run;
+        let axis =
+            |flag: &str,
+             (name, from, to, steps): (&Option<String>, Option<f64>, Option<f64>, usize),
+             (preset, preset_from, preset_to): (&str, Option<f64>, Option<f64>)| {
+                let name = match name.as_deref().or(Some(preset).filter(|p| !p.is_empty())) {
+                    Some(name) => name.to_string(),
+                    None => {
+                        return Err(Failure::Input(format!(
+                            "no --{flag}: give it, or set plane_{flag} in the scenario"
+                        )));
+                    }
+                };
+                let same = name == preset;
+                let end = |given: Option<f64>, preset: Option<f64>, end: &str| {
+                    given.or(preset.filter(|_| same)).ok_or_else(|| {
+                    Failure::Input(format!(
+                        "no --{flag}-{end}: give it, or set plane_{flag}_{end} in the scenario (with plane_{flag} = {name})"
+                    ))
+                })
+                };
+                Ok(Axis {
+                    from: end(from, preset_from, "from")?,
+                    to: end(to, preset_to, "to")?,
+                    name,
+                    steps,
+                })
+            };
+        let x = axis(
+            "x",
+            (&self.x, self.x_from, self.x_to, self.x_steps),
+            (&run.plane_x, run.plane_x_from, run.plane_x_to),
+        )?;
+        let y = axis(
+            "y",
+            (&self.y, self.y_from, self.y_to, self.y_steps),
+            (&run.plane_y, run.plane_y_from, run.plane_y_to),
+        )?;
+        Grid::new(x, y).map_err(Failure::input)
     }
 }
 
@@ -70,16 +100,9 @@ pub struct Request {
     /// The plane: two real scenario keys and their ranges.
     #[command(flatten)]
     pub plane: Plane,
-    /// Transient mesh periods per cell (default: the scenario's).
-    #[arg(long)]
-    pub transient: Option<u32>,
-    /// Recorded mesh periods per cell (default: the scenario's).
-    #[arg(long)]
-    pub record: Option<u32>,
-    /// Mesh periods of the Lyapunov stretch per cell (0: not computed, so a non-periodic cell
-    /// reads "aperiodic"; it costs).
-    #[arg(long, default_value_t = 0)]
-    pub lyapunov: u32,
+    /// Stage lengths of each cell.
+    #[command(flatten)]
+    pub lengths: CellLengths,
     /// Start of each cell: the static equilibrium (cells in parallel), or continuation along
     /// each row from its left neighbour (rows in parallel), so hysteresis shows.
     #[arg(long, default_value = "equilibrium", value_parser = out::choice::<Start>())]
@@ -93,6 +116,39 @@ pub struct Request {
     /// Resume from the journal an interrupted map left beside FILE (FILE.journal).
     #[arg(long)]
     pub resume: bool,
+}
+
+/// The stages of each cell of a map or a basin picture, as the command line gives them.
+#[derive(Debug, Clone, clap::Args)]
+pub struct CellLengths {
+    /// Transient mesh periods per cell (default: the scenario's; a basin cell stops early once
+    /// it is on an attractor already found).
+    #[arg(long)]
+    pub transient: Option<u32>,
+    /// Recorded mesh periods per cell (default: the scenario's).
+    #[arg(long)]
+    pub record: Option<u32>,
+    /// Mesh periods of the Lyapunov stretch per cell (0: not computed, and a cell that is not
+    /// periodic cannot be told chaotic: "aperiodic" in a map, "unsettled" in basins; it costs).
+    #[arg(long, default_value_t = 0)]
+    pub lyapunov: u32,
+}
+
+impl CellLengths {
+    /// `scenario` with these lengths.
+    ///
+    /// # Errors
+    /// A length outside its key's range.
+    pub fn apply(&self, scenario: &Scenario) -> Result<Scenario, Failure> {
+        with_periods(
+            scenario,
+            &[
+                ("transient_periods", self.transient),
+                ("record_periods", self.record),
+                ("lyapunov_periods", Some(self.lyapunov)),
+            ],
+        )
+    }
 }
 
 /// A scenario with the stage lengths the command line gives (`None`: the scenario's).
@@ -132,21 +188,14 @@ fn plane_key(flag: &str, name: &str) -> Result<Key, Failure> {
 /// # Errors
 /// Bad input, a journal of another map, an unwritable path (exit 2).
 pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let grid = request.plane.grid()?;
+    let grid = request.plane.grid(scenario)?;
     let spec = MapSpec {
         x: plane_key("x", &grid.x.name)?,
         y: plane_key("y", &grid.y.name)?,
         grid,
         start: request.start,
     };
-    let base = with_periods(
-        scenario,
-        &[
-            ("transient_periods", request.transient),
-            ("record_periods", request.record),
-            ("lyapunov_periods", Some(request.lyapunov)),
-        ],
-    )?;
+    let base = request.lengths.apply(scenario)?;
     spec.check(&base).map_err(Failure::input)?;
     let table = table(&base, &spec.grid);
     let identity = identity(&base, &spec, &table);

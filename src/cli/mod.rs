@@ -5,6 +5,7 @@
 //! value, a file, an output path), 3 the run diverged (files are still written,
 //! `classification = "diverged"`).
 
+mod basins;
 mod continuation;
 mod info;
 mod map;
@@ -69,6 +70,16 @@ pub enum Command {
         #[command(flatten)]
         request: map::Request,
         /// Output CSV file (a summary goes to the same name with .json).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Basins of attraction: a plane of initial conditions, the attractor each settles on.
+    Basins {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        request: basins::Request,
+        /// Output CSV file (the attractors go to the same name with .json).
         #[arg(long)]
         out: PathBuf,
     },
@@ -204,6 +215,11 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             request,
             out,
         }) => map::run(&input.scenario()?, &request, &out),
+        Some(Command::Basins {
+            input,
+            request,
+            out,
+        }) => basins::run(&input.scenario()?, &request, &out),
         Some(Command::Info { input, json, keys }) => {
             if keys {
                 info::keys()

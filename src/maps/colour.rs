@@ -214,3 +214,40 @@ fn continuous(
         },
     )
 }
+
+/// The colours of a basin picture: attractor `id` the id-th colour of Tableau 10 (ids above 10
+/// reuse them), diverged near-black, unsettled grey; the legend names each attractor with
+/// its classification.
+#[must_use]
+pub fn paint_basins(
+    labels: &[Option<super::Label>],
+    attractors: &[super::Attractor],
+) -> (Vec<Option<Rgb>>, Legend) {
+    use super::Label;
+    let colour = |label: Label| match label {
+        Label::Attractor(id) => colorous::TABLEAU10[(id - 1) % 10].into_array(),
+        Label::Diverged => DIVERGED,
+        Label::Unsettled => NO_VALUE,
+    };
+    let mut legend: Vec<(String, Rgb)> = attractors
+        .iter()
+        .map(|a| {
+            (
+                format!("attractor {}: {}", a.id, a.classification.label()),
+                colour(Label::Attractor(a.id)),
+            )
+        })
+        .collect();
+    for (label, name) in [
+        (Label::Diverged, "diverged"),
+        (Label::Unsettled, "unsettled"),
+    ] {
+        if labels.iter().flatten().any(|&l| l == label) {
+            legend.push((name.to_string(), colour(label)));
+        }
+    }
+    (
+        labels.iter().map(|l| l.map(colour)).collect(),
+        Legend::Categories(legend),
+    )
+}

@@ -6,6 +6,7 @@
 //! numbers ([`Cell`]), never a time history, so a million-cell map stays small. A
 //! [`Journal`] of the finished cells lets an interrupted map resume where it stopped.
 
+mod basins;
 mod cell;
 mod colour;
 mod driver;
@@ -15,8 +16,9 @@ mod picture;
 mod regime;
 mod table;
 
+pub use basins::{Attractor, BasinSpec, Basins, Label, basins, state_names};
 pub use cell::{Cell, Settled, settle};
-pub use colour::{Colouring, Legend, Rgb, paint};
+pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
 pub use journal::Journal;
 pub use picture::{legend_text, png};

@@ -30,6 +30,11 @@ pub const PRESETS: &[(&str, &str)] = &[
         "idle-rattle",
         include_str!("../../presets/idle-rattle.toml"),
     ),
+    ("regime-map", include_str!("../../presets/regime-map.toml")),
+    (
+        "coexisting-attractors",
+        include_str!("../../presets/coexisting-attractors.toml"),
+    ),
 ];
 
 /// Loads a shipped preset by name.

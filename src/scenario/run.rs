@@ -79,6 +79,25 @@ schema_struct! {
         study_to: Option<f64> = None,
             Info::new("", "", "where a sweep or a continuation ends by default (study_key's unit)")
                 .range(STUDY);
+        /// What a regime map (scenario keys) or a basin picture (state coordinates) varies
+        /// along x unless told otherwise.
+        plane_x: String = String::new(),
+            Info::new("", "", "the key (map) or state coordinate (basins) a plane varies along x by default");
+        /// Where x starts unless told otherwise (plane_x's unit).
+        plane_x_from: Option<f64> = None,
+            Info::new("", "", "where a plane's x starts by default (plane_x's unit)").range(STUDY);
+        /// Where x ends unless told otherwise.
+        plane_x_to: Option<f64> = None,
+            Info::new("", "", "where a plane's x ends by default (plane_x's unit)").range(STUDY);
+        /// What a plane varies along y unless told otherwise.
+        plane_y: String = String::new(),
+            Info::new("", "", "the key (map) or state coordinate (basins) a plane varies along y by default");
+        /// Where y starts unless told otherwise (plane_y's unit).
+        plane_y_from: Option<f64> = None,
+            Info::new("", "", "where a plane's y starts by default (plane_y's unit)").range(STUDY);
+        /// Where y ends unless told otherwise.
+        plane_y_to: Option<f64> = None,
+            Info::new("", "", "where a plane's y ends by default (plane_y's unit)").range(STUDY);
         /// A run whose |y|₁ exceeds this (in b_c) has diverged.
         divergence_bound: f64 = 1e6,
             Info::new("", "b_c", "|y|₁ beyond which a run has diverged").range(Range::positive(1e12));

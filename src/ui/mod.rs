@@ -27,7 +27,7 @@ pub use shared::{Command, Snapshot};
 
 /// The one-line hint given when there is no display.
 pub const HEADLESS_HINT: &str =
-    "use the headless commands: geardyn run | sweep | continue | info | presets";
+    "use the headless commands: geardyn run | sweep | continue | map | basins | info | presets";
 
 /// How to open the window.
 #[derive(Debug, Clone, Default, PartialEq)]

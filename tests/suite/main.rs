@@ -2,7 +2,9 @@
 //! is one concern, named for it.
 
 mod atomic;
+mod basins;
 mod cli;
+mod command;
 mod edges;
 mod linear;
 mod lyapunov;

@@ -4,20 +4,7 @@
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
-fn geardyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geardyn"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
-}
+use crate::command::{geardyn, text};
 
 /// The period-doubling preset over speed × input torque: period 1, 2, 4 and chaos in a few
 /// seconds' worth of cells, shortened here.
@@ -272,13 +259,124 @@ fn bad_planes_exit_2_naming_the_problem() {
             let at = args.iter().position(|a| a == "--y-to").expect("flag");
             args.splice(at..at, ["--y-steps".to_string(), "100000".to_string()]);
         }
-        let o = Command::new(env!("CARGO_BIN_EXE_geardyn"))
-            .args(&args)
-            .output()
-            .expect("runs");
+        let o = geardyn(&args.iter().map(String::as_str).collect::<Vec<_>>());
         let message = text(&o);
         assert_eq!(o.status.code(), Some(2), "{needle}: {message}");
         assert!(message.contains(needle), "{needle}: {message}");
         assert_eq!(message.trim().lines().count(), 1, "one line: {message}");
     }
+}
+
+#[test]
+fn the_regime_map_preset_shows_the_cascade_chaos_and_every_impact_regime() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("regime.csv");
+    let o = geardyn(&[
+        "map",
+        "--preset",
+        "regime-map",
+        "--x-steps",
+        "20",
+        "--y-steps",
+        "14",
+        "--lyapunov",
+        "200",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let rows = rows(&out);
+    assert_eq!(rows[0][..2], ["speed", "input_torque"]);
+    let has = |column: usize, value: &str| rows.iter().skip(1).any(|r| r[column] == value);
+    for period in ["1", "2", "4"] {
+        assert!(has(3, period), "period {period}");
+    }
+    assert!(has(2, "chaotic"));
+    for regime in ["no impact", "single-sided impact", "double-sided impact"] {
+        assert!(has(6, regime), "{regime}");
+    }
+}
+
+#[test]
+fn continuation_walks_each_row_as_an_up_sweep_does_so_hysteresis_shows() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let plane = [
+        "--preset",
+        "coexisting-attractors",
+        "--x",
+        "speed",
+        "--x-from",
+        "0.6",
+        "--x-to",
+        "0.8",
+        "--x-steps",
+        "11",
+        "--y",
+        "mesh_damping",
+        "--y-from",
+        "650",
+        "--y-to",
+        "700",
+        "--y-steps",
+        "2",
+    ];
+    let walked = dir.path().join("walked.csv");
+    let fresh = dir.path().join("fresh.csv");
+    for (out, start) in [(&walked, "continuation"), (&fresh, "equilibrium")] {
+        let mut args = vec!["map"];
+        args.extend_from_slice(&plane);
+        args.extend_from_slice(&["--start", start, "--out", out.to_str().expect("utf-8")]);
+        let o = geardyn(&args);
+        assert!(o.status.success(), "{}", text(&o));
+    }
+    let sweep = dir.path().join("sweep.csv");
+    let o = geardyn(&[
+        "sweep",
+        "--preset",
+        "coexisting-attractors",
+        "--param",
+        "speed",
+        "--from",
+        "0.6",
+        "--to",
+        "0.8",
+        "--steps",
+        "11",
+        "--set",
+        "mesh_damping=650",
+        "--out",
+        sweep.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    // The sweep's DTE RMS per value (column 4), one row per Poincaré point.
+    let mut swept: Vec<f64> = Vec::new();
+    for row in rows(&sweep).iter().skip(1).filter(|r| r[2] == "0") {
+        swept.push(row[4].parse().expect("number"));
+    }
+    let walked = rows(&walked);
+    let dte = walked[0]
+        .iter()
+        .position(|h| h == "dte_rms [b_c]")
+        .expect("column");
+    let first_row: Vec<f64> = walked[1..12]
+        .iter()
+        .map(|r| r[dte].parse().expect("number"))
+        .collect();
+    for (map, sweep) in first_row.iter().zip(&swept) {
+        // The sweep's CSV keeps 11 significant digits.
+        assert!(
+            (map - sweep).abs() <= 1e-9 * sweep.abs(),
+            "{map} vs {sweep}"
+        );
+    }
+    let fresh = rows(&fresh);
+    let differs = (1..23).filter(|&k| {
+        let a: f64 = walked[k][dte].parse().expect("number");
+        let b: f64 = fresh[k][dte].parse().expect("number");
+        (a - b).abs() > 0.1 * b.abs()
+    });
+    assert!(
+        differs.count() >= 1,
+        "inside the loop a walked row stays on the other branch"
+    );
 }

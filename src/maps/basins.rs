@@ -1,0 +1,390 @@
+//! Basins of attraction: a grid of initial conditions on the Poincaré section (two state
+//! coordinates varied, the others at the static equilibrium, τ = 0), each integrated until it
+//! settles, and the attractors found numbered.
+//!
+//! A cell runs the stages of a run from its initial condition ([`settle`]); periodic
+//! attractors are told apart by their Poincaré points (within 10⁻³·max(1, |p|∞)), chaotic and
+//! quasi-periodic ones (λ computed) by the box their Poincaré points fill. A cell whose
+//! transient comes within that tolerance of a periodic attractor found at a coarser level,
+//! for [`STREAK`] strobes in a row, stops there: it has settled on it. Cells are resolved in
+//! a fixed order (levels coarse to fine, cells in index order), so the numbering and every
+//! label are the same whatever the number of threads.
+
+use serde::Serialize;
+
+use crate::analysis::Classification;
+use crate::model::{Coefficients, build};
+use crate::scenario::{Key, Scenario};
+use crate::schema::Value;
+use crate::simulation::{Monitor, RunError, Session, strobe_steps};
+
+use super::cell::settle;
+use super::driver::{self, Tracker};
+use super::{Grid, MapError};
+
+/// Strobes in a row within tolerance of a known periodic attractor that settle a cell early.
+pub const STREAK: usize = 3;
+
+/// Relative tolerance of "the same Poincaré point".
+const POINT_TOLERANCE: f64 = 1e-3;
+
+/// What a basin picture varies.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BasinSpec {
+    /// The plane of initial conditions; the axes' names are state coordinates (`z1`,
+    /// `z1_dot`, …), values dimensionless (b_c, b_c per unit τ).
+    pub grid: Grid,
+    /// Index of the x coordinate in the state.
+    pub x: usize,
+    /// Index of the y coordinate in the state.
+    pub y: usize,
+}
+
+impl BasinSpec {
+    /// A spec over the state coordinates named by `grid`'s axes.
+    ///
+    /// # Errors
+    /// A name that is not a state coordinate of the scenario's model (with the names there are).
+    pub fn new(base: &Scenario, grid: Grid) -> Result<Self, String> {
+        let names = state_names(base);
+        let find = |flag: &str, name: &str| {
+            names.iter().position(|n| n == name).ok_or_else(|| {
+                format!(
+                    "--{flag} {name}: not a state coordinate of this model (available: {})",
+                    names.join(", ")
+                )
+            })
+        };
+        Ok(Self {
+            x: find("x", &grid.x.name)?,
+            y: find("y", &grid.y.name)?,
+            grid,
+        })
+    }
+
+    /// The initial state of cell `index`: the equilibrium with the two coordinates set.
+    #[must_use]
+    pub fn initial_state(&self, equilibrium: &[f64], index: usize) -> Vec<f64> {
+        let (x, y) = self.grid.values(index);
+        let mut state = equilibrium.to_vec();
+        state[self.x] = x;
+        state[self.y] = y;
+        state
+    }
+}
+
+/// The state coordinates of `base`'s model: the coordinates, then their rates (`_dot`).
+#[must_use]
+pub fn state_names(base: &Scenario) -> Vec<String> {
+    let model = build(&Coefficients::new(&base.params));
+    let coordinates = model.coordinates();
+    coordinates
+        .iter()
+        .map(|c| (*c).to_string())
+        .chain(coordinates.iter().map(|c| format!("{c}_dot")))
+        .collect()
+}
+
+/// Where a cell ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Label {
+    /// On attractor `id` (numbered from 1).
+    Attractor(usize),
+    /// The integration diverged.
+    Diverged,
+    /// Not periodic within the record window and no λ to tell chaos (`lyapunov_periods = 0`).
+    Unsettled,
+}
+
+impl Label {
+    /// `1`, `2`, …, `diverged` or `unsettled`.
+    #[must_use]
+    pub fn word(self) -> String {
+        match self {
+            Self::Attractor(id) => id.to_string(),
+            Self::Diverged => "diverged".to_string(),
+            Self::Unsettled => "unsettled".to_string(),
+        }
+    }
+}
+
+/// One attractor found.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Attractor {
+    /// Its number (from 1, in the order found).
+    pub id: usize,
+    /// Periodic (with its period), chaotic or quasi-periodic.
+    pub classification: Classification,
+    /// Periodic: its n Poincaré points (the state, dimensionless); otherwise one of them.
+    pub points: Vec<Vec<f64>>,
+    /// Chaotic or quasi-periodic: the box its Poincaré points fill (low and high corners).
+    pub region: Option<(Vec<f64>, Vec<f64>)>,
+    /// Cells that settle on it.
+    pub cells: usize,
+}
+
+impl Attractor {
+    /// Whether `state` is within tolerance of one of this periodic attractor's points.
+    fn near(&self, state: &[f64]) -> bool {
+        self.region.is_none()
+            && self.points.iter().any(|p| {
+                let scale = p.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+                distance(p, state) <= POINT_TOLERANCE * scale
+            })
+    }
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// What a cell's integration found, before it is matched to the attractors.
+#[derive(Debug, Clone)]
+enum Probe {
+    /// It came onto known attractor `id` during the transient.
+    Known(usize),
+    /// It ran its stages: classification and the record window's Poincaré points.
+    Settled(Classification, Vec<Vec<f64>>),
+}
+
+/// Basins of the attractors of one scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Basins {
+    /// Label of each cell (`None`: not computed, the picture was cancelled).
+    pub labels: Vec<Option<Label>>,
+    /// The attractors, by id.
+    pub attractors: Vec<Attractor>,
+    /// Unstable periodic orbits that cells' transients lingered near long enough to look
+    /// periodic (their cells are unsettled): saddles on the basins' boundaries. `id` 0.
+    pub saddles: Vec<Attractor>,
+}
+
+/// Tells a stable periodic orbit from a saddle: shooting from a candidate Poincaré point.
+struct Stability {
+    flow: Box<dyn crate::orbits::Flow>,
+    /// Grid steps of one strobe and of one excitation period.
+    strobe_steps: u64,
+    excitation_steps: u64,
+}
+
+impl Stability {
+    /// Whether the period-`period` (strobes) orbit through `point` is unstable; `false` when
+    /// it cannot tell (a strobe that is not a whole number of excitation periods, no Newton
+    /// convergence): what the run settled on is then taken as it is.
+    fn unstable(&self, point: &[f64], period: usize) -> bool {
+        let steps = period as u64 * self.strobe_steps;
+        if !steps.is_multiple_of(self.excitation_steps) {
+            return false;
+        }
+        let periods = (steps / self.excitation_steps) as u32;
+        crate::orbits::find_orbit(self.flow.as_ref(), point, periods)
+            .is_ok_and(|orbit| !orbit.stable())
+    }
+}
+
+impl Basins {
+    /// Fraction of the computed cells with `label`.
+    #[must_use]
+    pub fn fraction(&self, label: Label) -> f64 {
+        let computed = self.labels.iter().flatten().count();
+        let count = self
+            .labels
+            .iter()
+            .flatten()
+            .filter(|&&l| l == label)
+            .count();
+        count as f64 / computed.max(1) as f64
+    }
+
+    /// Resolves a batch of probes in order: matches each to the attractors or adds one.
+    fn resolve(
+        &mut self,
+        batch: Vec<(usize, Probe)>,
+        stability: &Stability,
+    ) -> Vec<(usize, Label)> {
+        batch
+            .into_iter()
+            .map(|(index, probe)| {
+                let label = match probe {
+                    Probe::Known(id) => Label::Attractor(id),
+                    Probe::Settled(Classification::Diverged, _) => Label::Diverged,
+                    Probe::Settled(Classification::Aperiodic, _) => Label::Unsettled,
+                    Probe::Settled(kind, points) => self
+                        .identify(kind, points, stability)
+                        .map_or(Label::Unsettled, Label::Attractor),
+                };
+                if let Label::Attractor(id) = label {
+                    self.attractors[id - 1].cells += 1;
+                }
+                self.labels[index] = Some(label);
+                (index, label)
+            })
+            .collect()
+    }
+
+    /// The id of the attractor a settled cell's Poincaré points lie on (a new one if none);
+    /// `None` when they lie on a saddle (an unstable orbit the transient lingered near).
+    fn identify(
+        &mut self,
+        kind: Classification,
+        points: Vec<Vec<f64>>,
+        stability: &Stability,
+    ) -> Option<usize> {
+        let last = points.last().cloned().unwrap_or_default();
+        let found = match kind {
+            Classification::Periodic { period } => self
+                .attractors
+                .iter()
+                .find(|a| a.classification == kind && a.near(&last))
+                .map(|a| a.id)
+                .ok_or_else(|| points[points.len().saturating_sub(period)..].to_vec()),
+            _ => {
+                let (lo, hi) = bounding_box(&points);
+                match self.attractors.iter_mut().find(|a| {
+                    a.classification == kind
+                        && a.region
+                            .as_ref()
+                            .is_some_and(|(l, h)| overlap(l, h, &lo, &hi))
+                }) {
+                    Some(a) => {
+                        if let Some((l, h)) = a.region.as_mut() {
+                            for k in 0..l.len() {
+                                l[k] = l[k].min(lo[k]);
+                                h[k] = h[k].max(hi[k]);
+                            }
+                        }
+                        Ok(a.id)
+                    }
+                    None => Err(vec![last.clone()]),
+                }
+            }
+        };
+        let representative = match found {
+            Ok(id) => return Some(id),
+            Err(representative) => representative,
+        };
+        if let Some(period) = kind.period() {
+            if self
+                .saddles
+                .iter()
+                .any(|s| s.classification == kind && s.near(&last))
+            {
+                return None;
+            }
+            if stability.unstable(&last, period) {
+                self.saddles.push(Attractor {
+                    id: 0,
+                    classification: kind,
+                    points: representative,
+                    region: None,
+                    cells: 0,
+                });
+                return None;
+            }
+        }
+        let id = self.attractors.len() + 1;
+        let region = (kind.period().is_none()).then(|| bounding_box(&points));
+        self.attractors.push(Attractor {
+            id,
+            classification: kind,
+            points: representative,
+            region,
+            cells: 0,
+        });
+        Some(id)
+    }
+}
+
+fn bounding_box(points: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
+    let dim = points.first().map_or(0, Vec::len);
+    let mut lo = vec![f64::INFINITY; dim];
+    let mut hi = vec![f64::NEG_INFINITY; dim];
+    for p in points {
+        for k in 0..dim {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (lo, hi)
+}
+
+fn overlap(l1: &[f64], h1: &[f64], l2: &[f64], h2: &[f64]) -> bool {
+    (0..l1.len()).all(|k| l1[k] <= h2[k] && l2[k] <= h1[k])
+}
+
+/// Sees each batch of resolved cells with the attractors known so far.
+pub type BasinSink<'a> = dyn FnMut(&[(usize, Label)], &[Attractor]) + 'a;
+
+/// Computes the basins of `base` over `spec`, coarse to fine; `sink` sees each batch's labels
+/// as they are resolved (for a progressive picture).
+///
+/// Returns the basins (cells not reached are `None` when the monitor cancelled).
+///
+/// # Errors
+/// An invalid scenario.
+pub fn basins(
+    base: &Scenario,
+    spec: &BasinSpec,
+    monitor: &dyn Monitor,
+    sink: &mut BasinSink<'_>,
+) -> Result<Basins, MapError> {
+    let coefficients = Coefficients::new(&base.params);
+    let equilibrium = build(&coefficients).equilibrium();
+    let per_strobe = strobe_steps(&coefficients, &base.run, base.run.strobe);
+    let transient_strobes =
+        u64::from(base.run.transient_periods) * u64::from(base.run.steps_per_period) / per_strobe;
+    // After the strobe-by-strobe transient, the stages go on from where it ended.
+    let rest = base.with(&[(Key::named("transient_periods")?, Value::Integer(0))])?;
+    let grid = &spec.grid;
+    let mut result = Basins {
+        labels: vec![None; grid.len()],
+        attractors: Vec::new(),
+        saddles: Vec::new(),
+    };
+    let stability = Stability {
+        flow: crate::orbits::flow_of_scenario(base),
+        strobe_steps: per_strobe,
+        excitation_steps: strobe_steps(&coefficients, &base.run, crate::analysis::Strobe::Common),
+    };
+    let mut tracker = Tracker::new(monitor, 0, grid.len());
+    for level in grid.coarse_to_fine() {
+        let known: Vec<Attractor> = result.attractors.clone();
+        let probe = |index: usize| -> Result<Vec<(usize, Probe)>, RunError> {
+            let start = spec.initial_state(&equilibrium, index);
+            let mut session = Session::resume(base, &start, 0)?;
+            let mut streak = (0, 0);
+            for _ in 0..transient_strobes {
+                if session.advance(per_strobe).is_err() {
+                    return Ok(vec![(
+                        index,
+                        Probe::Settled(Classification::Diverged, vec![]),
+                    )]);
+                }
+                let state = session.state();
+                streak = match known.iter().find(|a| a.near(&state)) {
+                    Some(a) if streak.0 == a.id => (a.id, streak.1 + 1),
+                    Some(a) => (a.id, 1),
+                    None => (0, 0),
+                };
+                if streak.1 >= STREAK {
+                    return Ok(vec![(index, Probe::Known(streak.0))]);
+                }
+            }
+            let settled = settle(&rest, Some((&session.state(), session.index())))?;
+            Ok(vec![(
+                index,
+                Probe::Settled(settled.cell.classification, settled.strobes),
+            )])
+        };
+        let finished = driver::compute(&level, probe, &mut tracker, &mut |batch| {
+            let labels = result.resolve(batch, &stability);
+            sink(&labels, &result.attractors);
+            Ok(())
+        })?;
+        if !finished {
+            break;
+        }
+    }
+    Ok(result)
+}
