@@ -42,8 +42,10 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     let progress = Progress::new(Some("basins"));
     let basins = maps::basins(&base, &spec, &progress, &mut |_, _| {}).map_err(Failure::input)?;
     drop(progress);
-    files::write_atomic_with(path, |out| write_csv(&spec.grid, &basins, out))
-        .map_err(Failure::input)?;
+    files::write_atomic_with(path, |out| {
+        maps::basins_csv(&spec.grid, &basins.labels, &basins.attractors, out)
+    })
+    .map_err(Failure::input)?;
     let summary = Summary::of(&base, &spec, &basins);
     let json_path = path.with_extension("json");
     let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
@@ -73,41 +75,6 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         path.display(),
         json_path.display()
     ))
-}
-
-/// The CSV: the two initial coordinates, the attractor (id, `diverged` or `unsettled`), its
-/// classification and period.
-fn write_csv(
-    grid: &Grid,
-    basins: &maps::Basins,
-    out: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
-    use crate::schema::short_number;
-    writeln!(
-        out,
-        "{} [b_c],{} [b_c],attractor,classification,period",
-        grid.x.name, grid.y.name
-    )?;
-    for (index, label) in basins.labels.iter().enumerate() {
-        let Some(label) = label else { continue };
-        let (x, y) = grid.values(index);
-        let kind = match label {
-            Label::Attractor(id) => Some(basins.attractors[id - 1].classification),
-            _ => None,
-        };
-        writeln!(
-            out,
-            "{},{},{},{},{}",
-            short_number(x),
-            short_number(y),
-            label.word(),
-            kind.map_or_else(|| label.word(), |k| k.name().to_string()),
-            kind.and_then(|k| k.period())
-                .map(|p| p.to_string())
-                .unwrap_or_default()
-        )?;
-    }
-    Ok(())
 }
 
 /// One attractor in `FILE.json`.

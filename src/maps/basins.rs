@@ -388,3 +388,42 @@ pub fn basins(
     }
     Ok(result)
 }
+
+/// A basin picture as CSV, streamed to `out`: the two initial coordinates, the attractor (its
+/// id, `diverged` or `unsettled`), its classification and period; cells in grid order.
+///
+/// # Errors
+/// The writer's.
+pub fn basins_csv(
+    grid: &Grid,
+    labels: &[Option<Label>],
+    attractors: &[Attractor],
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    use crate::schema::short_number;
+    writeln!(
+        out,
+        "{} [b_c],{} [b_c],attractor,classification,period",
+        grid.x.name, grid.y.name
+    )?;
+    for (index, label) in labels.iter().enumerate() {
+        let Some(label) = label else { continue };
+        let (x, y) = grid.values(index);
+        let kind = match label {
+            Label::Attractor(id) => attractors.get(id - 1).map(|a| a.classification),
+            _ => None,
+        };
+        writeln!(
+            out,
+            "{},{},{},{},{}",
+            short_number(x),
+            short_number(y),
+            label.word(),
+            kind.map_or_else(|| label.word(), |k| k.name().to_string()),
+            kind.and_then(|k| k.period())
+                .map(|p| p.to_string())
+                .unwrap_or_default()
+        )?;
+    }
+    Ok(())
+}

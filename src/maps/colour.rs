@@ -2,7 +2,7 @@
 //! category has the same colour in every map; continuous values (λ, DTE) through perceptual
 //! colormaps (colorous: viridis, and red–blue diverging about λ = 0), with their range.
 
-use colorous::{Color, Gradient};
+use colorous::Gradient;
 
 use crate::analysis::{Classification, ContactRegime};
 
@@ -126,26 +126,20 @@ fn categorical(
     )
 }
 
-/// Period n: the n-th colour of Tableau 10 (periods above 10 share the last ones); the
-/// others fixed.
+/// Period 1 to 6 and 8 (the cascade's): the first seven colours of Tableau 10; other periods
+/// share the eighth; quasi-periodic, chaotic and the rest fixed.
 #[must_use]
 pub fn period_category(cell: &Cell) -> Category {
-    let rgb = |c: Color| c.into_array();
+    let rgb = |k: usize| colorous::TABLEAU10[k].into_array();
     match cell.classification {
-        Classification::Periodic { period } => (
-            period as u32,
-            format!("period {period}"),
-            rgb(colorous::TABLEAU10[(period - 1).min(6)]),
-        ),
-        Classification::QuasiPeriodic => {
-            (1000, "quasi-periodic".into(), rgb(colorous::TABLEAU10[7]))
+        Classification::Periodic { period } if period <= 6 => {
+            (period as u32, format!("period {period}"), rgb(period - 1))
         }
-        Classification::Aperiodic => (
-            1001,
-            "aperiodic (λ not computed)".into(),
-            rgb(colorous::TABLEAU10[9]),
-        ),
-        Classification::Chaotic => (1002, "chaotic".into(), rgb(colorous::TABLEAU10[8])),
+        Classification::Periodic { period: 8 } => (8, "period 8".into(), rgb(6)),
+        Classification::Periodic { .. } => (99, "other periods".into(), rgb(7)),
+        Classification::QuasiPeriodic => (1000, "quasi-periodic".into(), rgb(9)),
+        Classification::Aperiodic => (1001, "aperiodic (no λ)".into(), [215, 215, 215]),
+        Classification::Chaotic => (1002, "chaotic".into(), rgb(8)),
         Classification::Diverged => (1003, "diverged".into(), DIVERGED),
     }
 }

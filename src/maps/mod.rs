@@ -16,7 +16,7 @@ mod picture;
 mod regime;
 mod table;
 
-pub use basins::{Attractor, BasinSpec, Basins, Label, basins, state_names};
+pub use basins::{Attractor, BasinSink, BasinSpec, Basins, Label, basins, basins_csv, state_names};
 pub use cell::{Cell, Settled, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};

@@ -6,6 +6,7 @@ use egui_plot::PlotPoint;
 
 use crate::analysis::Spectrum;
 use crate::analysis::decimate::{Decimated, per_column};
+use crate::maps::{Attractor, Cell, Label};
 use crate::model::UnitSystem;
 use crate::model::observables::{Quantity, Scales};
 use crate::orbits::{Branch, ContinuationSpec};
@@ -13,7 +14,7 @@ use crate::scenario::{Key, Scenario};
 use crate::schema::Value;
 use crate::sweep::{SweepPoint, SweepSpec};
 use crate::worker::RunHistory;
-use crate::worker::StudyKind;
+use crate::worker::{MapStudy, MapUpdate, StudyKind};
 
 use super::panels::PanelId;
 
@@ -65,6 +66,13 @@ pub enum Command {
         spec: ContinuationSpec,
         /// Period of the start orbit.
         period: u32,
+    },
+    /// Compute a regime map or a basin picture, with these stage lengths per cell.
+    ComputeMap {
+        /// What to compute.
+        study: MapStudy,
+        /// `transient_periods`, `record_periods`, `lyapunov_periods` for each cell.
+        lengths: Vec<(Key, Value)>,
     },
     /// Cancel a running study.
     CancelStudy(StudyKind),
@@ -146,6 +154,66 @@ pub struct BranchesView {
     pub branches: Vec<Branch>,
 }
 
+/// A regime map or a basin picture as it fills in, coarse to fine.
+#[derive(Debug, Clone, Default)]
+pub struct MapView {
+    /// How it stands.
+    pub state: StudyState,
+    /// What it computes (`None` before the first).
+    pub study: Option<MapStudy>,
+    /// The scenario its cells vary (a click starts the live run from it).
+    pub scenario: Option<Scenario>,
+    /// Regime-map cells (`None`: not done yet).
+    pub cells: Vec<Option<Cell>>,
+    /// Basin cells.
+    pub labels: Vec<Option<Label>>,
+    /// The attractors found so far.
+    pub attractors: Vec<Attractor>,
+    /// Bumped on every change, so the panel repaints its picture only then.
+    pub revision: u64,
+}
+
+impl MapView {
+    /// A new picture of `study` over `scenario` starts.
+    pub fn start(&mut self, study: MapStudy, scenario: Scenario) {
+        let cells = study.grid().len();
+        *self = Self {
+            state: StudyState {
+                running: true,
+                ..StudyState::default()
+            },
+            cells: vec![None; cells],
+            labels: vec![None; cells],
+            study: Some(study),
+            scenario: Some(scenario),
+            attractors: Vec::new(),
+            revision: self.revision + 1,
+        };
+    }
+
+    /// Takes in cells as they are done.
+    pub fn apply(&mut self, update: MapUpdate) {
+        match update {
+            MapUpdate::Regime(cells) => {
+                for (index, cell) in cells {
+                    if let Some(slot) = self.cells.get_mut(index) {
+                        *slot = Some(cell);
+                    }
+                }
+            }
+            MapUpdate::Basins(labels, attractors) => {
+                for (index, label) in labels {
+                    if let Some(slot) = self.labels.get_mut(index) {
+                        *slot = Some(label);
+                    }
+                }
+                self.attractors = attractors;
+            }
+        }
+        self.revision += 1;
+    }
+}
+
 /// Everything the panels draw from (read-only).
 pub struct Snapshot<'a> {
     /// The scenario the controls show.
@@ -172,6 +240,8 @@ pub struct Snapshot<'a> {
     pub sweep: &'a SweepView,
     /// The continued branches.
     pub continuation: &'a BranchesView,
+    /// The regime map or basin picture.
+    pub map: &'a MapView,
     /// Messages (newest last).
     pub messages: &'a [Message],
     /// The preset last loaded.
@@ -479,6 +549,24 @@ pub fn grid_1_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
 pub fn tick_label(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 12.0) as usize;
     format!("{:.decimals$}", mark.value)
+}
+
+/// A combo box of the words of a [`crate::schema::Choice`], showing their labels.
+pub fn choice_combo<T: crate::schema::Choice + PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    salt: &str,
+    value: &mut T,
+    hint: &str,
+) {
+    egui::ComboBox::from_id_salt(salt)
+        .selected_text(value.label())
+        .show_ui(ui, |ui| {
+            for choice in T::VARIANTS {
+                ui.selectable_value(value, *choice, choice.label());
+            }
+        })
+        .response
+        .on_hover_text(hint);
 }
 
 #[cfg(test)]

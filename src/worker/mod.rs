@@ -33,7 +33,7 @@ use crate::model::Coefficients;
 use crate::scenario::Scenario;
 use crate::simulation::{Chunk, Samples, Session, Stage, Staged};
 pub use history::{HISTORY_CAP, Progress, Ring, RunHistory, RunInfo, STROBE_CAP, Status};
-pub use study::{Study, StudyKind, StudyResult};
+pub use study::{MapStudy, MapUpdate, Study, StudyKind, StudyResult};
 
 /// The closure the worker calls after each event.
 pub type Wake = Arc<dyn Fn() + Send + Sync>;
@@ -159,6 +159,13 @@ pub enum Event {
         /// What it found.
         result: StudyResult,
     },
+    /// Cells of a map study, as they are done (coarse to fine).
+    MapCells {
+        /// Generation of the study.
+        generation: u64,
+        /// The cells.
+        update: MapUpdate,
+    },
     /// A study could not run.
     StudyFailed {
         /// Its kind.
@@ -182,7 +189,7 @@ pub struct Worker {
     pending: Arc<AtomicUsize>,
     thread: Option<JoinHandle<()>>,
     generation: u64,
-    study_generations: [u64; 2],
+    study_generations: [u64; StudyKind::ALL.len()],
 }
 
 impl Worker {
@@ -208,7 +215,7 @@ impl Worker {
             pending,
             thread,
             generation: 0,
-            study_generations: [0; 2],
+            study_generations: [0; StudyKind::ALL.len()],
         }
     }
 
@@ -351,7 +358,7 @@ struct Live {
     paced_since: Instant,
     paced_periods: f64,
     /// Cancel flags of the running studies, per kind.
-    study_cancels: [Arc<AtomicBool>; 2],
+    study_cancels: [Arc<AtomicBool>; StudyKind::ALL.len()],
 }
 
 /// Wait between checks while the receiver is [`MAX_PENDING_CHUNKS`] behind.
@@ -370,7 +377,7 @@ impl Live {
             pace: Some(DEFAULT_PACE),
             paced_since: Instant::now(),
             paced_periods: 0.0,
-            study_cancels: [(); 2].map(|()| Arc::new(AtomicBool::new(false))),
+            study_cancels: [(); StudyKind::ALL.len()].map(|()| Arc::new(AtomicBool::new(false))),
         }
     }
 

@@ -1,11 +1,13 @@
 //! Background studies of many runs of one scenario (a bifurcation sweep, a continuation of
-//! periodic orbits), each on a helper thread with progress and cancel; one of each kind at a
-//! time, a new one cancels the old.
+//! periodic orbits, a regime map or a basin picture), each on a helper thread with progress
+//! and cancel; one of each kind at a time, a new one cancels the old. A map streams its cells
+//! as they are done ([`Event::MapCells`]), so the picture fills in coarse to fine.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 
+use crate::maps::{Attractor, BasinSpec, Cell, Label, MapSpec};
 use crate::orbits::{Branch, ContinuationSpec, continue_range};
 use crate::scenario::Scenario;
 use crate::simulation::{Monitor, Stage};
@@ -25,6 +27,37 @@ pub enum Study {
         /// Period of the start orbit.
         period: u32,
     },
+    /// A regime map or a basin picture.
+    Map(MapStudy),
+}
+
+/// A picture over a plane.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MapStudy {
+    /// A regime map over two keys.
+    Regime(MapSpec),
+    /// Basins over two state coordinates.
+    Basins(BasinSpec),
+}
+
+impl MapStudy {
+    /// Its grid.
+    #[must_use]
+    pub fn grid(&self) -> &crate::maps::Grid {
+        match self {
+            Self::Regime(spec) => &spec.grid,
+            Self::Basins(spec) => &spec.grid,
+        }
+    }
+}
+
+/// Cells of a map study, as they are done.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MapUpdate {
+    /// Regime-map cells.
+    Regime(Vec<(usize, Cell)>),
+    /// Basin cells, with the attractors known after them.
+    Basins(Vec<(usize, Label)>, Vec<Attractor>),
 }
 
 /// The kinds of study (one of each runs at a time).
@@ -34,11 +67,13 @@ pub enum StudyKind {
     Sweep,
     /// Continuations.
     Continuation,
+    /// Regime maps and basin pictures.
+    Map,
 }
 
 impl StudyKind {
     /// Every kind.
-    pub const ALL: [Self; 2] = [Self::Sweep, Self::Continuation];
+    pub const ALL: [Self; 3] = [Self::Sweep, Self::Continuation, Self::Map];
 
     /// Index into per-kind arrays.
     #[must_use]
@@ -52,6 +87,7 @@ impl StudyKind {
         match self {
             Self::Sweep => "sweep",
             Self::Continuation => "continuation",
+            Self::Map => "map",
         }
     }
 }
@@ -63,6 +99,7 @@ impl Study {
         match self {
             Self::Sweep(_) => StudyKind::Sweep,
             Self::Continuation { .. } => StudyKind::Continuation,
+            Self::Map(_) => StudyKind::Map,
         }
     }
 }
@@ -74,6 +111,20 @@ pub enum StudyResult {
     Sweep(Vec<SweepPoint>),
     /// The continued branches.
     Branches(Vec<Branch>),
+    /// A map finished (its cells came as [`Event::MapCells`]).
+    Map,
+}
+
+impl StudyResult {
+    /// Its kind.
+    #[must_use]
+    pub fn kind(&self) -> StudyKind {
+        match self {
+            Self::Sweep(_) => StudyKind::Sweep,
+            Self::Branches(_) => StudyKind::Continuation,
+            Self::Map => StudyKind::Map,
+        }
+    }
 }
 
 /// Cancels a study and reports its progress (at most once per percent).
@@ -137,6 +188,9 @@ pub(super) fn spawn(
                         .map(StudyResult::Branches)
                         .map_err(|e| e.to_string())
                 }
+                Study::Map(study) => map(&scenario, study, &monitor, &outbox, generation)
+                    .map(|()| StudyResult::Map)
+                    .map_err(|e| e.to_string()),
             }));
             outbox.send(match result {
                 Ok(Ok(result)) => Event::StudyDone { generation, result },
@@ -153,5 +207,31 @@ pub(super) fn spawn(
             "cannot start the {} thread: {e}",
             kind.name()
         )));
+    }
+}
+
+/// Computes a map study, sending its cells batch by batch.
+fn map(
+    scenario: &Scenario,
+    study: &MapStudy,
+    monitor: &StudyMonitor,
+    outbox: &Outbox,
+    generation: u64,
+) -> Result<(), crate::maps::MapError> {
+    let send = |update| outbox.send(Event::MapCells { generation, update });
+    match study {
+        MapStudy::Regime(spec) => {
+            crate::maps::map(scenario, spec, &|_| false, monitor, &mut |cells| {
+                send(MapUpdate::Regime(cells));
+                Ok(())
+            })
+            .map(|_| ())
+        }
+        MapStudy::Basins(spec) => {
+            crate::maps::basins(scenario, spec, monitor, &mut |labels, attractors| {
+                send(MapUpdate::Basins(labels.to_vec(), attractors.to_vec()));
+            })
+            .map(|_| ())
+        }
     }
 }

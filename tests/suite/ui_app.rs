@@ -142,6 +142,16 @@ impl Window {
         self.h.state().app()
     }
 
+    /// The window with `settings` saved from a previous launch.
+    fn with(settings: &Settings) -> Self {
+        Self::new(AppOptions {
+            dialog: Box::new(FixedDialog::default()),
+            settings_json: Some(serde_json::to_string(settings).expect("settings")),
+            settings_file: None,
+            ..AppOptions::default()
+        })
+    }
+
     fn of(scenario: &Scenario, pace: Option<f64>, dialog: FixedDialog) -> Self {
         Self::new(AppOptions {
             dialog: Box::new(dialog),
@@ -163,6 +173,20 @@ impl Window {
             assert!(Instant::now() < deadline, "timed out waiting for {what}");
             self.bell.wait_past(seen, Duration::from_millis(200));
         }
+    }
+}
+
+/// A primary click at `at` (screen points), a frame after the press and one after the release.
+fn click_at(h: &mut Harness<'static, Hosted>, at: egui::Pos2) {
+    h.event(egui::Event::PointerMoved(at));
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.step();
     }
 }
 
@@ -560,12 +584,7 @@ fn response_window() -> Window {
     let bifurcation = &mut settings.views.bifurcation;
     (bifurcation.from, bifurcation.to) = (0.6, 1.3);
     bifurcation.view = geardyn::ui::panels::bifurcation::View::ResponseRms;
-    Window::new(AppOptions {
-        dialog: Box::new(FixedDialog::default()),
-        settings_json: Some(serde_json::to_string(&settings).expect("settings")),
-        settings_file: None,
-        ..AppOptions::default()
-    })
+    Window::with(&settings)
 }
 
 #[test]
@@ -693,16 +712,7 @@ fn clicking_a_branch_point_in_the_plot_runs_the_live_view_from_that_orbit() {
     let at = transform.position_from_point(&egui_plot::PlotPoint::new(point.param, rms));
     // Three pixels off: a click need not hit the point exactly.
     let at = at + egui::vec2(3.0, -2.0);
-    w.h.event(egui::Event::PointerMoved(at));
-    for pressed in [true, false] {
-        w.h.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        w.h.step();
-    }
+    click_at(&mut w.h, at);
     assert_eq!(w.app().scenario().params.speed, Some(point.param));
     w.pump("the run from the orbit", |app| {
         app.runs()
@@ -715,18 +725,22 @@ fn clicking_a_branch_point_in_the_plot_runs_the_live_view_from_that_orbit() {
 fn a_panel_maximizes_to_fill_the_plot_area_and_esc_restores_the_others() {
     let mut w = Window::of(&quick("paper-fig4", &[]), None, FixedDialog::default());
     w.h.run_steps(2);
-    assert_eq!(w.app().panel_rects().len(), 5);
+    assert_eq!(w.app().panel_rects().len(), 6);
     let full = w
         .app()
         .panel_rects()
         .iter()
         .fold(egui::Rect::NOTHING, |r, (_, c)| r.union(*c));
     let buttons: Vec<_> = w.h.get_all_by_label("Maximize").collect();
-    assert_eq!(buttons.len(), 5);
-    // The bifurcation diagram's is the lowest.
+    assert_eq!(buttons.len(), 6);
+    // The bifurcation diagram's is the lowest and leftmost.
     buttons
         .iter()
-        .max_by(|a, b| a.rect().min.y.total_cmp(&b.rect().min.y))
+        .max_by(|a, b| {
+            (a.rect().min.y, -a.rect().min.x)
+                .partial_cmp(&(b.rect().min.y, -b.rect().min.x))
+                .expect("finite")
+        })
         .expect("a button")
         .click();
     w.h.run_steps(2);
@@ -747,5 +761,132 @@ fn a_panel_maximizes_to_fill_the_plot_area_and_esc_restores_the_others() {
     w.h.key_press(egui::Key::Escape);
     w.h.run_steps(2);
     assert_eq!(w.app().settings().maximized, None);
-    assert_eq!(w.app().panel_rects().len(), 5);
+    assert_eq!(w.app().panel_rects().len(), 6);
+}
+
+/// The regime-map preset, quick, with the map panel set to a `nx` × `ny` plane of it.
+fn map_window(nx: usize, ny: usize, transient: u32) -> Window {
+    let scenario = preset("regime-map").expect("preset");
+    let mut settings = Settings {
+        scenario_toml: scenario.to_toml(),
+        preset: None,
+        ..Settings::default()
+    };
+    let map = &mut settings.views.map;
+    map.regime[0].steps = nx;
+    map.regime[1].steps = ny;
+    map.transient = transient;
+    map.record = 32;
+    Window::with(&settings)
+}
+
+#[test]
+fn the_map_panel_computes_the_cli_map_and_exports_it() {
+    let mut w = map_window(8, 6, 100);
+    w.h.get_by_role_and_label(Role::Button, "Compute map")
+        .click();
+    w.h.step();
+    assert!(w.app().map().state.running);
+    w.pump("the map", |app| !app.map().state.running);
+    assert!(w.app().map().cells.iter().all(Option::is_some));
+    // The same cells as the library's map (what `geardyn map` writes).
+    let scenario = w.app().map().scenario.clone().expect("its scenario");
+    let Some(geardyn::worker::MapStudy::Regime(spec)) = w.app().map().study.clone() else {
+        panic!("a regime map");
+    };
+    assert_eq!(
+        (spec.grid.x.name.as_str(), spec.grid.y.name.as_str()),
+        ("speed", "input_torque")
+    );
+    let mut cells = vec![None; spec.grid.len()];
+    geardyn::maps::map(&scenario, &spec, &|_| false, &Quiet, &mut |batch| {
+        for (i, c) in batch {
+            cells[i] = Some(c);
+        }
+        Ok(())
+    })
+    .expect("maps");
+    assert!(cells == w.app().map().cells, "the window's cells differ");
+    let files = w.app().panel_csv(geardyn::ui::PanelId::Map);
+    let text = String::from_utf8(files[0].1.clone()).expect("utf-8");
+    assert!(
+        text.starts_with("speed,input_torque,classification,period,"),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 1 + 48);
+}
+
+#[test]
+fn a_200_by_200_map_fills_in_while_the_window_draws_and_cancel_stops_it() {
+    let mut w = map_window(200, 200, 400);
+    w.pump("the first run", has_data);
+    w.h.get_by_role_and_label(Role::Button, "Compute map")
+        .click();
+    // The window goes on drawing and the live run streaming while the map fills in.
+    let streamed = w.app().runs()[0].tau.len();
+    w.pump("a partial picture", |app| {
+        app.map().cells.iter().filter(|c| c.is_some()).count() >= 16
+    });
+    let done = w.app().map().cells.iter().filter(|c| c.is_some()).count();
+    assert!(done < 40_000, "{done} cells: the map is not done yet");
+    w.pump("more of the live run", |app| {
+        app.runs()[0].tau.len() > streamed
+    });
+    // The first cells lie on the coarse lattices: column and row multiples of 16 (of 128 first).
+    let grid = w
+        .app()
+        .map()
+        .study
+        .as_ref()
+        .expect("a study")
+        .grid()
+        .clone();
+    for (index, cell) in w.app().map().cells.iter().enumerate() {
+        if cell.is_some() {
+            assert!(
+                grid.level(index, grid.top_level()) >= 4,
+                "cell {index} came early"
+            );
+        }
+    }
+    w.h.get_by_role_and_label(Role::Button, "Cancel map")
+        .click();
+    w.h.run_steps(2);
+    assert!(!w.app().map().state.running);
+    w.h.get_by_role_and_label(Role::Button, "Compute map");
+}
+
+#[test]
+fn clicking_a_map_cell_runs_the_live_view_with_its_parameters() {
+    let mut w = map_window(6, 5, 50);
+    w.h.get_by_role_and_label(Role::Button, "Compute map")
+        .click();
+    w.pump("the map", |app| !app.map().state.running);
+    w.h.run_steps(2);
+    let grid = w
+        .app()
+        .map()
+        .study
+        .as_ref()
+        .expect("a study")
+        .grid()
+        .clone();
+    let index = 3 * 6 + 4;
+    let (speed, torque) = grid.values(index);
+    let transform = egui_plot::PlotMemory::load(&w.h.ctx, geardyn::ui::panels::map::plot_id())
+        .expect("the plot drawn")
+        .transform();
+    // A third of a cell off its centre still picks it.
+    let at = transform.position_from_point(&egui_plot::PlotPoint::new(
+        speed + grid.x.spacing() / 3.0,
+        torque - grid.y.spacing() / 3.0,
+    ));
+    click_at(&mut w.h, at);
+    assert_eq!(w.app().scenario().params.speed, Some(speed));
+    assert_eq!(w.app().scenario().params.input_torque, torque);
+    w.pump("the run of the cell", |app| {
+        app.runs()
+            .first()
+            .is_some_and(|r| (r.info.coefficients.speed - speed).abs() < 1e-12)
+    });
 }

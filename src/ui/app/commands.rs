@@ -86,6 +86,13 @@ impl App {
                     .worker
                     .study(&self.scenario, Study::Continuation { spec, period });
             }
+            Command::ComputeMap { study, lengths } => match self.scenario.with(&lengths) {
+                Ok(base) => {
+                    self.live.map.start(study.clone(), base.clone());
+                    let _ = self.worker.study(&base, Study::Map(study));
+                }
+                Err(e) => self.live.map.state.error = Some(e.to_string()),
+            },
             Command::CancelStudy(kind) => {
                 self.worker.send(Cmd::CancelStudy(kind));
                 self.live.study(kind).running = false;

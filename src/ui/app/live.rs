@@ -8,7 +8,7 @@ use crate::scenario::Scenario;
 use crate::worker::{Event, RunHistory, StudyKind, StudyResult};
 
 use super::super::panels::spectrum::SPECTRUM_SAMPLES;
-use super::super::shared::{BranchesView, StudyState, SweepView};
+use super::super::shared::{BranchesView, MapView, StudyState, SweepView};
 use super::{App, DRAIN_BUDGET};
 
 /// How often the live spectra are recomputed.
@@ -31,6 +31,8 @@ pub struct Live {
     pub sweep: SweepView,
     /// The continued branches.
     pub continuation: BranchesView,
+    /// The regime map or basin picture.
+    pub map: MapView,
 }
 
 impl Live {
@@ -39,6 +41,7 @@ impl Live {
         match kind {
             StudyKind::Sweep => &mut self.sweep.state,
             StudyKind::Continuation => &mut self.continuation.state,
+            StudyKind::Map => &mut self.map.state,
         }
     }
 
@@ -157,11 +160,13 @@ impl App {
             } if generation == self.worker.study_generation(kind) => {
                 live.study(kind).fraction = fraction;
             }
+            Event::MapCells { generation, update }
+                if generation == self.worker.study_generation(StudyKind::Map) =>
+            {
+                live.map.apply(update);
+            }
             Event::StudyDone { generation, result } => {
-                let kind = match &result {
-                    StudyResult::Sweep(_) => StudyKind::Sweep,
-                    StudyResult::Branches(_) => StudyKind::Continuation,
-                };
+                let kind = result.kind();
                 if generation == self.worker.study_generation(kind) {
                     let state = live.study(kind);
                     state.running = false;
@@ -169,6 +174,7 @@ impl App {
                     match result {
                         StudyResult::Sweep(points) => live.sweep.points = points,
                         StudyResult::Branches(branches) => live.continuation.branches = branches,
+                        StudyResult::Map => {}
                     }
                 }
             }

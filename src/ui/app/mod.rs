@@ -197,6 +197,13 @@ impl App {
                 for command in app.panels.bifurcation.studies(&app.scenario) {
                     app.apply(ctx, command);
                 }
+                // The map of the scenario's plane, when it has one.
+                if !app.scenario.run.plane_x.is_empty() {
+                    app.panels.map.settings.adopt(&app.scenario);
+                    if let Ok((study, lengths)) = app.panels.map.settings.study(&app.scenario) {
+                        app.apply(ctx, super::shared::Command::ComputeMap { study, lengths });
+                    }
+                }
             }
         }
         app
@@ -242,6 +249,12 @@ impl App {
     #[must_use]
     pub fn continuation(&self) -> &BranchesView {
         &self.live.continuation
+    }
+
+    /// The regime map or basin picture.
+    #[must_use]
+    pub fn map(&self) -> &super::shared::MapView {
+        &self.live.map
     }
 
     /// Whether the live run is paused (as asked).
@@ -331,6 +344,7 @@ fn snapshot<'a>(
         pace: settings.pace,
         sweep: &live.sweep,
         continuation: &live.continuation,
+        map: &live.map,
         messages,
         preset: settings.preset.as_deref(),
         presentation: settings.presentation,

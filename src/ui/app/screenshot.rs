@@ -114,7 +114,8 @@ impl App {
                         .iter()
                         .all(|r| r.status.is_some() || r.diverged.is_some())
                     && !self.live.sweep.state.running
-                    && !self.live.continuation.state.running;
+                    && !self.live.continuation.state.running
+                    && !self.live.map.state.running;
                 let waited = self.perf.since_launch() > SCREENSHOT_WAIT;
                 self.frame >= u64::from(mode.frames) && (analysed || waited)
             }

@@ -113,8 +113,8 @@ pub fn toolbar(ui: &mut egui::Ui, settings: &Settings, scenario: &Scenario) -> C
             ),
             (
                 settings.show_bifurcation,
-                "Bifurcation",
-                "Show the bifurcation diagram",
+                "Studies",
+                "Show the studies row: the bifurcation diagram and the regime map / basins",
                 Command::ShowBifurcation,
             ),
         ];

@@ -15,7 +15,9 @@ use crate::scenario::Key;
 use crate::schema::{Choice, Value};
 use crate::sweep::{Direction, Start, SweepSpec};
 use crate::ui::raster::{RasterTextures, Style};
-use crate::ui::shared::{Command, Snapshot, StudyState, axis_label, run_color, value_unit};
+use crate::ui::shared::{
+    Command, Snapshot, StudyState, axis_label, choice_combo, run_color, value_unit,
+};
 use crate::worker::StudyKind;
 
 use super::response::Response;
@@ -188,15 +190,12 @@ impl Panel for Bifurcation {
 /// The row of settings, the view and the buttons.
 fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> Command {
     let mut command = Command::Nothing;
-    egui::ComboBox::from_id_salt("bifurcation_view")
-        .selected_text(settings.view.label())
-        .show_ui(ui, |ui| {
-            for view in View::VARIANTS {
-                ui.selectable_value(&mut settings.view, *view, view.label());
-            }
-        })
-        .response
-        .on_hover_text("What the panel shows");
+    choice_combo(
+        ui,
+        "bifurcation_view",
+        &mut settings.view,
+        "What the panel shows",
+    );
     let label = ui.label("Ω from");
     ui.add(
         egui::DragValue::new(&mut settings.from)
@@ -285,7 +284,7 @@ fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> C
 }
 
 /// A study's button: start it, or cancel it while it runs.
-fn study_button(
+pub(super) fn study_button(
     ui: &mut Ui,
     state: &StudyState,
     kind: StudyKind,
@@ -307,7 +306,7 @@ fn study_button(
 }
 
 /// A study's progress bar while it runs, and its error.
-fn study_status(ui: &mut Ui, state: &StudyState) {
+pub(super) fn study_status(ui: &mut Ui, state: &StudyState) {
     if state.running {
         ui.add(
             egui::ProgressBar::new(state.fraction as f32)

@@ -4,6 +4,7 @@
 //! matching on a panel id.
 
 pub mod bifurcation;
+pub mod map;
 pub mod phase;
 pub mod poincare;
 pub mod response;
@@ -16,6 +17,7 @@ use serde::{Deserialize, Serialize};
 use super::shared::{Command, Snapshot};
 
 pub use bifurcation::Bifurcation;
+pub use map::MapPanel;
 pub use phase::Phase;
 pub use poincare::Poincare;
 pub use spectrum::SpectrumPanel;
@@ -35,6 +37,8 @@ crate::choice! {
         Spectrum = "spectrum" / "Spectrum (FFT)",
         /// Bifurcation diagram.
         Bifurcation = "bifurcation" / "Bifurcation diagram",
+        /// Regime map or basins of attraction.
+        Map = "map" / "Regime map / basins",
     }
 }
 
@@ -74,6 +78,8 @@ pub struct Views {
     pub spectrum: spectrum::View,
     /// The next bifurcation sweep.
     pub bifurcation: bifurcation::SweepSettings,
+    /// The next map.
+    pub map: map::MapSettings,
 }
 
 /// The plot panels, in layout order.
@@ -88,6 +94,8 @@ pub struct Panels {
     pub spectrum: SpectrumPanel,
     /// Bifurcation diagram.
     pub bifurcation: Bifurcation,
+    /// Regime map or basins.
+    pub map: MapPanel,
 }
 
 /// The rows of the central layout and the share of the height each takes (with and without
@@ -99,7 +107,7 @@ const ROWS: [(&[PanelId], f32, f32); 3] = [
         0.38,
         0.58,
     ),
-    (&[PanelId::Bifurcation], 0.32, 0.0),
+    (&[PanelId::Bifurcation, PanelId::Map], 0.32, 0.0),
 ];
 
 impl Panels {
@@ -112,6 +120,7 @@ impl Panels {
             poincare: Poincare::default(),
             spectrum: SpectrumPanel::new(views.spectrum.clone()),
             bifurcation: Bifurcation::new(views.bifurcation.clone()),
+            map: MapPanel::new(views.map.clone()),
         }
     }
 
@@ -123,6 +132,7 @@ impl Panels {
             phase: self.phase.view.clone(),
             spectrum: self.spectrum.view.clone(),
             bifurcation: self.bifurcation.settings.clone(),
+            map: self.map.settings.clone(),
         }
     }
 
@@ -134,6 +144,7 @@ impl Panels {
             &self.poincare,
             &self.spectrum,
             &self.bifurcation,
+            &self.map,
         ]
         .into_iter()
     }
@@ -151,6 +162,7 @@ impl Panels {
             PanelId::Poincare => &mut self.poincare,
             PanelId::Spectrum => &mut self.spectrum,
             PanelId::Bifurcation => &mut self.bifurcation,
+            PanelId::Map => &mut self.map,
         }
     }
 
