@@ -3,8 +3,8 @@
 //! model, 500 transient + 200 recorded mesh periods, 256 steps each) over speed × backlash.
 //!
 //! The side of the grid is `GEARDYN_BENCH_MAP_SIDE` (default 10: 100 cells, so the benchmark
-//! takes a minute; the 100 × 100 map is `GEARDYN_BENCH_MAP_SIDE=100`, about an hour
-//! with criterion's ten samples of each).
+//! takes a minute; the 100 × 100 map is `GEARDYN_BENCH_MAP_SIDE=100`, about 50 minutes with
+//! criterion's ten samples of each).
 
 use std::hint::black_box;
 
@@ -38,6 +38,8 @@ fn regime_map(c: &mut Criterion) {
     let cells = spec.grid.len();
     let mut group = c.benchmark_group("regime_map");
     group.sample_size(10);
+    // One cell costs milliseconds and a whole map seconds: a short warm-up is enough.
+    group.warm_up_time(std::time::Duration::from_millis(500));
     group.bench_function(format!("paper_fig4_{side}x{side}_both_cores"), |b| {
         b.iter(|| black_box(map(&base, &spec, &|_| false, &Quiet, &mut |_| Ok(()))))
     });
