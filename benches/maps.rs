@@ -31,8 +31,11 @@ fn regime_map(c: &mut Criterion) {
     let spec = MapSpec {
         x: Key::named("paper_speed").expect("key"),
         y: Key::named("backlash").expect("key"),
-        grid: Grid::new(axis("paper_speed", 2.0, 8.0), axis("backlash", 20e-6, 100e-6))
-            .expect("grid"),
+        grid: Grid::new(
+            axis("paper_speed", 2.0, 8.0),
+            axis("backlash", 20e-6, 100e-6),
+        )
+        .expect("grid"),
         start: Start::Equilibrium,
     };
     let cells = spec.grid.len();

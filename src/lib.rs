@@ -9,6 +9,7 @@
 
 pub mod analysis;
 pub mod cli;
+pub mod ensemble;
 pub mod export;
 pub mod files;
 pub mod maps;

@@ -13,6 +13,7 @@
 //! deflections and `c` is the static load F̃ over mass. [`super::build`] fills these from docs/model.md (M5)–(M7);
 //! this file only evaluates them. The state is `[q, q']`, `N = 2·dim q`, with `NM` meshes.
 
+use crate::solver::lanes::Real;
 use crate::solver::{Linearized, LinearizedForcing, OdeSystem, PeriodicForcing};
 
 /// Largest number of coordinates of any model (y1p, y1g, z1, z2).
@@ -47,15 +48,15 @@ pub fn backlash_slope(x: f64, rate: f64, b: f64) -> f64 {
     }
 }
 
-/// One mesh's time-varying excitation at an instant.
+/// One mesh's time-varying excitation at an instant (of one train, or of each lane's train).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct MeshForcing {
+pub struct MeshForcing<S = f64> {
     /// Stiffness k_i(τ).
-    pub stiffness: f64,
+    pub stiffness: S,
     /// Transmission error e_i(τ).
-    pub error: f64,
+    pub error: S,
     /// Its rate e_i'(τ).
-    pub error_rate: f64,
+    pub error_rate: S,
 }
 
 /// One mesh: excitation and contact law (docs/model.md §3).
@@ -98,12 +99,90 @@ impl Mesh {
         }
         out
     }
+}
 
-    /// Mesh force F = k f_b(δ) + 2ζ δ'.
+/// The equations of the module documentation, written once over the number type
+/// [`Self::Real`]: `f64` for one [`GearTrain`], one lane per train for an ensemble
+/// ([`crate::ensemble`]). An implementation gives the coefficients; the methods evaluate.
+pub trait Equations<const N: usize, const NM: usize> {
+    /// The numbers: `f64`, or lanes.
+    type Real: Real;
+    /// s_j, support stiffness over mass.
+    fn support(&self, j: usize) -> Self::Real;
+    /// B_ji.
+    fn force_map(&self, j: usize, i: usize) -> Self::Real;
+    /// G_ij.
+    fn gap_map(&self, i: usize, j: usize) -> Self::Real;
+    /// c_j, static load over mass.
+    fn load(&self, j: usize) -> Self::Real;
+    /// 2ζ_i.
+    fn damping(&self, i: usize) -> Self::Real;
+    /// b̃_i, half backlash.
+    fn backlash(&self, i: usize) -> Self::Real;
+
+    /// δ_i, δ_i' and F_i = k_i f_b(δ_i) + 2ζ_i δ_i' of mesh `i` for state `y` under `forcing`.
     #[inline(always)]
-    #[must_use]
-    pub fn force(&self, stiffness: f64, deflection: f64, rate: f64) -> f64 {
-        stiffness * backlash(deflection, self.backlash) + self.damping * rate
+    fn mesh(
+        &self,
+        i: usize,
+        y: &[Self::Real; N],
+        forcing: &MeshForcing<Self::Real>,
+    ) -> MeshState<Self::Real> {
+        let n = N / 2;
+        let mut deflection = -forcing.error;
+        let mut rate = -forcing.error_rate;
+        for j in 0..n {
+            deflection += self.gap_map(i, j) * y[j];
+            rate += self.gap_map(i, j) * y[n + j];
+        }
+        MeshState {
+            deflection,
+            rate,
+            force: forcing.stiffness * deflection.backlash(self.backlash(i))
+                + self.damping(i) * rate,
+        }
+    }
+
+    /// `dy = [q', c − s q − B F]` given the mesh forces (without `c` when `load` is false:
+    /// the tangent map).
+    #[inline(always)]
+    fn accelerations(
+        &self,
+        y: &[Self::Real; N],
+        forces: &[Self::Real; NM],
+        load: bool,
+        dy: &mut [Self::Real; N],
+    ) {
+        let n = N / 2;
+        for j in 0..n {
+            dy[j] = y[n + j];
+            let mut a = if load {
+                self.load(j)
+            } else {
+                Self::Real::splat(0.0)
+            } - self.support(j) * y[j];
+            for i in 0..NM {
+                a -= self.force_map(j, i) * forces[i];
+            }
+            dy[n + j] = a;
+        }
+    }
+
+    /// `y' = f(y)` given the excitation of every mesh.
+    #[inline(always)]
+    fn derivative(
+        &self,
+        y: &[Self::Real; N],
+        forcing: &[MeshForcing<Self::Real>; NM],
+        dy: &mut [Self::Real; N],
+    ) {
+        // A loop, not `array::from_fn`: a closure handed to std is not inlined into the
+        // ensemble's vectorised loop.
+        let mut forces = [Self::Real::splat(0.0); NM];
+        for i in 0..NM {
+            forces[i] = self.mesh(i, y, &forcing[i]).force;
+        }
+        self.accelerations(y, &forces, true, dy);
     }
 }
 
@@ -130,54 +209,61 @@ pub struct GearTrain<const N: usize, const NM: usize> {
 
 /// Mesh deflections and rates of a state (given the excitation).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MeshState {
+pub struct MeshState<S = f64> {
     /// δ_i.
-    pub deflection: f64,
+    pub deflection: S,
     /// δ_i'.
-    pub rate: f64,
+    pub rate: S,
     /// F_i.
-    pub force: f64,
+    pub force: S,
+}
+
+impl<const N: usize, const NM: usize> Equations<N, NM> for GearTrain<N, NM> {
+    type Real = f64;
+
+    #[inline(always)]
+    fn support(&self, j: usize) -> f64 {
+        self.support[j]
+    }
+
+    #[inline(always)]
+    fn force_map(&self, j: usize, i: usize) -> f64 {
+        self.force_map[j][i]
+    }
+
+    #[inline(always)]
+    fn gap_map(&self, i: usize, j: usize) -> f64 {
+        self.gap_map[i][j]
+    }
+
+    #[inline(always)]
+    fn load(&self, j: usize) -> f64 {
+        self.load[j]
+    }
+
+    #[inline(always)]
+    fn damping(&self, i: usize) -> f64 {
+        self.meshes[i].damping
+    }
+
+    #[inline(always)]
+    fn backlash(&self, i: usize) -> f64 {
+        self.meshes[i].backlash
+    }
 }
 
 impl<const N: usize, const NM: usize> GearTrain<N, NM> {
-    const COORDINATES: usize = N / 2;
-
     /// δ_i, δ_i' and F_i of mesh `i` for state `y` under `forcing`.
     #[inline(always)]
     #[must_use]
     pub fn mesh_state(&self, i: usize, y: &[f64; N], forcing: &MeshForcing) -> MeshState {
-        let n = Self::COORDINATES;
-        let mut deflection = -forcing.error;
-        let mut rate = -forcing.error_rate;
-        for j in 0..n {
-            deflection += self.gap_map[i][j] * y[j];
-            rate += self.gap_map[i][j] * y[n + j];
-        }
-        MeshState {
-            deflection,
-            rate,
-            force: self.meshes[i].force(forcing.stiffness, deflection, rate),
-        }
+        self.mesh(i, y, forcing)
     }
 
     /// The excitation of every mesh at `tau`.
     #[must_use]
     pub fn mesh_forcing(&self, tau: f64) -> [MeshForcing; NM] {
         std::array::from_fn(|i| self.meshes[i].forcing(tau))
-    }
-
-    /// `dy = [q', c − s q − B F]` given the mesh forces.
-    #[inline(always)]
-    fn accelerations(&self, y: &[f64; N], forces: &[f64; NM], load: bool, dy: &mut [f64; N]) {
-        let n = Self::COORDINATES;
-        for j in 0..n {
-            dy[j] = y[n + j];
-            let mut a = if load { self.load[j] } else { 0.0 } - self.support[j] * y[j];
-            for i in 0..NM {
-                a -= self.force_map[j][i] * forces[i];
-            }
-            dy[n + j] = a;
-        }
     }
 }
 
@@ -215,8 +301,7 @@ impl<const N: usize, const NM: usize> PeriodicForcing<N> for GearTrain<N, NM> {
 
     #[inline(always)]
     fn rhs_forced(&self, y: &[f64; N], forcing: &Self::Forcing, dy: &mut [f64; N]) {
-        let forces: [f64; NM] = std::array::from_fn(|i| self.mesh_state(i, y, &forcing[i]).force);
-        self.accelerations(y, &forces, true, dy);
+        self.derivative(y, forcing, dy);
     }
 }
 
@@ -237,7 +322,7 @@ impl<const N: usize, const NM: usize> LinearizedForcing<N> for GearTrain<N, NM> 
         forcing: &Self::Forcing,
         dv: &mut [f64; N],
     ) {
-        let n = Self::COORDINATES;
+        let n = N / 2;
         let forces: [f64; NM] = std::array::from_fn(|i| {
             let state = self.mesh_state(i, y, &forcing[i]);
             let (mut d, mut r) = (0.0, 0.0);

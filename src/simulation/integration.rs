@@ -24,6 +24,19 @@ struct Tangent<const N: usize> {
     since: u64,
 }
 
+/// RK4 steps per excitation period of `system` with `settings` (`steps_per_period` per mesh
+/// period of pair 1, times the mesh periods in one excitation period): the grid every run
+/// and every ensemble member steps on.
+#[must_use]
+pub fn grid_steps<const N: usize, const NM: usize>(
+    system: &GearTrain<N, NM>,
+    settings: &RunSettings,
+) -> usize {
+    let mesh_period = std::f64::consts::TAU / system.meshes[0].frequency;
+    let periods = (system.excitation_period / mesh_period).round().max(1.0) as usize;
+    settings.steps_per_period as usize * periods
+}
+
 /// Integration of one gear train along the step grid.
 pub struct Integration<const N: usize, const NM: usize> {
     grid: Rk4Grid<N, GearTrain<N, NM>>,
@@ -46,8 +59,8 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
         index: u64,
     ) -> Self {
         let mesh_period = std::f64::consts::TAU / system.meshes[0].frequency;
-        let periods = (system.excitation_period / mesh_period).round().max(1.0) as usize;
-        let grid = Rk4Grid::new(system, settings.steps_per_period as usize * periods);
+        let steps = grid_steps(&system, settings);
+        let grid = Rk4Grid::new(system, steps);
         let tolerances = Tolerances {
             rtol: settings.rtol,
             atol: settings.atol,

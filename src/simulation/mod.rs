@@ -21,7 +21,7 @@ use crate::model::{Coefficients, Observable};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::solver::SolverError;
 
-pub use integration::Integration;
+pub use integration::{Integration, grid_steps};
 pub use session::{Session, observable_index, strobe_steps};
 pub use staged::{Outcome, Samples, Stage, Staged};
 

@@ -13,6 +13,7 @@
 //!   [`LinearizedForcing`] its tangent map takes the tabulated excitation too.
 
 pub mod dopri5;
+pub mod lanes;
 pub mod rk4;
 
 use thiserror::Error;

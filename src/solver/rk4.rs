@@ -6,6 +6,7 @@
 //! and is tabulated once; Poincaré samples then fall exactly on steps), and the variational
 //! paths that carry a tangent vector beside the state ([`WithTangent`]).
 
+use super::lanes::Real;
 use super::{LinearizedForcing, OdeSystem, PeriodicForcing, SolverError, check_bounded};
 
 /// Where in a step a stage evaluates the derivative: `t`, `t + h/2` (stages 2 and 3) or
@@ -35,32 +36,37 @@ impl Node {
 
 /// A state RK4 can advance: a vector space with `y + c·k`.
 pub trait Rk4State: Copy {
+    /// The step size's type: `f64`, or one per lane for an ensemble.
+    type Step: Real;
     /// The zero vector.
     fn zero() -> Self;
     /// `out = self + c·k`.
-    fn offset(&self, c: f64, k: &Self, out: &mut Self);
+    fn offset(&self, c: Self::Step, k: &Self, out: &mut Self);
     /// `self += h·(k1 + 2 k2 + 2 k3 + k4)/6` (the classical weights).
-    fn combine(&mut self, h: f64, k: [&Self; 4]);
+    fn combine(&mut self, h: Self::Step, k: [&Self; 4]);
 }
 
-impl<const N: usize> Rk4State for [f64; N] {
+impl<S: Real, const N: usize> Rk4State for [S; N] {
+    type Step = S;
+
     #[inline(always)]
     fn zero() -> Self {
-        [0.0; N]
+        [S::splat(0.0); N]
     }
 
     #[inline(always)]
-    fn offset(&self, c: f64, k: &Self, out: &mut Self) {
+    fn offset(&self, c: S, k: &Self, out: &mut Self) {
         for i in 0..N {
             out[i] = self[i] + c * k[i];
         }
     }
 
     #[inline(always)]
-    fn combine(&mut self, h: f64, k: [&Self; 4]) {
-        let h6 = h / 6.0;
+    fn combine(&mut self, h: S, k: [&Self; 4]) {
+        let h6 = h / S::splat(6.0);
+        let two = S::splat(2.0);
         for i in 0..N {
-            self[i] += h6 * (k[0][i] + 2.0 * (k[1][i] + k[2][i]) + k[3][i]);
+            self[i] += h6 * (k[0][i] + two * (k[1][i] + k[2][i]) + k[3][i]);
         }
     }
 }
@@ -76,6 +82,8 @@ pub struct WithTangent<const N: usize> {
 }
 
 impl<const N: usize> Rk4State for WithTangent<N> {
+    type Step = f64;
+
     #[inline(always)]
     fn zero() -> Self {
         Self {
@@ -101,13 +109,14 @@ impl<const N: usize> Rk4State for WithTangent<N> {
 /// derivative at `x` for the stage at `node` (the caller knows the time, or the tabulated
 /// excitation, of each node).
 #[inline(always)]
-pub fn step<S: Rk4State>(y: &mut S, h: f64, mut derivative: impl FnMut(Node, &S, &mut S)) {
+pub fn step<S: Rk4State>(y: &mut S, h: S::Step, mut derivative: impl FnMut(Node, &S, &mut S)) {
     let (mut k1, mut k2, mut k3, mut k4) = (S::zero(), S::zero(), S::zero(), S::zero());
     let mut stage = S::zero();
+    let half = S::Step::splat(0.5) * h;
     derivative(Node::Start, y, &mut k1);
-    y.offset(0.5 * h, &k1, &mut stage);
+    y.offset(half, &k1, &mut stage);
     derivative(Node::Middle, &stage, &mut k2);
-    y.offset(0.5 * h, &k2, &mut stage);
+    y.offset(half, &k2, &mut stage);
     derivative(Node::Middle, &stage, &mut k3);
     y.offset(h, &k3, &mut stage);
     derivative(Node::End, &stage, &mut k4);

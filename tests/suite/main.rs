@@ -6,6 +6,7 @@ mod basins;
 mod cli;
 mod command;
 mod edges;
+mod ensemble;
 mod linear;
 mod lyapunov;
 mod maps;

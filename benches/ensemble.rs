@@ -1,0 +1,78 @@
+//! Steps per second per core of the lane-batched ensemble against the scalar engine path, in
+//! the same run, on the coupled model (paper-fig4, eight members at different speeds, 2048
+//! steps per excitation period): `scalar_rk4_grid` steps the eight members one after
+//! another through the engine's `Rk4Grid`; `ensemble_best` is the batch on the best
+//! instruction set the CPU has (AVX-512 here), `ensemble_avx2` on AVX2 + FMA only and
+//! `ensemble_baseline` on baseline x86-64 (SSE2). Throughput counts member-steps.
+
+use std::hint::black_box;
+
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use geardyn::ensemble::{Ensemble, LANES, Member};
+use geardyn::model::{Coefficients, GearTrain, Model, build};
+use geardyn::scenario::preset;
+use geardyn::simulation::grid_steps;
+use geardyn::solver::rk4::Rk4Grid;
+
+const PERIODS: u64 = 20;
+
+fn members() -> Vec<Member<8, 2>> {
+    let base = preset("paper-fig4").expect("preset");
+    (0..LANES)
+        .map(|k| {
+            let scenario = base
+                .with_assignments(&[format!("paper_speed={}", 4.0 + 0.25 * k as f64)])
+                .expect("a member");
+            let Model::Coupled(system) = build(&Coefficients::new(&scenario.params)) else {
+                unreachable!("paper-fig4 is the coupled elastic model")
+            };
+            Member {
+                steps: grid_steps(&system, &scenario.run),
+                state: system.equilibrium,
+                system,
+            }
+        })
+        .collect()
+}
+
+fn ensemble(c: &mut Criterion) {
+    let members = members();
+    let steps = members[0].steps as u64 * PERIODS;
+    let mut group = c.benchmark_group("ensemble_coupled");
+    group.throughput(Throughput::Elements(steps * LANES as u64));
+    let grids: Vec<(Rk4Grid<8, GearTrain<8, 2>>, [f64; 8])> = members
+        .iter()
+        .map(|m| (Rk4Grid::new(m.system.clone(), m.steps), m.state))
+        .collect();
+    group.bench_function("scalar_rk4_grid", |b| {
+        b.iter(|| {
+            for (grid, start) in &grids {
+                let mut y = *start;
+                let _ = grid.run(0, steps, &mut y, 1e9, |_, _| {});
+                black_box(y);
+            }
+        });
+    });
+    let mut arches = vec![("ensemble_best", pulp::Arch::new())];
+    if let Some(v3) = pulp::x86::V3::try_new() {
+        arches.push(("ensemble_avx2", pulp::Arch::V3(v3)));
+    }
+    arches.push(("ensemble_baseline", pulp::Arch::Scalar));
+    for (name, arch) in arches {
+        let batch = Ensemble::with_arch(&members, 0, 1e9, arch).expect("a batch");
+        group.bench_function(name, |b| {
+            b.iter_batched(
+                || batch.clone(),
+                |mut batch| {
+                    batch.advance(steps, |_, _, _| {});
+                    black_box(batch.state(0))
+                },
+                BatchSize::LargeInput,
+            );
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, ensemble);
+criterion_main!(benches);

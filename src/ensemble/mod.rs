@@ -1,0 +1,332 @@
+//! Lane-batched integration: [`LANES`] gear trains of one shape advanced in lock-step by the
+//! grid's RK4, one train per SIMD lane. Members may differ in any parameter and in their
+//! initial condition: each lane has its own coefficients, its own step size and its own
+//! tabulated excitation, all on the same number of steps per excitation period, so the
+//! strobes of every member fall on the same step index.
+//!
+//! The equations and the RK4 step are the scalar path's own ([`Equations`] over [`Lanes`],
+//! [`crate::solver::rk4::step`]); lane arithmetic is f64's operation for operation, so each
+//! member's trajectory is the scalar path's, bit for bit. The backlash is branch-free
+//! (x − clamp(x, −b, b)). The loop is compiled for AVX-512, AVX2 + FMA and baseline x86-64
+//! and the best the CPU has is chosen at run time (pulp's [`Arch`]).
+
+use pulp::Arch;
+
+use crate::model::train::{Equations, MAX_COORDINATES};
+use crate::model::{GearTrain, MeshForcing};
+use crate::solver::lanes::{Lanes, Real};
+use crate::solver::rk4::step;
+use crate::solver::{PeriodicForcing, SolverError};
+
+/// Members per batch: 8 f64 lanes fill one AVX-512 register (two AVX2 ones).
+pub const LANES: usize = 8;
+
+/// One number per lane.
+pub type Lane = Lanes<LANES>;
+
+/// One member of an ensemble: a train, its grid and where it starts.
+#[derive(Debug, Clone)]
+pub struct Member<const N: usize, const NM: usize> {
+    /// The train.
+    pub system: GearTrain<N, NM>,
+    /// RK4 steps per excitation period (the grid of [`crate::solver::rk4::Rk4Grid`]).
+    pub steps: usize,
+    /// Its state at grid point `index`.
+    pub state: [f64; N],
+}
+
+/// Why members cannot share a batch.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EnsembleError {
+    /// No members, or more than [`LANES`].
+    #[error("a batch holds 1 to {LANES} members, not {0}")]
+    Size(usize),
+    /// Members on different step grids.
+    #[error("member {member} has {steps} steps per excitation period where member 0 has {first}")]
+    Grid {
+        /// The member.
+        member: usize,
+        /// Its steps.
+        steps: usize,
+        /// Member 0's.
+        first: usize,
+    },
+}
+
+/// [`LANES`] trains' coefficients, one train per lane.
+#[derive(Debug, Clone)]
+struct LaneTrain<const N: usize, const NM: usize> {
+    support: [Lane; MAX_COORDINATES],
+    force_map: [[Lane; NM]; MAX_COORDINATES],
+    gap_map: [[Lane; MAX_COORDINATES]; NM],
+    load: [Lane; MAX_COORDINATES],
+    damping: [Lane; NM],
+    backlash: [Lane; NM],
+}
+
+impl<const N: usize, const NM: usize> LaneTrain<N, NM> {
+    /// Lane `k` holds `systems[k]`.
+    fn new(systems: &[&GearTrain<N, NM>; LANES]) -> Self {
+        let lane = |f: &dyn Fn(&GearTrain<N, NM>) -> f64| Lane::from_fn(|k| f(systems[k]));
+        Self {
+            support: std::array::from_fn(|j| lane(&|s| s.support[j])),
+            force_map: std::array::from_fn(|j| {
+                std::array::from_fn(|i| lane(&|s| s.force_map[j][i]))
+            }),
+            gap_map: std::array::from_fn(|i| std::array::from_fn(|j| lane(&|s| s.gap_map[i][j]))),
+            load: std::array::from_fn(|j| lane(&|s| s.load[j])),
+            damping: std::array::from_fn(|i| lane(&|s| s.meshes[i].damping)),
+            backlash: std::array::from_fn(|i| lane(&|s| s.meshes[i].backlash)),
+        }
+    }
+}
+
+impl<const N: usize, const NM: usize> Equations<N, NM> for LaneTrain<N, NM> {
+    type Real = Lane;
+
+    #[inline(always)]
+    fn support(&self, j: usize) -> Lane {
+        self.support[j]
+    }
+
+    #[inline(always)]
+    fn force_map(&self, j: usize, i: usize) -> Lane {
+        self.force_map[j][i]
+    }
+
+    #[inline(always)]
+    fn gap_map(&self, i: usize, j: usize) -> Lane {
+        self.gap_map[i][j]
+    }
+
+    #[inline(always)]
+    fn load(&self, j: usize) -> Lane {
+        self.load[j]
+    }
+
+    #[inline(always)]
+    fn damping(&self, i: usize) -> Lane {
+        self.damping[i]
+    }
+
+    #[inline(always)]
+    fn backlash(&self, i: usize) -> Lane {
+        self.backlash[i]
+    }
+}
+
+/// The loop of [`Ensemble::advance`] as pulp runs it: inlined into a function compiled for
+/// the chosen instruction set.
+struct Advance<'a, const N: usize, const NM: usize, V> {
+    ensemble: &'a mut Ensemble<N, NM>,
+    count: u64,
+    visit: &'a mut V,
+}
+
+impl<const N: usize, const NM: usize, V: FnMut(u64, &[Lane; N], &[MeshForcing<Lane>; NM])>
+    pulp::WithSimd for Advance<'_, N, NM, V>
+{
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        self.ensemble.advance_here(self.count, self.visit);
+    }
+}
+
+/// Up to [`LANES`] members advanced together on their step grids.
+#[derive(Clone)]
+pub struct Ensemble<const N: usize, const NM: usize> {
+    train: LaneTrain<N, NM>,
+    /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
+    table: Vec<[MeshForcing<Lane>; NM]>,
+    steps: usize,
+    h: Lane,
+    state: [Lane; N],
+    index: u64,
+    bound: f64,
+    members: usize,
+    /// A diverged member's error and its last bounded state (its lane then runs on from
+    /// rest, unread).
+    diverged: [Option<(SolverError, [f64; N])>; LANES],
+    arch: Arch,
+}
+
+impl<const N: usize, const NM: usize> Ensemble<N, NM> {
+    /// A batch of `members` at grid point `index`, each diverging beyond |y|₁ = `bound`; the
+    /// loop runs on the best instruction set the CPU has.
+    ///
+    /// # Errors
+    /// No members, more than [`LANES`], or members on different step grids.
+    pub fn new(members: &[Member<N, NM>], index: u64, bound: f64) -> Result<Self, EnsembleError> {
+        Self::with_arch(members, index, bound, Arch::new())
+    }
+
+    /// [`Self::new`] on the instruction set `arch` (for comparing them).
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn with_arch(
+        members: &[Member<N, NM>],
+        index: u64,
+        bound: f64,
+        arch: Arch,
+    ) -> Result<Self, EnsembleError> {
+        let Some(first) = members.first().filter(|_| members.len() <= LANES) else {
+            return Err(EnsembleError::Size(members.len()));
+        };
+        if let Some((member, m)) = members
+            .iter()
+            .enumerate()
+            .find(|(_, m)| m.steps != first.steps)
+        {
+            return Err(EnsembleError::Grid {
+                member,
+                steps: m.steps,
+                first: first.steps,
+            });
+        }
+        // Lanes past the members repeat member 0 (and are never read).
+        let lane_member = |k: usize| &members[if k < members.len() { k } else { 0 }];
+        let systems: [&GearTrain<N, NM>; LANES] = std::array::from_fn(|k| &lane_member(k).system);
+        let steps = first.steps.max(1);
+        // The grid of Rk4Grid: h = T / steps, the excitation at every half step.
+        let steps_of = |s: &GearTrain<N, NM>| s.forcing_period() / steps as f64;
+        let h = Lane::from_fn(|k| steps_of(systems[k]));
+        let table = (0..2 * steps)
+            .map(|j| {
+                let at: [[MeshForcing; NM]; LANES] =
+                    std::array::from_fn(|k| systems[k].forcing(j as f64 * 0.5 * h.lane(k)));
+                std::array::from_fn(|i| MeshForcing {
+                    stiffness: Lane::from_fn(|k| at[k][i].stiffness),
+                    error: Lane::from_fn(|k| at[k][i].error),
+                    error_rate: Lane::from_fn(|k| at[k][i].error_rate),
+                })
+            })
+            .collect();
+        Ok(Self {
+            train: LaneTrain::new(&systems),
+            table,
+            steps,
+            h,
+            state: std::array::from_fn(|c| Lane::from_fn(|k| lane_member(k).state[c])),
+            index,
+            bound,
+            members: members.len(),
+            diverged: std::array::from_fn(|_| None),
+            arch,
+        })
+    }
+
+    /// Number of members.
+    #[must_use]
+    pub fn members(&self) -> usize {
+        self.members
+    }
+
+    /// Current grid index (the same for every member).
+    #[must_use]
+    pub fn index(&self) -> u64 {
+        self.index
+    }
+
+    /// Member `k`'s state (its last bounded one, if it diverged).
+    #[must_use]
+    pub fn state(&self, k: usize) -> [f64; N] {
+        match &self.diverged[k] {
+            Some((_, last)) => *last,
+            None => std::array::from_fn(|c| self.state[c].lane(k)),
+        }
+    }
+
+    /// Why member `k` stopped, if it diverged.
+    #[must_use]
+    pub fn diverged(&self, k: usize) -> Option<&SolverError> {
+        self.diverged[k].as_ref().map(|(e, _)| e)
+    }
+
+    /// Advances every member `count` grid points, calling `visit(n, state, forcing)` at each
+    /// new grid point with every lane's state and excitation there. A member that leaves the
+    /// bound (or turns non-finite) is stopped at its last bounded state and reported by
+    /// [`Self::diverged`]; the others go on (its lane's values are then meaningless).
+    pub fn advance(
+        &mut self,
+        count: u64,
+        mut visit: impl FnMut(u64, &[Lane; N], &[MeshForcing<Lane>; NM]),
+    ) {
+        let arch = self.arch;
+        arch.dispatch(Advance {
+            ensemble: self,
+            count,
+            visit: &mut visit,
+        });
+    }
+
+    #[inline(always)]
+    fn advance_here(
+        &mut self,
+        count: u64,
+        visit: &mut impl FnMut(u64, &[Lane; N], &[MeshForcing<Lane>; NM]),
+    ) {
+        let first = self.index;
+        let len = self.table.len();
+        let mut y = self.state;
+        // The table index of grid point n, advanced by two half steps a step (no division).
+        let mut j = (2 * (first % self.steps as u64)) as usize;
+        for n in first..first + count {
+            let after = if j + 2 == len { 0 } else { j + 2 };
+            let (start, middle, end) = (&self.table[j], &self.table[j + 1], &self.table[after]);
+            j = after;
+            let train = &self.train;
+            step(
+                &mut y,
+                self.h,
+                #[inline(always)]
+                |node, x, dx| {
+                    let forcing = match node {
+                        crate::solver::rk4::Node::Start => start,
+                        crate::solver::rk4::Node::Middle => middle,
+                        crate::solver::rk4::Node::End => end,
+                    };
+                    train.derivative(x, forcing, dx);
+                },
+            );
+            let mut magnitude = Lane::splat(0.0);
+            for v in &y {
+                magnitude += v.abs();
+            }
+            let mut bounded = true;
+            for m in magnitude.0 {
+                bounded &= m <= self.bound;
+            }
+            if !bounded {
+                self.stop_diverged(n + 1, &mut y, magnitude);
+            }
+            self.state = y;
+            self.index = n + 1;
+            visit(n + 1, &y, &self.table[j]);
+        }
+    }
+
+    /// Stops the members whose lanes left the bound at grid point `n`: keeps their last
+    /// bounded state and lets their lanes run on from rest (zero), which stays bounded.
+    #[cold]
+    fn stop_diverged(&mut self, n: u64, y: &mut [Lane; N], magnitude: Lane) {
+        for k in 0..LANES {
+            if !(magnitude.lane(k) <= self.bound) {
+                if self.diverged[k].is_none() {
+                    let error = SolverError::Diverged {
+                        t: n as f64 * self.h.lane(k),
+                        magnitude: magnitude.lane(k),
+                        bound: self.bound,
+                    };
+                    let last = std::array::from_fn(|c| self.state[c].lane(k));
+                    self.diverged[k] = Some((error, last));
+                }
+                for lane in y.iter_mut() {
+                    lane.0[k] = 0.0;
+                }
+            }
+        }
+    }
+}

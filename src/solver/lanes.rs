@@ -1,0 +1,179 @@
+//! Numbers the equations are written over: `f64` for one system, [`Lanes`] for `L` systems
+//! side by side, one per SIMD lane. The arithmetic of a lane is that of `f64`, operation for
+//! operation (no fused multiply-add, no reassociation), so a lane gives exactly what the
+//! scalar path gives for the same member.
+
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
+/// A number the equations can be written over.
+pub trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+{
+    /// The value `v` (in every lane).
+    fn splat(v: f64) -> Self;
+    /// The backlash function f_b(x) = x − clamp(x, −b, b) (paper eq. 4): x − b beyond b, 0
+    /// inside the gap, x + b below −b.
+    fn backlash(self, b: Self) -> Self;
+    /// |x|.
+    fn abs(self) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        v
+    }
+
+    #[inline(always)]
+    fn backlash(self, b: Self) -> Self {
+        crate::model::backlash(self, b)
+    }
+
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+}
+
+/// `L` numbers, one per SIMD lane, operated on lane by lane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+pub struct Lanes<const L: usize>(pub [f64; L]);
+
+impl<const L: usize> Lanes<L> {
+    /// Lane `k`.
+    #[inline(always)]
+    #[must_use]
+    pub fn lane(&self, k: usize) -> f64 {
+        self.0[k]
+    }
+
+    /// The lanes of `f(k)`.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_fn(f: impl FnMut(usize) -> f64) -> Self {
+        Self(std::array::from_fn(f))
+    }
+
+    /// `f` lane by lane: a plain loop over the lanes, which LLVM turns into vector
+    /// instructions of the enabled width.
+    #[inline(always)]
+    fn map2(mut self, other: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+        for k in 0..L {
+            self.0[k] = f(self.0[k], other.0[k]);
+        }
+        self
+    }
+}
+
+macro_rules! lane_op {
+    ($trait:ident, $method:ident, $op:tt, $assign:ident, $assign_method:ident) => {
+        impl<const L: usize> $trait for Lanes<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, other: Self) -> Self {
+                self.map2(other, #[inline(always)] |a, b| a $op b)
+            }
+        }
+        impl<const L: usize> $assign for Lanes<L> {
+            #[inline(always)]
+            fn $assign_method(&mut self, other: Self) {
+                *self = *self $op other;
+            }
+        }
+    };
+}
+
+lane_op!(Add, add, +, AddAssign, add_assign);
+lane_op!(Sub, sub, -, SubAssign, sub_assign);
+
+impl<const L: usize> Mul for Lanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, other: Self) -> Self {
+        self.map2(
+            other,
+            #[inline(always)]
+            |a, b| a * b,
+        )
+    }
+}
+
+impl<const L: usize> Div for Lanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn div(self, other: Self) -> Self {
+        self.map2(
+            other,
+            #[inline(always)]
+            |a, b| a / b,
+        )
+    }
+}
+
+impl<const L: usize> Neg for Lanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(mut self) -> Self {
+        for v in &mut self.0 {
+            *v = -*v;
+        }
+        self
+    }
+}
+
+impl<const L: usize> Real for Lanes<L> {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        Self([v; L])
+    }
+
+    /// Branch-free: x − min(max(x, −b), b), which is f64's [`crate::model::backlash`] for
+    /// every finite x.
+    #[inline(always)]
+    fn backlash(self, b: Self) -> Self {
+        self.map2(
+            b,
+            #[inline(always)]
+            |x, b| x - x.max(-b).min(b),
+        )
+    }
+
+    #[inline(always)]
+    fn abs(mut self) -> Self {
+        for v in &mut self.0 {
+            *v = v.abs();
+        }
+        self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_branch_free_backlash_is_the_scalar_one_bit_for_bit() {
+        let xs = [
+            -7.5, -5.0, -4.999, -0.0, 0.0, 1e-300, 2.5, 5.0, 5.000_001, 1e6,
+        ];
+        for b in [0.0, 1e-9, 5.0] {
+            let lanes = Lanes::<10>(xs).backlash(Lanes::splat(b));
+            for (x, got) in xs.iter().zip(lanes.0) {
+                let want = crate::model::backlash(*x, b);
+                assert_eq!(got, want, "x = {x}, b = {b}");
+                assert_eq!(
+                    got.is_sign_negative() && got != 0.0,
+                    want.is_sign_negative() && want != 0.0
+                );
+            }
+        }
+    }
+}

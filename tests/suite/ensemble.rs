@@ -1,0 +1,181 @@
+//! The lane-batched ensemble against the scalar path: every member's trajectory equals its own
+//! scalar integration (1e-12 relative; in fact bit for bit), whatever the lane count, the
+//! members' parameters and starts, on every instruction set; a diverging member stops alone.
+
+use geardyn::ensemble::{Ensemble, LANES, Member};
+use geardyn::model::{GearTrain, Model, build};
+use geardyn::scenario::{Scenario, preset};
+use geardyn::simulation::{Integration, grid_steps};
+use proptest::prelude::*;
+
+/// A member's variation: speed, half backlash (m), mesh damping (N s/m), start offset (b_c).
+type Variation = (f64, f64, f64, f64);
+
+fn variation() -> impl Strategy<Value = Variation> {
+    (
+        0.3f64..1.8,
+        10e-6f64..100e-6,
+        100.0f64..2000.0,
+        -3.0f64..3.0,
+    )
+}
+
+/// The model of `base` varied by `v`, with its start.
+fn member_model(base: &Scenario, v: Variation) -> (Model, Scenario) {
+    let scenario = base
+        .with_assignments(&[
+            format!("speed={}", v.0),
+            format!("backlash={}", v.1),
+            format!("mesh_damping={}", v.2),
+        ])
+        .expect("a valid member");
+    (
+        build(&geardyn::model::Coefficients::new(&scenario.params)),
+        scenario,
+    )
+}
+
+/// Compares `count` steps of the batch with each member's own scalar integration (to
+/// 1e-12); returns how many numbers it compared and how many matched bit for bit.
+fn compare<const N: usize, const NM: usize>(
+    members: &[(GearTrain<N, NM>, Scenario, f64)],
+    count: u64,
+    arch: pulp::Arch,
+) -> (usize, usize) {
+    let batch: Vec<Member<N, NM>> = members
+        .iter()
+        .map(|(system, scenario, offset)| {
+            let mut state = system.equilibrium;
+            state[0] += offset;
+            Member {
+                system: system.clone(),
+                steps: grid_steps(system, &scenario.run),
+                state,
+            }
+        })
+        .collect();
+    let mut ensemble = Ensemble::with_arch(&batch, 0, 1e6, arch).expect("a batch");
+    let strobe = batch[0].steps as u64;
+    let mut strobes: Vec<Vec<[f64; N]>> = vec![Vec::new(); batch.len()];
+    ensemble.advance(count, |n, y, _| {
+        if n % strobe == 0 {
+            for (k, s) in strobes.iter_mut().enumerate() {
+                s.push(std::array::from_fn(|c| y[c].lane(k)));
+            }
+        }
+    });
+    let (mut compared, mut exact) = (0, 0);
+    for (k, (member, (_, scenario, _))) in batch.iter().zip(members).enumerate() {
+        let mut scalar = Integration::new(member.system.clone(), &scenario.run, member.state, 0);
+        let mut points = Vec::new();
+        scalar
+            .advance(count, |n, y| {
+                if n % strobe == 0 {
+                    points.push(*y);
+                }
+            })
+            .expect("bounded");
+        assert!(ensemble.diverged(k).is_none());
+        let lane = ensemble.state(k);
+        for (got, want) in lane
+            .iter()
+            .chain(strobes[k].iter().flatten())
+            .zip(scalar.state().iter().chain(points.iter().flatten()))
+        {
+            assert!(
+                (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "member {k}: {got} vs {want}"
+            );
+            compared += 1;
+            exact += usize::from(got.to_bits() == want.to_bits());
+        }
+        assert_eq!(strobes[k].len(), points.len());
+    }
+    (compared, exact)
+}
+
+/// The instruction sets this CPU has: the best (what `Arch::new` picks), AVX2 + FMA, and
+/// the baseline.
+fn arches() -> Vec<pulp::Arch> {
+    let mut all = vec![pulp::Arch::new(), pulp::Arch::Scalar];
+    if let Some(v3) = pulp::x86::V3::try_new() {
+        all.push(pulp::Arch::V3(v3));
+    }
+    all
+}
+
+fn check(base: &str, variations: &[Variation], count: u64) {
+    let base = preset(base).expect("preset");
+    let models: Vec<(Model, Scenario, f64)> = variations
+        .iter()
+        .map(|v| {
+            let (model, scenario) = member_model(&base, *v);
+            (model, scenario, v.3)
+        })
+        .collect();
+    macro_rules! members {
+        ($variant:ident) => {
+            models
+                .iter()
+                .map(|(m, s, o)| match m {
+                    Model::$variant(system) => (system.clone(), s.clone(), *o),
+                    _ => unreachable!("one shape per preset"),
+                })
+                .collect::<Vec<_>>()
+        };
+    }
+    for arch in arches() {
+        let (compared, exact) = match &models[0].0 {
+            Model::Single(_) => compare(&members!(Single), count, arch),
+            Model::SingleRigid(_) => compare(&members!(SingleRigid), count, arch),
+            Model::Coupled(_) => compare(&members!(Coupled), count, arch),
+            Model::CoupledRigid(_) => compare(&members!(CoupledRigid), count, arch),
+        };
+        // The lane arithmetic is f64's, operation for operation.
+        assert_eq!(exact, compared, "{arch:?}: bit for bit");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    #[test]
+    fn each_member_of_a_batch_follows_its_own_scalar_trajectory(
+        variations in prop::collection::vec(variation(), 1..=LANES),
+        shape in 0usize..4,
+    ) {
+        let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
+        check(base, &variations, 1500);
+    }
+}
+
+#[test]
+fn a_diverging_member_stops_alone_and_the_others_go_on() {
+    let base = preset("jump-phenomenon").expect("preset");
+    let (model, scenario) = member_model(&base, (0.7, 50e-6, 650.0, 0.0));
+    let Model::SingleRigid(system) = model else {
+        panic!("the rigid pair");
+    };
+    let steps = grid_steps(&system, &scenario.run);
+    let member = |offset: f64| {
+        let mut state = system.equilibrium;
+        state[0] += offset;
+        Member {
+            system: system.clone(),
+            steps,
+            state,
+        }
+    };
+    // Member 1 starts far out: beyond the bound after its first step.
+    let batch = [member(0.5), member(5e5), member(-0.5)];
+    let mut ensemble = Ensemble::new(&batch, 0, 1e5).expect("a batch");
+    ensemble.advance(600, |_, _, _| {});
+    assert!(ensemble.diverged(1).is_some(), "member 1 diverged");
+    assert_eq!(ensemble.state(1), batch[1].state, "its last bounded state");
+    for k in [0, 2] {
+        assert!(ensemble.diverged(k).is_none());
+        let mut scalar = Integration::new(system.clone(), &scenario.run, batch[k].state, 0);
+        scalar.advance(600, |_, _| {}).expect("bounded");
+        assert_eq!(&ensemble.state(k), scalar.state());
+    }
+}
