@@ -64,7 +64,7 @@ fn ensemble(c: &mut Criterion) {
             b.iter_batched(
                 || batch.clone(),
                 |mut batch| {
-                    batch.advance(steps, |_, _, _| {});
+                    batch.advance(steps, |_| {});
                     black_box(batch.state(0))
                 },
                 BatchSize::LargeInput,

@@ -13,9 +13,10 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use geardyn::analysis::decimate::per_column;
 use geardyn::model::{Coefficients, GearTrain, Model, Params, build};
 use geardyn::scenario::{Key, preset};
-use geardyn::simulation::{Quiet, Session};
+use geardyn::simulation::{Integration, Quiet, Session};
 use geardyn::solver::rk4::{Rk4Grid, rk4_step};
 use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
+use rayon::prelude::*;
 
 const STEPS: u64 = 256 * 8 * 50;
 
@@ -190,6 +191,36 @@ fn speed_sweep(c: &mut Criterion) {
             },
         );
     }
+    // The scalar parallel sweep the ensemble replaced: each value on its own through the
+    // engine's Integration (what `sweep` did per value before), the values in parallel.
+    let key = Key::named("paper_speed").expect("a key");
+    let values: Vec<_> = (0..400)
+        .map(|k| {
+            scenario
+                .with_value(key, 0.5 + 7.5 * k as f64 / 399.0)
+                .expect("a value")
+        })
+        .collect();
+    group.bench_function("400_speeds/ScalarParallel", |b| {
+        b.iter(|| {
+            let points: Vec<f64> = values
+                .par_iter()
+                .map(|s| {
+                    let Model::Coupled(system) = build(&Coefficients::new(&s.params)) else {
+                        unreachable!("paper-fig4 is coupled")
+                    };
+                    let mut run = Integration::new(system.clone(), &s.run, system.equilibrium, 0);
+                    let _ = run.advance(256 * 500, |_, _| {});
+                    let mut dte = geardyn::analysis::RunningStats::default();
+                    let _ = run.advance_forced(256 * 200, |_, y, forcing| {
+                        dte.push(system.mesh_state(0, y, &forcing[0]).deflection);
+                    });
+                    dte.rms_fluctuation()
+                })
+                .collect();
+            black_box(points)
+        });
+    });
     group.finish();
 }
 

@@ -12,9 +12,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 
 use crate::analysis::RunningStats;
-use crate::model::{Coefficients, GearTrain, build};
-use crate::scenario::{Key, Scenario};
-use crate::simulation::{Integration, Monitor, RunError, Stage, observable_index, strobe_steps};
+use crate::ensemble::{Ensemble, LANES, Member};
+use crate::model::{Coefficients, GearTrain, Model, build};
+use crate::scenario::{Integrator, Key, Scenario};
+use crate::simulation::{
+    Integration, Monitor, RunError, Stage, grid_steps, observable_index, strobe_steps,
+};
 use crate::solver::SolverError;
 
 crate::choice! {
@@ -162,16 +165,20 @@ pub fn sweep(
             )
         };
         let pass = match spec.start {
+            // Batches of values side by side in SIMD lanes (each lane the scalar path's
+            // trajectory, bit for bit), the batches in parallel.
             Start::Equilibrium => scenarios
-                .par_iter()
-                .map(|s| {
-                    let point = if monitor.cancelled() {
-                        None
+                .par_chunks(LANES)
+                .map(|batch| {
+                    let points = if monitor.cancelled() {
+                        Vec::new()
                     } else {
-                        Some(point_from(s, None)?.0)
+                        batch_points(batch)?
                     };
-                    tick();
-                    Ok(point)
+                    for _ in batch {
+                        tick();
+                    }
+                    Ok(points)
                 })
                 .collect::<Result<Vec<_>, RunError>>()?
                 .into_iter()
@@ -202,6 +209,112 @@ pub fn sweep(
         }));
     }
     Ok(points)
+}
+
+/// The points of a batch of values from the equilibrium: in one ensemble when they share a
+/// model shape and a step grid and integrate by RK4, one by one otherwise.
+fn batch_points(batch: &[Scenario]) -> Result<Vec<SweepPoint>, RunError> {
+    let models: Vec<Model> = batch
+        .iter()
+        .map(|s| build(&Coefficients::new(&s.params)))
+        .collect();
+    macro_rules! systems {
+        ($variant:ident) => {
+            models
+                .iter()
+                .map(|m| match m {
+                    Model::$variant(system) => Some(system.clone()),
+                    _ => None,
+                })
+                .collect::<Option<Vec<_>>>()
+                .and_then(|systems| ensemble_points(&systems, batch).transpose())
+        };
+    }
+    let together = match models.first() {
+        _ if batch.iter().any(|s| s.run.integrator != Integrator::Rk4) => None,
+        Some(Model::Single(_)) => systems!(Single),
+        Some(Model::SingleRigid(_)) => systems!(SingleRigid),
+        Some(Model::Coupled(_)) => systems!(Coupled),
+        Some(Model::CoupledRigid(_)) => systems!(CoupledRigid),
+        None => None,
+    };
+    match together {
+        Some(points) => points,
+        None => batch
+            .iter()
+            .map(|s| point_from(s, None).map(|(p, _)| p))
+            .collect(),
+    }
+}
+
+/// The points of `systems` (the models of `batch`) run together as one ensemble: transient,
+/// then the record with the DTE and the Poincaré points per member, as [`sweep_value`] does
+/// for one. `None` when they do not share a step grid and a strobe.
+fn ensemble_points<const N: usize, const NM: usize>(
+    systems: &[GearTrain<N, NM>],
+    batch: &[Scenario],
+) -> Result<Option<Vec<SweepPoint>>, RunError> {
+    let run = &batch[0].run;
+    let model = build(&Coefficients::new(&batch[0].params));
+    let observable = observable_index(&model, &run.observable)?;
+    let strobes: Vec<u64> = batch
+        .iter()
+        .map(|s| strobe_steps(&Coefficients::new(&s.params), &s.run, s.run.strobe))
+        .collect();
+    let members: Vec<Member<N, NM>> = systems
+        .iter()
+        .zip(batch)
+        .map(|(system, s)| Member {
+            system: system.clone(),
+            steps: grid_steps(system, &s.run),
+            state: system.equilibrium,
+        })
+        .collect();
+    let Ok(mut ensemble) = Ensemble::new(&members, 0, run.divergence_bound) else {
+        return Ok(None);
+    };
+    if strobes.iter().any(|&s| s != strobes[0]) {
+        return Ok(None);
+    }
+    let strobe = strobes[0];
+    let per_period = u64::from(run.steps_per_period);
+    ensemble.advance(per_period * u64::from(run.transient_periods), |_| {});
+    // A member that diverged in the transient records nothing, as on its own.
+    let recording: Vec<bool> = (0..systems.len()).map(|k| ensemble.alive(k)).collect();
+    let static_forces: Vec<f64> = systems.iter().map(GearTrain::static_mesh_force).collect();
+    let mut dte = vec![RunningStats::default(); systems.len()];
+    let mut poincare = vec![Vec::new(); systems.len()];
+    let mut row = vec![0.0; N + 3 * NM + 1];
+    ensemble.advance(per_period * u64::from(run.record_periods), |e| {
+        let delta = e.deflection(0);
+        let strobed = e.index() % strobe == 0;
+        for (k, system) in systems.iter().enumerate() {
+            if !(recording[k] && e.alive(k)) {
+                continue;
+            }
+            dte[k].push(delta.lane(k));
+            if strobed {
+                let y: [f64; N] = std::array::from_fn(|c| e.lanes()[c].lane(k));
+                system.observe_forced(&y, &e.member_forcing(k), static_forces[k], &mut row);
+                poincare[k].push(row[observable]);
+            }
+        }
+    });
+    Ok(Some(
+        poincare
+            .into_iter()
+            .zip(dte)
+            .enumerate()
+            .map(|(k, (poincare, dte))| SweepPoint {
+                value: f64::NAN,
+                downward: false,
+                poincare,
+                dte_rms: dte.rms_fluctuation(),
+                dte_peak_to_peak: dte.peak_to_peak(),
+                diverged: ensemble.diverged(k).cloned(),
+            })
+            .collect(),
+    ))
 }
 
 /// One value of a sweep from the equilibrium or from `start`; also returns the end state.
@@ -236,4 +349,43 @@ fn point_from(
         Ok((point, (state.to_vec(), index)))
     }
     crate::with_model!(&model, sys => go(sys, scenario, start, observable, strobe_steps))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The batched sweep from the equilibrium gives each value what the value gives on its
+    /// own (the scalar path), number for number.
+    #[test]
+    fn a_batched_sweep_is_the_scalar_sweep_value_by_value() {
+        for name in ["jump-phenomenon", "paper-fig4"] {
+            let base = crate::scenario::preset(name)
+                .and_then(|s| s.with_assignments(&["transient_periods=30", "record_periods=12"]))
+                .expect("preset");
+            let key = Key::named("speed").expect("key");
+            let spec = SweepSpec {
+                key,
+                from: 0.5,
+                to: 1.5,
+                steps: 11,
+                direction: Direction::Up,
+                start: Start::Equilibrium,
+            };
+            let points = sweep(&base, &spec, &crate::simulation::Quiet).expect("sweeps");
+            assert_eq!(points.len(), 11);
+            for point in &points {
+                let alone = point_from(&base.with_value(key, point.value).expect("value"), None)
+                    .expect("runs")
+                    .0;
+                assert_eq!(point.poincare, alone.poincare, "{name} at {}", point.value);
+                assert_eq!(point.dte_rms.to_bits(), alone.dte_rms.to_bits());
+                assert_eq!(
+                    point.dte_peak_to_peak.to_bits(),
+                    alone.dte_peak_to_peak.to_bits()
+                );
+                assert_eq!(point.diverged.is_some(), alone.diverged.is_some());
+            }
+        }
+    }
 }

@@ -123,8 +123,8 @@ struct Advance<'a, const N: usize, const NM: usize, V> {
     visit: &'a mut V,
 }
 
-impl<const N: usize, const NM: usize, V: FnMut(u64, &[Lane; N], &[MeshForcing<Lane>; NM])>
-    pulp::WithSimd for Advance<'_, N, NM, V>
+impl<const N: usize, const NM: usize, V: FnMut(&Ensemble<N, NM>)> pulp::WithSimd
+    for Advance<'_, N, NM, V>
 {
     type Output = ();
 
@@ -140,7 +140,6 @@ pub struct Ensemble<const N: usize, const NM: usize> {
     train: LaneTrain<N, NM>,
     /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
     table: Vec<[MeshForcing<Lane>; NM]>,
-    steps: usize,
     h: Lane,
     state: [Lane; N],
     index: u64,
@@ -149,6 +148,8 @@ pub struct Ensemble<const N: usize, const NM: usize> {
     /// A diverged member's error and its last bounded state (its lane then runs on from
     /// rest, unread).
     diverged: [Option<(SolverError, [f64; N])>; LANES],
+    /// Table index of the current grid point.
+    at: usize,
     arch: Arch,
 }
 
@@ -207,13 +208,13 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
         Ok(Self {
             train: LaneTrain::new(&systems),
             table,
-            steps,
             h,
             state: std::array::from_fn(|c| Lane::from_fn(|k| lane_member(k).state[c])),
             index,
             bound,
             members: members.len(),
             diverged: std::array::from_fn(|_| None),
+            at: (2 * (index % steps as u64)) as usize,
             arch,
         })
     }
@@ -239,21 +240,56 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
         }
     }
 
+    /// Every lane's state now.
+    #[must_use]
+    pub fn lanes(&self) -> &[Lane; N] {
+        &self.state
+    }
+
+    /// Every lane's excitation now.
+    #[must_use]
+    pub fn forcing(&self) -> &[MeshForcing<Lane>; NM] {
+        &self.table[self.at]
+    }
+
+    /// Mesh `i`'s deflection δ_i in every lane now.
+    #[must_use]
+    pub fn deflection(&self, i: usize) -> Lane {
+        self.train
+            .mesh(i, &self.state, &self.forcing()[i])
+            .deflection
+    }
+
+    /// Whether member `k` is still running (has not diverged).
+    #[must_use]
+    pub fn alive(&self, k: usize) -> bool {
+        self.diverged[k].is_none()
+    }
+
+    /// Member `k`'s excitation now.
+    #[must_use]
+    pub fn member_forcing(&self, k: usize) -> [MeshForcing; NM] {
+        std::array::from_fn(|i| {
+            let f = &self.forcing()[i];
+            MeshForcing {
+                stiffness: f.stiffness.lane(k),
+                error: f.error.lane(k),
+                error_rate: f.error_rate.lane(k),
+            }
+        })
+    }
+
     /// Why member `k` stopped, if it diverged.
     #[must_use]
     pub fn diverged(&self, k: usize) -> Option<&SolverError> {
         self.diverged[k].as_ref().map(|(e, _)| e)
     }
 
-    /// Advances every member `count` grid points, calling `visit(n, state, forcing)` at each
-    /// new grid point with every lane's state and excitation there. A member that leaves the
+    /// Advances every member `count` grid points, calling `visit(self)` at each new grid
+    /// point (read [`Self::index`], [`Self::lanes`], [`Self::forcing`], [`Self::alive`]). A member that leaves the
     /// bound (or turns non-finite) is stopped at its last bounded state and reported by
     /// [`Self::diverged`]; the others go on (its lane's values are then meaningless).
-    pub fn advance(
-        &mut self,
-        count: u64,
-        mut visit: impl FnMut(u64, &[Lane; N], &[MeshForcing<Lane>; NM]),
-    ) {
+    pub fn advance(&mut self, count: u64, mut visit: impl FnMut(&Self)) {
         let arch = self.arch;
         arch.dispatch(Advance {
             ensemble: self,
@@ -263,16 +299,12 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     }
 
     #[inline(always)]
-    fn advance_here(
-        &mut self,
-        count: u64,
-        visit: &mut impl FnMut(u64, &[Lane; N], &[MeshForcing<Lane>; NM]),
-    ) {
+    fn advance_here(&mut self, count: u64, visit: &mut impl FnMut(&Self)) {
         let first = self.index;
         let len = self.table.len();
         let mut y = self.state;
         // The table index of grid point n, advanced by two half steps a step (no division).
-        let mut j = (2 * (first % self.steps as u64)) as usize;
+        let mut j = self.at;
         for n in first..first + count {
             let after = if j + 2 == len { 0 } else { j + 2 };
             let (start, middle, end) = (&self.table[j], &self.table[j + 1], &self.table[after]);
@@ -304,7 +336,8 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
             }
             self.state = y;
             self.index = n + 1;
-            visit(n + 1, &y, &self.table[j]);
+            self.at = j;
+            visit(self);
         }
     }
 

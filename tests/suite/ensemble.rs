@@ -57,10 +57,10 @@ fn compare<const N: usize, const NM: usize>(
     let mut ensemble = Ensemble::with_arch(&batch, 0, 1e6, arch).expect("a batch");
     let strobe = batch[0].steps as u64;
     let mut strobes: Vec<Vec<[f64; N]>> = vec![Vec::new(); batch.len()];
-    ensemble.advance(count, |n, y, _| {
-        if n % strobe == 0 {
+    ensemble.advance(count, |e| {
+        if e.index() % strobe == 0 {
             for (k, s) in strobes.iter_mut().enumerate() {
-                s.push(std::array::from_fn(|c| y[c].lane(k)));
+                s.push(std::array::from_fn(|c| e.lanes()[c].lane(k)));
             }
         }
     });
@@ -169,7 +169,7 @@ fn a_diverging_member_stops_alone_and_the_others_go_on() {
     // Member 1 starts far out: beyond the bound after its first step.
     let batch = [member(0.5), member(5e5), member(-0.5)];
     let mut ensemble = Ensemble::new(&batch, 0, 1e5).expect("a batch");
-    ensemble.advance(600, |_, _, _| {});
+    ensemble.advance(600, |_| {});
     assert!(ensemble.diverged(1).is_some(), "member 1 diverged");
     assert_eq!(ensemble.state(1), batch[1].state, "its last bounded state");
     for k in [0, 2] {
