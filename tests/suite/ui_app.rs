@@ -890,3 +890,21 @@ fn clicking_a_map_cell_runs_the_live_view_with_its_parameters() {
             .is_some_and(|r| (r.info.coefficients.speed - speed).abs() < 1e-12)
     });
 }
+
+#[test]
+fn before_its_first_sweep_the_bifurcation_axis_spans_the_configured_range() {
+    let mut w = Window::of(&quick("paper-fig4", &[]), None, FixedDialog::default());
+    w.h.run_steps(3);
+    let settings = &w.app().settings().views.bifurcation;
+    let (from, to) = (settings.from, settings.to);
+    let memory = egui_plot::PlotMemory::load(&w.h.ctx, geardyn::ui::panels::bifurcation::plot_id())
+        .expect("the plot drawn");
+    let bounds = memory.bounds();
+    let (min, max) = (bounds.min()[0], bounds.max()[0]);
+    assert!(
+        min <= from && max >= to,
+        "[{min}, {max}] covers [{from}, {to}]"
+    );
+    // No more than egui_plot's margin beyond it: no negative speeds.
+    assert!(min > 0.0 && max < to + 0.1 * (to - from), "[{min}, {max}]");
+}

@@ -283,6 +283,12 @@ fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> C
     command
 }
 
+/// The bifurcation diagram's plot id (one per window): its memory holds where it was drawn.
+#[must_use]
+pub fn plot_id() -> egui::Id {
+    egui::Id::unique("bifurcation")
+}
+
 /// A study's button: start it, or cancel it while it runs.
 pub(super) fn study_button(
     ui: &mut Ui,
@@ -393,6 +399,7 @@ impl Bifurcation {
             "Ω = ω_h1 / ω_n",
             format!("{} at strobes", axis_label(observable, unit)),
         )
+        .id(plot_id())
         // Before the first sweep the axis shows the range it will cover.
         .include_x(settings.from)
         .include_x(settings.to)
