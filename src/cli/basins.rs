@@ -9,7 +9,7 @@ use crate::files;
 use crate::maps::{self, BasinSpec, Grid, Label};
 use crate::scenario::Scenario;
 
-use super::map::{CellLengths, Plane};
+use super::map::{CellLengths, Plane, write_png};
 use super::{Failure, Progress, out};
 
 /// What the command line asks a basin picture for.
@@ -51,19 +51,12 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
     out::write(&json_path, json.as_bytes())?;
     if let Some(png_path) = &request.png {
-        let (colours, legend) = maps::paint_basins(&basins.labels, &basins.attractors);
         let title = format!(
             "geardyn basins: {} × {} on the Poincaré section",
             spec.grid.x.name, spec.grid.y.name
         );
-        let bytes = maps::png(
-            &spec.grid,
-            &colours,
-            &legend,
-            &[("Title", title), ("Scenario", base.to_toml())],
-        )
-        .map_err(anyhow::Error::from)?;
-        out::write(png_path, &bytes)?;
+        let picture = maps::paint_basins(&basins.labels, &basins.attractors);
+        write_png(png_path, &base, &spec.grid, picture, title)?;
     }
     out::line(format_args!(
         "{} cells of {} × {} in {:.2} s: {}; written to {} and {}",

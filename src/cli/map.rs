@@ -7,8 +7,6 @@ use serde::Serialize;
 
 use crate::files;
 use crate::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
-use crate::model::observables::{Dimension, Scales};
-use crate::model::{Coefficients, build};
 use crate::scenario::{Key, Scenario};
 use crate::schema::{Shape, Value};
 use crate::sweep::Start;
@@ -197,7 +195,7 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     };
     let base = request.lengths.apply(scenario)?;
     spec.check(&base).map_err(Failure::input)?;
-    let table = table(&base, &spec.grid);
+    let table = Table::of(&base, &spec.grid);
     let identity = identity(&base, &spec, &table);
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
@@ -234,14 +232,12 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
     out::write(&json_path, json.as_bytes())?;
     if let Some(png_path) = &request.png {
-        write_png(
-            png_path,
-            &base,
-            &spec.grid,
-            &cells,
-            request.color,
-            table.length_unit,
-        )?;
+        let title = format!(
+            "geardyn map: {} × {} coloured by {}",
+            spec.grid.x.name, spec.grid.y.name, request.color
+        );
+        let picture = maps::paint(&cells, request.color, table.length_unit);
+        write_png(png_path, &base, &spec.grid, picture, title)?;
     }
     journal
         .remove()
@@ -263,18 +259,6 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     ))
 }
 
-/// The CSV's columns for `base`'s model and units.
-pub(super) fn table(base: &Scenario, grid: &Grid) -> Table {
-    let coefficients = Coefficients::new(&base.params);
-    Table {
-        grid: grid.clone(),
-        meshes: build(&coefficients).mesh_count(),
-        length_unit: Scales::new(&coefficients, &base.params)
-            .unit(Dimension::Length, base.run.units)
-            .1,
-    }
-}
-
 /// What a journal belongs to: the geardyn version, the scenario, the grid, the start and
 /// the columns.
 fn identity(base: &Scenario, spec: &MapSpec, table: &Table) -> u64 {
@@ -291,20 +275,15 @@ fn identity(base: &Scenario, spec: &MapSpec, table: &Table) -> u64 {
     )
 }
 
-/// Writes the PNG of `cells` coloured by `colouring`, with the scenario in its text.
+/// Writes a picture of `grid` (`colours`, `legend`) as a PNG titled `title`, with the
+/// scenario in its text.
 pub(super) fn write_png(
     path: &Path,
     base: &Scenario,
     grid: &Grid,
-    cells: &[Option<Cell>],
-    colouring: Colouring,
-    length_unit: &str,
+    (colours, legend): (Vec<Option<maps::Rgb>>, maps::Legend),
+    title: String,
 ) -> Result<(), Failure> {
-    let (colours, legend) = maps::paint(cells, colouring, length_unit);
-    let title = format!(
-        "geardyn map: {} × {} coloured by {colouring}",
-        grid.x.name, grid.y.name
-    );
     let bytes = maps::png(
         grid,
         &colours,

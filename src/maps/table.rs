@@ -18,6 +18,20 @@ pub struct Table {
 }
 
 impl Table {
+    /// The columns of a map of `grid` over `base`: its model's meshes, its units' DTE unit.
+    #[must_use]
+    pub fn of(base: &crate::scenario::Scenario, grid: &Grid) -> Self {
+        use crate::model::observables::{Dimension, Scales};
+        let coefficients = crate::model::Coefficients::new(&base.params);
+        Self {
+            grid: grid.clone(),
+            meshes: crate::model::build(&coefficients).mesh_count(),
+            length_unit: Scales::new(&coefficients, &base.params)
+                .unit(Dimension::Length, base.run.units)
+                .1,
+        }
+    }
+
     /// The header line (no newline).
     #[must_use]
     pub fn header(&self) -> String {

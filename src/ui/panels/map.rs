@@ -239,7 +239,7 @@ impl Panel for MapPanel {
         };
         let mut bytes = Vec::new();
         let written = match study {
-            MapStudy::Regime(spec) => table(scenario, &spec.grid).write(&map.cells, &mut bytes),
+            MapStudy::Regime(spec) => Table::of(scenario, &spec.grid).write(&map.cells, &mut bytes),
             MapStudy::Basins(spec) => {
                 maps::basins_csv(&spec.grid, &map.labels, &map.attractors, &mut bytes)
             }
@@ -263,21 +263,6 @@ impl Panel for MapPanel {
         }
         command.keep(self.plot(ui, snap));
         command
-    }
-}
-
-/// The CSV columns of a regime map over `scenario`.
-fn table(scenario: &Scenario, grid: &Grid) -> Table {
-    let coefficients = Coefficients::new(&scenario.params);
-    Table {
-        grid: grid.clone(),
-        meshes: build(&coefficients).mesh_count(),
-        length_unit: crate::model::observables::Scales::new(&coefficients, &scenario.params)
-            .unit(
-                crate::model::observables::Dimension::Length,
-                scenario.run.units,
-            )
-            .1,
     }
 }
 
@@ -452,7 +437,7 @@ impl MapPanel {
         let paint = || {
             let (colours, legend) = match map.study {
                 Some(MapStudy::Basins(_)) => maps::paint_basins(&map.labels, &map.attractors),
-                _ => maps::paint(&map.cells, colouring, table(scenario, grid).length_unit),
+                _ => maps::paint(&map.cells, colouring, Table::of(scenario, grid).length_unit),
             };
             (fill_coarse_to_fine(grid, &colours), legend)
         };
