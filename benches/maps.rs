@@ -1,18 +1,21 @@
-//! A regime map against the same cells run one by one through the scalar path
-//! (`simulation::run`, what `geardyn run` does), in the same run: paper-fig4 (the coupled
-//! model, 500 transient + 200 recorded mesh periods, 256 steps each) over speed × backlash.
+//! A regime map (cells eight at a time in SIMD lanes, the batches on both cores) against the
+//! same cells on the scalar path, in the same run: one cell at a time on each core
+//! (`maps::settle`, what the map did before the lanes), and one by one on one core through
+//! `simulation::run` (what `geardyn run` does). paper-fig4 (the coupled model, 500 transient
+//! + 200 recorded mesh periods, 256 steps each) over speed × backlash.
 //!
 //! The side of the grid is `GEARDYN_BENCH_MAP_SIDE` (default 10: 100 cells, so the benchmark
-//! takes a minute; the 100 × 100 map is `GEARDYN_BENCH_MAP_SIDE=100`, about 50 minutes with
+//! takes a minute; the 100 × 100 map is `GEARDYN_BENCH_MAP_SIDE=100`, most of an hour with
 //! criterion's ten samples of each).
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use geardyn::maps::{Axis, Grid, MapSpec, map};
+use geardyn::maps::{Axis, Grid, MapSpec, map, settle};
 use geardyn::scenario::{Key, preset};
 use geardyn::simulation::{Quiet, run};
 use geardyn::sweep::Start;
+use rayon::prelude::*;
 
 fn regime_map(c: &mut Criterion) {
     let side: usize = std::env::var("GEARDYN_BENCH_MAP_SIDE")
@@ -45,6 +48,14 @@ fn regime_map(c: &mut Criterion) {
     group.warm_up_time(std::time::Duration::from_millis(500));
     group.bench_function(format!("paper_fig4_{side}x{side}_both_cores"), |b| {
         b.iter(|| black_box(map(&base, &spec, &|_| false, &Quiet, &mut |_| Ok(()))))
+    });
+    group.bench_function(format!("paper_fig4_{side}x{side}_scalar_both_cores"), |b| {
+        b.iter(|| {
+            (0..cells).into_par_iter().for_each(|index| {
+                let scenario = spec.scenario(&base, index).expect("a cell");
+                black_box(settle(&scenario, None).expect("runs"));
+            });
+        })
     });
     group.bench_function(format!("paper_fig4_{side}x{side}_one_by_one_run"), |b| {
         b.iter(|| {

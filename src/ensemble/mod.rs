@@ -12,6 +12,10 @@
 
 use pulp::Arch;
 
+mod batch;
+
+pub use batch::{Batch, lock_step, with_trains};
+
 use crate::model::train::{Equations, MAX_COORDINATES};
 use crate::model::{GearTrain, MeshForcing};
 use crate::solver::lanes::{Lanes, Real};
@@ -229,6 +233,12 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     #[must_use]
     pub fn index(&self) -> u64 {
         self.index
+    }
+
+    /// Member `k`'s step size h (τ).
+    #[must_use]
+    pub fn step_size(&self, k: usize) -> f64 {
+        self.h.lane(k)
     }
 
     /// Member `k`'s state (its last bounded one, if it diverged).

@@ -18,7 +18,10 @@ use crate::scenario::{Key, Scenario};
 use crate::schema::Value;
 use crate::simulation::{Monitor, RunError, Session, strobe_steps};
 
-use super::cell::settle;
+use crate::ensemble::{Batch, Ensemble, LANES, lock_step, with_trains};
+use crate::model::GearTrain;
+
+use super::batch::settle_batch;
 use super::driver::{self, Tracker};
 use super::{Grid, MapError};
 
@@ -350,34 +353,40 @@ pub fn basins(
     let mut tracker = Tracker::new(monitor, 0, grid.len());
     for level in grid.coarse_to_fine() {
         let known: Vec<Attractor> = result.attractors.clone();
-        let probe = |index: usize| -> Result<Vec<(usize, Probe)>, RunError> {
-            let start = spec.initial_state(&equilibrium, index);
-            let mut session = Session::resume(base, &start, 0)?;
-            let mut streak = (0, 0);
-            for _ in 0..transient_strobes {
-                if session.advance(per_strobe).is_err() {
-                    return Ok(vec![(
-                        index,
-                        Probe::Settled(Classification::Diverged, vec![]),
-                    )]);
-                }
-                let state = session.state();
-                streak = match known.iter().find(|a| a.near(&state)) {
-                    Some(a) if streak.0 == a.id => (a.id, streak.1 + 1),
-                    Some(a) => (a.id, 1),
-                    None => (0, 0),
-                };
-                if streak.1 >= STREAK {
-                    return Ok(vec![(index, Probe::Known(streak.0))]);
-                }
+        // Cells run [`LANES`] at a time: the transient in one ensemble, the stages of those
+        // that did not settle early in another.
+        let probe = |cells: &Vec<usize>| -> Result<Vec<(usize, Probe)>, RunError> {
+            let starts: Vec<Vec<f64>> = cells
+                .iter()
+                .map(|&index| spec.initial_state(&equilibrium, index))
+                .collect();
+            let scenarios = vec![base.clone(); cells.len()];
+            let approach = Approach {
+                scenarios: &scenarios,
+                starts: &starts,
+                per_strobe,
+                strobes: transient_strobes,
+                known: &known,
+            };
+            let (mut probes, ends, index) = match with_trains(&scenarios, approach).flatten() {
+                Some(walked) => walked,
+                None => approach.walk(&mut Sessions::new(base, &starts)?),
+            };
+            let open: Vec<usize> = (0..cells.len()).filter(|&k| probes[k].is_none()).collect();
+            let open_ends: Vec<Vec<f64>> = open.iter().map(|&k| ends[k].clone()).collect();
+            let rests = vec![rest.clone(); open.len()];
+            let settled = settle_batch(&rests, Some((&open_ends, index)))?;
+            for (k, s) in open.into_iter().zip(settled) {
+                probes[k] = Some(Probe::Settled(s.cell.classification, s.strobes));
             }
-            let settled = settle(&rest, Some((&session.state(), session.index())))?;
-            Ok(vec![(
-                index,
-                Probe::Settled(settled.cell.classification, settled.strobes),
-            )])
+            Ok(cells
+                .iter()
+                .copied()
+                .zip(probes.into_iter().flatten())
+                .collect())
         };
-        let finished = driver::compute(&level, probe, &mut tracker, &mut |batch| {
+        let batches: Vec<Vec<usize>> = level.chunks(LANES).map(<[usize]>::to_vec).collect();
+        let finished = driver::compute(&batches, LANES, probe, &mut tracker, &mut |batch| {
             let labels = result.resolve(batch, &stability);
             sink(&labels, &result.attractors);
             Ok(())
@@ -387,6 +396,138 @@ pub fn basins(
         }
     }
     Ok(result)
+}
+
+/// A batch of cells stepped a strobe at a time.
+trait Strobes {
+    /// Advances every running cell one strobe.
+    fn strobe(&mut self, steps: u64);
+    /// Whether cell `k` is still running (has not diverged).
+    fn alive(&self, k: usize) -> bool;
+    /// Cell `k`'s state.
+    fn state(&self, k: usize) -> Vec<f64>;
+    /// The grid index (the same for every cell).
+    fn index(&self) -> u64;
+}
+
+/// Cells one by one on the scalar path (an integrator the lanes do not have).
+struct Sessions {
+    sessions: Vec<Session>,
+    alive: Vec<bool>,
+}
+
+impl Sessions {
+    fn new(base: &Scenario, starts: &[Vec<f64>]) -> Result<Self, RunError> {
+        let sessions = starts
+            .iter()
+            .map(|s| Session::resume(base, s, 0))
+            .collect::<Result<Vec<_>, _>>()?;
+        let alive = vec![true; sessions.len()];
+        Ok(Self { sessions, alive })
+    }
+}
+
+impl Strobes for Sessions {
+    fn strobe(&mut self, steps: u64) {
+        for (session, alive) in self.sessions.iter_mut().zip(&mut self.alive) {
+            *alive = *alive && session.advance(steps).is_ok();
+        }
+    }
+
+    fn alive(&self, k: usize) -> bool {
+        self.alive[k]
+    }
+
+    fn state(&self, k: usize) -> Vec<f64> {
+        self.sessions[k].state()
+    }
+
+    fn index(&self) -> u64 {
+        self.sessions[0].index()
+    }
+}
+
+impl<const N: usize, const NM: usize> Strobes for Ensemble<N, NM> {
+    fn strobe(&mut self, steps: u64) {
+        self.advance(steps, |_| {});
+    }
+
+    fn alive(&self, k: usize) -> bool {
+        Ensemble::alive(self, k)
+    }
+
+    fn state(&self, k: usize) -> Vec<f64> {
+        Ensemble::state(self, k).to_vec()
+    }
+
+    fn index(&self) -> u64 {
+        Ensemble::index(self)
+    }
+}
+
+/// The transient of a batch of cells, strobe by strobe: a cell that diverges, or that stays
+/// near a known periodic attractor for [`STREAK`] strobes in a row, is done.
+#[derive(Clone, Copy)]
+struct Approach<'a> {
+    scenarios: &'a [Scenario],
+    starts: &'a [Vec<f64>],
+    per_strobe: u64,
+    strobes: u64,
+    known: &'a [Attractor],
+}
+
+/// Each cell's probe if it is done, each cell's state and the grid index at the end.
+type Walked = (Vec<Option<Probe>>, Vec<Vec<f64>>, u64);
+
+impl Approach<'_> {
+    fn walk(&self, cells: &mut dyn Strobes) -> Walked {
+        let count = self.starts.len();
+        let mut probes: Vec<Option<Probe>> = vec![None; count];
+        let mut streaks = vec![(0, 0); count];
+        for _ in 0..self.strobes {
+            if probes.iter().all(Option::is_some) {
+                break;
+            }
+            cells.strobe(self.per_strobe);
+            for (k, (probe, streak)) in probes.iter_mut().zip(&mut streaks).enumerate() {
+                if probe.is_some() {
+                    continue;
+                }
+                if !cells.alive(k) {
+                    *probe = Some(Probe::Settled(Classification::Diverged, vec![]));
+                    continue;
+                }
+                let state = cells.state(k);
+                *streak = match self.known.iter().find(|a| a.near(&state)) {
+                    Some(a) if streak.0 == a.id => (a.id, streak.1 + 1),
+                    Some(a) => (a.id, 1),
+                    None => (0, 0),
+                };
+                if streak.1 >= STREAK {
+                    *probe = Some(Probe::Known(streak.0));
+                }
+            }
+        }
+        let ends = (0..count).map(|k| cells.state(k)).collect();
+        (probes, ends, cells.index())
+    }
+}
+
+impl Batch for Approach<'_> {
+    type Output = Option<Walked>;
+
+    fn run<const N: usize, const NM: usize>(
+        self,
+        systems: Vec<GearTrain<N, NM>>,
+    ) -> Option<Walked> {
+        let states: Vec<[f64; N]> = self
+            .starts
+            .iter()
+            .map(|s| std::array::from_fn(|c| s[c]))
+            .collect();
+        let (mut ensemble, _) = lock_step(&systems, self.scenarios, &states, 0)?;
+        Some(self.walk(&mut ensemble))
+    }
 }
 
 /// A basin picture as CSV, streamed to `out`: the two initial coordinates, the attractor (its

@@ -31,32 +31,35 @@ impl<'a> Tracker<'a> {
     }
 }
 
-/// Units per batch: a few per thread, so a batch ends every few cell times (a progressive
-/// picture, a prompt cancel, a journal that loses little).
-pub(crate) fn batch_size() -> usize {
-    4 * rayon::current_num_threads()
+/// Units per batch when a unit holds `cells` cells: about four cells per thread (at least a
+/// unit per thread), so a batch ends every few cell times (a progressive picture, a prompt
+/// cancel, a journal that loses little).
+pub(crate) fn batch_size(cells: usize) -> usize {
+    let threads = rayon::current_num_threads();
+    threads * (4 / cells.max(1)).max(1)
 }
 
-/// Computes `units` in parallel batches of [`batch_size`]; each unit yields its cells, and
-/// each batch's cells go to `sink` in the order of `units`.
+/// Computes `units` (each of about `cells` cells) in parallel batches of [`batch_size`]; each
+/// unit yields its cells, and each batch's cells go to `sink` in the order of `units`.
 ///
 /// Returns `false` when the monitor cancelled (the batch under way is dropped).
 ///
 /// # Errors
 /// A unit's [`RunError`] or the sink's I/O error.
-pub(crate) fn compute<C: Send>(
-    units: &[usize],
-    compute: impl Fn(usize) -> Result<Vec<(usize, C)>, RunError> + Sync,
+pub(crate) fn compute<U: Sync, C: Send>(
+    units: &[U],
+    cells: usize,
+    compute: impl Fn(&U) -> Result<Vec<(usize, C)>, RunError> + Sync,
     tracker: &mut Tracker<'_>,
     sink: &mut dyn FnMut(Vec<(usize, C)>) -> std::io::Result<()>,
 ) -> Result<bool, MapError> {
-    for batch in units.chunks(batch_size()) {
+    for batch in units.chunks(batch_size(cells)) {
         if tracker.monitor.cancelled() {
             return Ok(false);
         }
         let results: Result<Vec<Vec<(usize, C)>>, RunError> = batch
             .par_iter()
-            .map(|&unit| {
+            .map(|unit| {
                 if tracker.monitor.cancelled() {
                     Ok(Vec::new())
                 } else {

@@ -7,6 +7,7 @@
 //! [`Journal`] of the finished cells lets an interrupted map resume where it stopped.
 
 mod basins;
+mod batch;
 mod cell;
 mod colour;
 mod driver;
@@ -17,6 +18,7 @@ mod regime;
 mod table;
 
 pub use basins::{Attractor, BasinSink, BasinSpec, Basins, Label, basins, basins_csv, state_names};
+pub use batch::settle_batch;
 pub use cell::{Cell, Settled, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};

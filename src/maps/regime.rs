@@ -5,6 +5,9 @@ use crate::scenario::{Key, Scenario, ScenarioError};
 use crate::simulation::{Monitor, RunError};
 use crate::sweep::Start;
 
+use crate::ensemble::LANES;
+
+use super::batch::settle_batch;
 use super::cell::{Cell, settle};
 use super::driver::{self, Tracker};
 use super::{Grid, MapError};
@@ -68,27 +71,43 @@ pub fn map(
     let grid = &spec.grid;
     let left = (0..grid.len()).filter(|&c| !done(c)).count();
     let mut tracker = Tracker::new(monitor, grid.len() - left, grid.len());
-    let one_cell = |index: usize| -> Result<Vec<(usize, Cell)>, RunError> {
-        let settled = settle(&spec.scenario(base, index)?, None)?;
-        Ok(vec![(index, settled.cell)])
+    // From the equilibrium, cells run [`LANES`] at a time in one ensemble.
+    let lanes = |cells: &Vec<usize>| -> Result<Vec<(usize, Cell)>, RunError> {
+        let scenarios = cells
+            .iter()
+            .map(|&index| spec.scenario(base, index))
+            .collect::<Result<Vec<_>, _>>()?;
+        let settled = settle_batch(&scenarios, None)?;
+        Ok(cells
+            .iter()
+            .copied()
+            .zip(settled.into_iter().map(|s| s.cell))
+            .collect())
     };
     let levels = match spec.start {
         Start::Equilibrium => grid.coarse_to_fine(),
         Start::Continuation => grid.rows_coarse_to_fine(),
     };
     for level in levels {
-        let units: Vec<usize> = match spec.start {
-            Start::Equilibrium => level.into_iter().filter(|&c| !done(c)).collect(),
-            // A row is walked whole or not at all: its cells depend on their neighbours.
-            Start::Continuation => level
-                .into_iter()
-                .filter(|&j| !done(j * grid.x.steps))
-                .collect(),
-        };
         let finished = match spec.start {
-            Start::Equilibrium => driver::compute(&units, one_cell, &mut tracker, sink)?,
+            Start::Equilibrium => {
+                let left: Vec<usize> = level.into_iter().filter(|&c| !done(c)).collect();
+                let batches: Vec<Vec<usize>> = left.chunks(LANES).map(<[usize]>::to_vec).collect();
+                driver::compute(&batches, LANES, lanes, &mut tracker, sink)?
+            }
+            // A row is walked whole or not at all: its cells depend on their neighbours.
             Start::Continuation => {
-                driver::compute(&units, |j| row(base, spec, j), &mut tracker, sink)?
+                let rows: Vec<usize> = level
+                    .into_iter()
+                    .filter(|&j| !done(j * grid.x.steps))
+                    .collect();
+                driver::compute(
+                    &rows,
+                    grid.x.steps,
+                    |&j| row(base, spec, j),
+                    &mut tracker,
+                    sink,
+                )?
             }
         };
         if !finished {

@@ -23,7 +23,7 @@ use crate::solver::SolverError;
 
 pub use integration::{Integration, grid_steps};
 pub use session::{Session, observable_index, strobe_steps};
-pub use staged::{Outcome, Samples, Stage, Staged};
+pub use staged::{Outcome, Samples, Stage, Staged, classify_window};
 
 /// Samples of a stretch of a run.
 #[derive(Debug, Clone, Default, PartialEq)]

@@ -232,16 +232,18 @@ impl Staged {
         let classification = if diverged.is_some() {
             Classification::Diverged
         } else {
-            let tolerance = period_tolerance(&self.window.tally.stats, coordinates);
-            let period = detect_period(
-                &self.window.strobes,
-                settings.max_period as usize,
-                tolerance,
-            );
+            let spread = self
+                .window
+                .tally
+                .stats
+                .iter()
+                .take(coordinates)
+                .map(RunningStats::peak_to_peak)
+                .fold(0.0, f64::max);
             let lambda = lyapunov
                 .as_ref()
                 .map(|l| (l.exponent * strobe_period, l.error * strobe_period));
-            classify(period, lambda, &ChaosCriterion::default())
+            classify_window(&self.window.strobes, spread, settings.max_period, lambda)
         };
         self.outcome = Some(Outcome {
             classification,
@@ -261,14 +263,18 @@ impl Staged {
     }
 }
 
-/// Tolerance for repeating Poincaré points, in b_c (and b_c per unit τ): 1e-3 of the larger of
-/// b_c and the largest peak-to-peak motion of any state component. Slowly decaying support
-/// modes (ζ ≈ 0.002 reaches them only through the mesh) leave residuals far below that.
-fn period_tolerance(stats: &[RunningStats], coordinates: usize) -> f64 {
-    let spread = stats
-        .iter()
-        .take(coordinates)
-        .map(RunningStats::peak_to_peak)
-        .fold(0.0, f64::max);
-    1e-3 * spread.max(1.0)
+/// The response of a record window: its period among the strobes' states (`strobes`, at
+/// most `max_period`), the points repeating within 1e-3 of the larger of b_c and `spread` (the
+/// largest peak-to-peak motion of any state component), then λ per strobe period if computed.
+/// Slowly decaying support modes (ζ ≈ 0.002 reaches them only through the mesh) leave
+/// residuals far below that tolerance.
+#[must_use]
+pub fn classify_window(
+    strobes: &[Vec<f64>],
+    spread: f64,
+    max_period: u32,
+    lambda_per_period: Option<(f64, f64)>,
+) -> Classification {
+    let period = detect_period(strobes, max_period as usize, 1e-3 * spread.max(1.0));
+    classify(period, lambda_per_period, &ChaosCriterion::default())
 }
