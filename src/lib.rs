@@ -17,6 +17,7 @@ pub mod model;
 pub mod orbits;
 pub mod scenario;
 pub mod schema;
+pub mod shard;
 pub mod simulation;
 pub mod solver;
 pub mod sweep;

@@ -12,12 +12,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 
 use crate::analysis::RunningStats;
-use crate::ensemble::{Ensemble, LANES, Member};
-use crate::model::{Coefficients, GearTrain, Model, build};
-use crate::scenario::{Integrator, Key, Scenario};
-use crate::simulation::{
-    Integration, Monitor, RunError, Stage, grid_steps, observable_index, strobe_steps,
-};
+use crate::ensemble::{Batch, LANES, lock_step, with_trains};
+use crate::model::{Coefficients, GearTrain, build};
+use crate::scenario::{Key, Scenario};
+use crate::simulation::{Integration, Monitor, RunError, Stage, observable_index, strobe_steps};
 use crate::solver::SolverError;
 
 crate::choice! {
@@ -78,16 +76,29 @@ pub struct SweepPoint {
     pub diverged: Option<SolverError>,
 }
 
-/// The values of one pass, in sweep order.
-fn pass_values(spec: &SweepSpec, downward: bool) -> Vec<f64> {
-    let n = spec.steps.max(2);
-    let mut values: Vec<f64> = (0..n)
-        .map(|k| spec.from + (spec.to - spec.from) * k as f64 / (n - 1) as f64)
-        .collect();
-    if downward {
-        values.reverse();
+impl SweepSpec {
+    /// Every value of the sweep with whether it belongs to the downward pass, in sweep order
+    /// (the upward pass first).
+    #[must_use]
+    pub fn values(&self) -> Vec<(f64, bool)> {
+        let passes: &[bool] = match self.direction {
+            Direction::Up => &[false],
+            Direction::Down => &[true],
+            Direction::Both => &[false, true],
+        };
+        let n = self.steps.max(2);
+        let mut values = Vec::with_capacity(passes.len() * n);
+        for &downward in passes {
+            let pass =
+                (0..n).map(|k| self.from + (self.to - self.from) * k as f64 / (n - 1) as f64);
+            if downward {
+                values.extend(pass.rev().map(|v| (v, true)));
+            } else {
+                values.extend(pass.map(|v| (v, false)));
+            }
+        }
+        values
     }
-    values
 }
 
 /// One value: transient, then record. Returns the point and the end state.
@@ -140,105 +151,86 @@ pub fn sweep(
     spec: &SweepSpec,
     monitor: &dyn Monitor,
 ) -> Result<Vec<SweepPoint>, RunError> {
-    let passes: &[bool] = match spec.direction {
-        Direction::Up => &[false],
-        Direction::Down => &[true],
-        Direction::Both => &[false, true],
-    };
-    let total = passes.len() * spec.steps.max(2);
-    let done = AtomicUsize::new(0);
+    let values = spec.values();
+    if spec.start == Start::Equilibrium {
+        return from_equilibrium(base, spec.key, &values, monitor);
+    }
+    let total = values.len();
     let mut points = Vec::with_capacity(total);
     // Continuation carries the end state across values and from the upward pass into the
     // downward one, so the two passes can settle on different branches.
     let mut state: Option<(Vec<f64>, u64)> = None;
-    for &downward in passes {
-        let scenarios: Result<Vec<Scenario>, _> = pass_values(spec, downward)
-            .into_iter()
-            .map(|v| base.with_value(spec.key, v))
-            .collect();
-        let scenarios = scenarios?;
-        let values = pass_values(spec, downward);
-        let tick = || {
-            monitor.progress(
-                Stage::Record,
-                done.fetch_add(1, Ordering::Relaxed) as f64 / total as f64,
-            )
+    for (k, &(value, downward)) in values.iter().enumerate() {
+        if monitor.cancelled() {
+            break;
+        }
+        let (point, end) = point_from(&base.with_value(spec.key, value)?, state.as_ref())?;
+        state = if point.diverged.is_some() {
+            None
+        } else {
+            Some(end)
         };
-        let pass = match spec.start {
-            // Batches of values side by side in SIMD lanes (each lane the scalar path's
-            // trajectory, bit for bit), the batches in parallel.
-            Start::Equilibrium => scenarios
-                .par_chunks(LANES)
-                .map(|batch| {
-                    let points = if monitor.cancelled() {
-                        Vec::new()
-                    } else {
-                        batch_points(batch)?
-                    };
-                    for _ in batch {
-                        tick();
-                    }
-                    Ok(points)
-                })
-                .collect::<Result<Vec<_>, RunError>>()?
-                .into_iter()
-                .flatten()
-                .collect(),
-            Start::Continuation => {
-                let mut pass = Vec::with_capacity(scenarios.len());
-                for s in &scenarios {
-                    if monitor.cancelled() {
-                        break;
-                    }
-                    let (point, end) = point_from(s, state.as_ref())?;
-                    state = if point.diverged.is_some() {
-                        None
-                    } else {
-                        Some(end)
-                    };
-                    pass.push(point);
-                    tick();
-                }
-                pass
-            }
-        };
-        points.extend(pass.into_iter().zip(values).map(|(p, value)| SweepPoint {
+        points.push(SweepPoint {
             value,
             downward,
-            ..p
-        }));
+            ..point
+        });
+        monitor.progress(Stage::Record, (k + 1) as f64 / total as f64);
     }
     Ok(points)
 }
 
-/// The points of a batch of values from the equilibrium: in one ensemble when they share a
-/// model shape and a step grid and integrate by RK4, one by one otherwise.
-fn batch_points(batch: &[Scenario]) -> Result<Vec<SweepPoint>, RunError> {
-    let models: Vec<Model> = batch
+/// The points of `values` (each a value of `key` and whether it is on the downward pass),
+/// each from the static equilibrium: batches of values side by side in SIMD lanes (each
+/// lane the scalar path's trajectory, bit for bit), the batches in parallel. A cancelled
+/// sweep returns the batches it finished.
+///
+/// # Errors
+/// An invalid value of `key`, an unknown observable.
+pub fn from_equilibrium(
+    base: &Scenario,
+    key: Key,
+    values: &[(f64, bool)],
+    monitor: &dyn Monitor,
+) -> Result<Vec<SweepPoint>, RunError> {
+    let scenarios = values
         .iter()
-        .map(|s| build(&Coefficients::new(&s.params)))
-        .collect();
-    macro_rules! systems {
-        ($variant:ident) => {
-            models
-                .iter()
-                .map(|m| match m {
-                    Model::$variant(system) => Some(system.clone()),
-                    _ => None,
+        .map(|&(v, _)| base.with_value(key, v))
+        .collect::<Result<Vec<Scenario>, _>>()?;
+    let done = AtomicUsize::new(0);
+    let batches = scenarios
+        .par_chunks(LANES)
+        .map(|batch| {
+            let points = if monitor.cancelled() {
+                Vec::new()
+            } else {
+                batch_points(batch)?
+            };
+            let finished = done.fetch_add(batch.len(), Ordering::Relaxed) + batch.len();
+            monitor.progress(Stage::Record, finished as f64 / values.len().max(1) as f64);
+            Ok(points)
+        })
+        .collect::<Result<Vec<_>, RunError>>()?;
+    Ok(batches
+        .into_iter()
+        .zip(values.chunks(LANES))
+        .flat_map(|(points, values)| {
+            points
+                .into_iter()
+                .zip(values)
+                .map(|(p, &(value, downward))| SweepPoint {
+                    value,
+                    downward,
+                    ..p
                 })
-                .collect::<Option<Vec<_>>>()
-                .and_then(|systems| ensemble_points(&systems, batch).transpose())
-        };
-    }
-    let together = match models.first() {
-        _ if batch.iter().any(|s| s.run.integrator != Integrator::Rk4) => None,
-        Some(Model::Single(_)) => systems!(Single),
-        Some(Model::SingleRigid(_)) => systems!(SingleRigid),
-        Some(Model::Coupled(_)) => systems!(Coupled),
-        Some(Model::CoupledRigid(_)) => systems!(CoupledRigid),
-        None => None,
-    };
-    match together {
+        })
+        .collect())
+}
+
+/// The points of a batch of values from the equilibrium: in one ensemble when they can share
+/// one ([`crate::ensemble::lock_step`]), one by one otherwise.
+fn batch_points(batch: &[Scenario]) -> Result<Vec<SweepPoint>, RunError> {
+    match with_trains(batch, EnsemblePoints(batch)).flatten() {
         Some(points) => points,
         None => batch
             .iter()
@@ -247,61 +239,48 @@ fn batch_points(batch: &[Scenario]) -> Result<Vec<SweepPoint>, RunError> {
     }
 }
 
-/// The points of `systems` (the models of `batch`) run together as one ensemble: transient,
-/// then the record with the DTE and the Poincaré points per member, as [`sweep_value`] does
-/// for one. `None` when they do not share a step grid and a strobe.
-fn ensemble_points<const N: usize, const NM: usize>(
-    systems: &[GearTrain<N, NM>],
-    batch: &[Scenario],
-) -> Result<Option<Vec<SweepPoint>>, RunError> {
-    let run = &batch[0].run;
-    let model = build(&Coefficients::new(&batch[0].params));
-    let observable = observable_index(&model, &run.observable)?;
-    let strobes: Vec<u64> = batch
-        .iter()
-        .map(|s| strobe_steps(&Coefficients::new(&s.params), &s.run, s.run.strobe))
-        .collect();
-    let members: Vec<Member<N, NM>> = systems
-        .iter()
-        .zip(batch)
-        .map(|(system, s)| Member {
-            system: system.clone(),
-            steps: grid_steps(system, &s.run),
-            state: system.equilibrium,
-        })
-        .collect();
-    let Ok(mut ensemble) = Ensemble::new(&members, 0, run.divergence_bound) else {
-        return Ok(None);
-    };
-    if strobes.iter().any(|&s| s != strobes[0]) {
-        return Ok(None);
-    }
-    let strobe = strobes[0];
-    let per_period = u64::from(run.steps_per_period);
-    ensemble.advance(per_period * u64::from(run.transient_periods), |_| {});
-    // A member that diverged in the transient records nothing, as on its own.
-    let recording: Vec<bool> = (0..systems.len()).map(|k| ensemble.alive(k)).collect();
-    let static_forces: Vec<f64> = systems.iter().map(GearTrain::static_mesh_force).collect();
-    let mut dte = vec![RunningStats::default(); systems.len()];
-    let mut poincare = vec![Vec::new(); systems.len()];
-    let mut row = vec![0.0; N + 3 * NM + 1];
-    ensemble.advance(per_period * u64::from(run.record_periods), |e| {
-        let delta = e.deflection(0);
-        let strobed = e.index() % strobe == 0;
-        for (k, system) in systems.iter().enumerate() {
-            if !(recording[k] && e.alive(k)) {
-                continue;
+/// The points of a batch run together as one ensemble: transient, then the record with the
+/// DTE and the Poincaré points per member, as [`sweep_value`] does for one. `None` when they
+/// cannot share an ensemble.
+struct EnsemblePoints<'a>(&'a [Scenario]);
+
+impl Batch for EnsemblePoints<'_> {
+    type Output = Option<Result<Vec<SweepPoint>, RunError>>;
+
+    fn run<const N: usize, const NM: usize>(self, systems: Vec<GearTrain<N, NM>>) -> Self::Output {
+        let batch = self.0;
+        let run = &batch[0].run;
+        let model = build(&Coefficients::new(&batch[0].params));
+        let observable = match observable_index(&model, &run.observable) {
+            Ok(observable) => observable,
+            Err(e) => return Some(Err(e)),
+        };
+        let equilibria: Vec<[f64; N]> = systems.iter().map(|s| s.equilibrium).collect();
+        let (mut ensemble, strobe) = lock_step(&systems, batch, &equilibria, 0)?;
+        let per_period = u64::from(run.steps_per_period);
+        ensemble.advance(per_period * u64::from(run.transient_periods), |_| {});
+        // A member that diverged in the transient records nothing, as on its own.
+        let recording: Vec<bool> = (0..systems.len()).map(|k| ensemble.alive(k)).collect();
+        let static_forces: Vec<f64> = systems.iter().map(GearTrain::static_mesh_force).collect();
+        let mut dte = vec![RunningStats::default(); systems.len()];
+        let mut poincare = vec![Vec::new(); systems.len()];
+        let mut row = vec![0.0; N + 3 * NM + 1];
+        ensemble.advance(per_period * u64::from(run.record_periods), |e| {
+            let delta = e.deflection(0);
+            let strobed = e.index() % strobe == 0;
+            for (k, system) in systems.iter().enumerate() {
+                if !(recording[k] && e.alive(k)) {
+                    continue;
+                }
+                dte[k].push(delta.lane(k));
+                if strobed {
+                    let y: [f64; N] = std::array::from_fn(|c| e.lanes()[c].lane(k));
+                    system.observe_forced(&y, &e.member_forcing(k), static_forces[k], &mut row);
+                    poincare[k].push(row[observable]);
+                }
             }
-            dte[k].push(delta.lane(k));
-            if strobed {
-                let y: [f64; N] = std::array::from_fn(|c| e.lanes()[c].lane(k));
-                system.observe_forced(&y, &e.member_forcing(k), static_forces[k], &mut row);
-                poincare[k].push(row[observable]);
-            }
-        }
-    });
-    Ok(Some(
-        poincare
+        });
+        Some(Ok(poincare
             .into_iter()
             .zip(dte)
             .enumerate()
@@ -313,8 +292,8 @@ fn ensemble_points<const N: usize, const NM: usize>(
                 dte_peak_to_peak: dte.peak_to_peak(),
                 diverged: ensemble.diverged(k).cloned(),
             })
-            .collect(),
-    ))
+            .collect()))
+    }
 }
 
 /// One value of a sweep from the equilibrium or from `start`; also returns the end state.

@@ -45,6 +45,22 @@ impl Classification {
         }
     }
 
+    /// The classification whose [`Self::label`] is `label`.
+    #[must_use]
+    pub fn from_label(label: &str) -> Option<Self> {
+        match label {
+            "quasi-periodic" => Some(Self::QuasiPeriodic),
+            "aperiodic" => Some(Self::Aperiodic),
+            "chaotic" => Some(Self::Chaotic),
+            "diverged" => Some(Self::Diverged),
+            other => other
+                .strip_prefix("period-")
+                .and_then(|n| n.parse().ok())
+                .filter(|&period| period > 0)
+                .map(|period| Self::Periodic { period }),
+        }
+    }
+
     /// The period n, for a periodic response.
     #[must_use]
     pub fn period(self) -> Option<usize> {

@@ -1,13 +1,14 @@
 //! `geardyn basins`: a grid of initial conditions on the Poincaré section, the attractor each
 //! settles on, as CSV (one row per cell), a JSON file of the attractors and optionally a PNG.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::files;
-use crate::maps::{self, BasinSpec, Grid, Label};
+use crate::maps::{self, Axis, BasinSpec, Grid, Label, Probe};
 use crate::scenario::Scenario;
+use crate::shard::{self, Merged, Part};
 
 use super::map::{CellLengths, Plane, write_png};
 use super::{Failure, Progress, out};
@@ -25,6 +26,11 @@ pub struct Request {
     /// Also write the picture as a PNG (what it shows is in its text chunks).
     #[arg(long)]
     pub png: Option<std::path::PathBuf>,
+    /// Compute only shard I of N into FILE, a shard file for `geardyn merge`: the finest
+    /// level's cells u with u mod N = I − 1 (every shard also computes the coarser levels, a
+    /// quarter of the cells, whose attractors the finer cells settle on early).
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Part>,
 }
 
 /// Computes the basins and writes `path`, its `.json` and the PNG if asked.
@@ -32,32 +38,47 @@ pub struct Request {
 /// # Errors
 /// Bad input or an unwritable path (exit 2).
 pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let grid = request.plane.grid(scenario)?;
-    let base = request.lengths.apply(scenario)?;
-    let spec = BasinSpec::new(&base, grid).map_err(Failure::Input)?;
+    let (base, spec) = prepare(scenario, request)?;
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }
     let started = std::time::Instant::now();
     let progress = Progress::new(Some("basins"));
+    if let Some(part) = request.shard {
+        let probes = maps::basin_probes(&base, &spec, part, &progress).map_err(Failure::input)?;
+        drop(progress);
+        let Some(probes) = probes else {
+            return Err(Failure::Input("basins: cancelled".to_string()));
+        };
+        let request = ShardRequest {
+            x: spec.grid.x.clone(),
+            y: spec.grid.y.clone(),
+            png: request.png.clone(),
+        };
+        let header = shard::Header::new(
+            "basins",
+            part,
+            identity(&base, &spec),
+            spec.grid.len(),
+            String::new(),
+            base.to_toml(),
+            serde_json::to_value(&request).map_err(anyhow::Error::from)?,
+        );
+        let rows: Vec<(usize, String)> = probes.iter().map(|(c, p)| (*c, p.row())).collect();
+        shard::write(path, &header, &rows).map_err(Failure::input)?;
+        return out::line(format_args!(
+            "shard {part}: {} of {} cells of {} × {} in {:.2} s; written to {}",
+            rows.len(),
+            spec.grid.len(),
+            spec.grid.x.name,
+            spec.grid.y.name,
+            started.elapsed().as_secs_f64(),
+            path.display()
+        ));
+    }
     let basins = maps::basins(&base, &spec, &progress, &mut |_, _| {}).map_err(Failure::input)?;
     drop(progress);
-    files::write_atomic_with(path, |out| {
-        maps::basins_csv(&spec.grid, &basins.labels, &basins.attractors, out)
-    })
-    .map_err(Failure::input)?;
-    let summary = Summary::of(&base, &spec, &basins);
-    let json_path = path.with_extension("json");
-    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
-    out::write(&json_path, json.as_bytes())?;
-    if let Some(png_path) = &request.png {
-        let title = format!(
-            "geardyn basins: {} × {} on the Poincaré section",
-            spec.grid.x.name, spec.grid.y.name
-        );
-        let picture = maps::paint_basins(&basins.labels, &basins.attractors);
-        write_png(png_path, &base, &spec.grid, picture, title)?;
-    }
+    let summary = write_basins(&base, &spec, &basins, path, request.png.as_deref())?;
     out::line(format_args!(
         "{} cells of {} × {} in {:.2} s: {}; written to {} and {}",
         spec.grid.len(),
@@ -66,7 +87,114 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         started.elapsed().as_secs_f64(),
         summary.shares(),
         path.display(),
-        json_path.display()
+        path.with_extension("json").display()
+    ))
+}
+
+/// The scenario with the cells' stage lengths and the checked plane of a basins request.
+///
+/// # Errors
+/// Bad input (exit 2).
+pub(super) fn prepare(
+    scenario: &Scenario,
+    request: &Request,
+) -> Result<(Scenario, BasinSpec), Failure> {
+    let grid = request.plane.grid(scenario)?;
+    let base = request.lengths.apply(scenario)?;
+    let spec = BasinSpec::new(&base, grid).map_err(Failure::Input)?;
+    Ok((base, spec))
+}
+
+/// What a basin shard's header keeps of the request, for the merge to write the rest.
+#[derive(Debug, Serialize, Deserialize)]
+struct ShardRequest {
+    x: Axis,
+    y: Axis,
+    png: Option<PathBuf>,
+}
+
+/// What a basin picture's shards belong to: the geardyn version, the scenario, the grid.
+fn identity(base: &Scenario, spec: &BasinSpec) -> u64 {
+    maps::fnv1a(
+        format!(
+            "{}\n{}\n{:016x}",
+            env!("CARGO_PKG_VERSION"),
+            base.to_toml(),
+            spec.grid.hash()
+        )
+        .as_bytes(),
+    )
+}
+
+/// Writes a whole basin picture: `path` (CSV), `path.json` (the attractors) and the PNG if
+/// asked.
+fn write_basins(
+    base: &Scenario,
+    spec: &BasinSpec,
+    basins: &maps::Basins,
+    path: &Path,
+    png: Option<&Path>,
+) -> Result<Summary, Failure> {
+    files::write_atomic_with(path, |out| {
+        maps::basins_csv(&spec.grid, &basins.labels, &basins.attractors, out)
+    })
+    .map_err(Failure::input)?;
+    let summary = Summary::of(base, spec, basins);
+    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
+    out::write(&path.with_extension("json"), json.as_bytes())?;
+    if let Some(png_path) = png {
+        let title = format!(
+            "geardyn basins: {} × {} on the Poincaré section",
+            spec.grid.x.name, spec.grid.y.name
+        );
+        let picture = maps::paint_basins(&basins.labels, &basins.attractors);
+        write_png(png_path, base, &spec.grid, picture, title)?;
+    }
+    Ok(summary)
+}
+
+/// Writes the whole basin picture of the shards `merged` to `path` (and its JSON and PNG), as
+/// the picture without shards writes it: the probes resolved level by level.
+///
+/// # Errors
+/// Shards this geardyn cannot read back, an unwritable path.
+pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
+    let header = &merged.header;
+    let bad = |what: String| Failure::Input(format!("merge: {what}"));
+    let base =
+        Scenario::from_toml(&header.scenario, "the shards' scenario").map_err(Failure::input)?;
+    let request: ShardRequest = serde_json::from_value(header.request.clone()).map_err(|e| {
+        bad(format!(
+            "the shards' basins request does not read back: {e}"
+        ))
+    })?;
+    let grid = Grid::new(request.x, request.y).map_err(Failure::input)?;
+    let spec = BasinSpec::new(&base, grid).map_err(Failure::Input)?;
+    if format!("{:016x}", identity(&base, &spec)) != header.hash {
+        return Err(bad(format!(
+            "the shards' hash {} is not this geardyn's for their basins (made by geardyn {})",
+            header.hash, header.version
+        )));
+    }
+    let probes = merged
+        .rows
+        .iter()
+        .map(|(c, row)| Probe::parse(row).map(|p| (*c, p)))
+        .collect::<Result<Vec<_>, String>>()
+        .map_err(bad)?;
+    let basins = maps::basins_from_probes(&base, &spec, &probes).map_err(bad)?;
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        out::create_dir(parent)?;
+    }
+    let summary = write_basins(&base, &spec, &basins, path, request.png.as_deref())?;
+    Ok(format!(
+        "{} cells of {} × {}: {}; written to {} and {}",
+        spec.grid.len(),
+        spec.grid.x.name,
+        spec.grid.y.name,
+        summary.shares(),
+        path.display(),
+        path.with_extension("json").display()
     ))
 }
 

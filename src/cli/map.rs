@@ -3,12 +3,13 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::files;
 use crate::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
 use crate::scenario::{Key, Scenario};
 use crate::schema::{Shape, Value};
+use crate::shard::{self, Merged, Part};
 use crate::sweep::Start;
 
 use super::{Failure, Progress, out};
@@ -114,6 +115,10 @@ pub struct Request {
     /// Resume from the journal an interrupted map left beside FILE (FILE.journal).
     #[arg(long)]
     pub resume: bool,
+    /// Compute only shard I of N (cells u with u mod N = I − 1; rows with --start
+    /// continuation) into FILE, a shard file for `geardyn merge`.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Part>,
 }
 
 /// The stages of each cell of a map or a basin picture, as the command line gives them.
@@ -181,37 +186,52 @@ fn plane_key(flag: &str, name: &str) -> Result<Key, Failure> {
     Ok(key)
 }
 
-/// Runs the map and writes `path`, its `.json` and the PNG if asked.
+/// What a map shard's header keeps of the request, for the merge to write the rest.
+#[derive(Debug, Serialize, Deserialize)]
+struct ShardRequest {
+    x: Axis,
+    y: Axis,
+    start: Start,
+    png: Option<PathBuf>,
+    color: Colouring,
+}
+
+/// Runs the map (or its shard) and writes `path`, its `.json` and the PNG if asked.
 ///
 /// # Errors
 /// Bad input, a journal of another map, an unwritable path (exit 2).
 pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Failure> {
-    let grid = request.plane.grid(scenario)?;
-    let spec = MapSpec {
-        x: plane_key("x", &grid.x.name)?,
-        y: plane_key("y", &grid.y.name)?,
-        grid,
-        start: request.start,
-    };
-    let base = request.lengths.apply(scenario)?;
-    spec.check(&base).map_err(Failure::input)?;
+    let (base, spec) = prepare(scenario, request)?;
     let table = Table::of(&base, &spec.grid);
     let identity = identity(&base, &spec, &table);
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }
+    // A row walked by continuation is one unit; a cell otherwise.
+    let nx = spec.grid.x.steps;
+    let unit = |cell: usize| match spec.start {
+        Start::Equilibrium => cell,
+        Start::Continuation => cell / nx,
+    };
+    let part = request.shard;
+    let journal_identity = part.map_or(identity, |p| {
+        maps::fnv1a(format!("{identity:016x} {p}").as_bytes())
+    });
     let journal_path = Journal::path_for(path);
     let mut cells: Vec<Option<Cell>> = vec![None; spec.grid.len()];
     let (mut journal, resumed) = if request.resume {
-        Journal::resume(&journal_path, identity, &table, &mut cells).map_err(Failure::Input)?
+        Journal::resume(&journal_path, journal_identity, &table, &mut cells)
+            .map_err(Failure::Input)?
     } else {
-        let journal = Journal::create(&journal_path, identity)
+        let journal = Journal::create(&journal_path, journal_identity)
             .map_err(|e| Failure::Input(format!("cannot write {}: {e}", journal_path.display())))?;
         (journal, 0)
     };
     let started = std::time::Instant::now();
     let progress = Progress::new(Some("map"));
-    let done: Vec<bool> = cells.iter().map(Option::is_some).collect();
+    let done: Vec<bool> = (0..cells.len())
+        .map(|c| cells[c].is_some() || part.is_some_and(|p| !p.owns(unit(c))))
+        .collect();
     maps::map(&base, &spec, &|c| done[c], &progress, &mut |batch| {
         journal.append(&table, &batch)?;
         for (index, cell) in batch {
@@ -226,36 +246,190 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
         e => Failure::input(e),
     })?;
     drop(progress);
-    files::write_atomic_with(path, |out| table.write(&cells, out)).map_err(Failure::input)?;
-    let summary = Summary::of(&base, &spec, &cells);
-    let json_path = path.with_extension("json");
-    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
-    out::write(&json_path, json.as_bytes())?;
-    if let Some(png_path) = &request.png {
-        let title = format!(
-            "geardyn map: {} × {} coloured by {}",
-            spec.grid.x.name, spec.grid.y.name, request.color
-        );
-        let picture = maps::paint(&cells, request.color, table.length_unit);
-        write_png(png_path, &base, &spec.grid, picture, title)?;
-    }
+    let elapsed = started.elapsed().as_secs_f64();
+    let from_journal = if resumed > 0 {
+        format!(" ({resumed} from the journal)")
+    } else {
+        String::new()
+    };
+    let written = match part {
+        Some(part) => {
+            let units = match spec.start {
+                Start::Equilibrium => spec.grid.len(),
+                Start::Continuation => spec.grid.y.steps,
+            };
+            let request = ShardRequest {
+                x: spec.grid.x.clone(),
+                y: spec.grid.y.clone(),
+                start: spec.start,
+                png: request.png.clone(),
+                color: request.color,
+            };
+            let header = shard::Header::new(
+                "map",
+                part,
+                identity,
+                units,
+                table.header(),
+                base.to_toml(),
+                serde_json::to_value(&request).map_err(anyhow::Error::from)?,
+            );
+            // Each cell's line under its unit (a row's cells in order under the row's).
+            let rows: Vec<(usize, String)> = cells
+                .iter()
+                .enumerate()
+                .filter_map(|(c, cell)| Some((unit(c), table.row(c, cell.as_ref()?))))
+                .collect();
+            shard::write(path, &header, &rows).map_err(Failure::input)?;
+            format!(
+                "shard {part}: {} of {} cells of {} × {} in {elapsed:.2} s{from_journal}; written to {}",
+                rows.len(),
+                spec.grid.len(),
+                spec.grid.x.name,
+                spec.grid.y.name,
+                path.display()
+            )
+        }
+        None => {
+            let summary = write_map(
+                &base,
+                &spec,
+                &table,
+                &cells,
+                path,
+                request.png.as_deref(),
+                request.color,
+            )?;
+            format!(
+                "{} cells of {} × {} in {elapsed:.2} s{from_journal}: {}; written to {} and {}",
+                spec.grid.len(),
+                spec.grid.x.name,
+                spec.grid.y.name,
+                summary.shares(),
+                path.display(),
+                path.with_extension("json").display()
+            )
+        }
+    };
     journal
         .remove()
         .map_err(|e| Failure::Input(format!("cannot remove {}: {e}", journal_path.display())))?;
-    out::line(format_args!(
-        "{} cells of {} × {} in {:.2} s{}: {}; written to {} and {}",
+    out::line(format_args!("{written}"))
+}
+
+/// The scenario with the cells' stage lengths and the checked plane of a map request.
+///
+/// # Errors
+/// Bad input (exit 2).
+pub(super) fn prepare(
+    scenario: &Scenario,
+    request: &Request,
+) -> Result<(Scenario, MapSpec), Failure> {
+    let grid = request.plane.grid(scenario)?;
+    let spec = MapSpec {
+        x: plane_key("x", &grid.x.name)?,
+        y: plane_key("y", &grid.y.name)?,
+        grid,
+        start: request.start,
+    };
+    let base = request.lengths.apply(scenario)?;
+    spec.check(&base).map_err(Failure::input)?;
+    Ok((base, spec))
+}
+
+/// Writes a whole map: `path` (CSV), `path.json` (summary) and the PNG if asked.
+fn write_map(
+    base: &Scenario,
+    spec: &MapSpec,
+    table: &Table,
+    cells: &[Option<Cell>],
+    path: &Path,
+    png: Option<&Path>,
+    color: Colouring,
+) -> Result<Summary, Failure> {
+    files::write_atomic_with(path, |out| table.write(cells, out)).map_err(Failure::input)?;
+    let summary = Summary::of(base, spec, cells);
+    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
+    out::write(&path.with_extension("json"), json.as_bytes())?;
+    if let Some(png_path) = png {
+        let title = format!(
+            "geardyn map: {} × {} coloured by {}",
+            spec.grid.x.name, spec.grid.y.name, color
+        );
+        let picture = maps::paint(cells, color, table.length_unit);
+        write_png(png_path, base, &spec.grid, picture, title)?;
+    }
+    Ok(summary)
+}
+
+/// Writes the whole map of the shards `merged` to `path` (and its JSON and PNG), as the map
+/// without shards writes it.
+///
+/// # Errors
+/// Shards this geardyn cannot read back (another version's columns), an unwritable path.
+pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
+    let header = &merged.header;
+    let bad = |what: String| Failure::Input(format!("merge: {what}"));
+    let base =
+        Scenario::from_toml(&header.scenario, "the shards' scenario").map_err(Failure::input)?;
+    let request: ShardRequest = serde_json::from_value(header.request.clone())
+        .map_err(|e| bad(format!("the shards' map request does not read back: {e}")))?;
+    let spec = MapSpec {
+        x: plane_key("x", &request.x.name)?,
+        y: plane_key("y", &request.y.name)?,
+        grid: Grid::new(request.x, request.y).map_err(Failure::input)?,
+        start: request.start,
+    };
+    let color = request.color;
+    let table = Table::of(&base, &spec.grid);
+    if format!("{:016x}", identity(&base, &spec, &table)) != header.hash {
+        return Err(bad(format!(
+            "the shards' hash {} is not this geardyn's for their map (made by geardyn {})",
+            header.hash, header.version
+        )));
+    }
+    // A unit is a cell, or with continuation a row whose cells follow in order.
+    let nx = spec.grid.x.steps;
+    let mut cells: Vec<Option<Cell>> = vec![None; spec.grid.len()];
+    let mut previous: Option<(usize, usize)> = None;
+    for (unit, row) in &merged.rows {
+        let index = match (spec.start, previous) {
+            (Start::Equilibrium, _) => *unit,
+            (Start::Continuation, Some((last, index))) if last == *unit => index + 1,
+            (Start::Continuation, _) => unit * nx,
+        };
+        previous = Some((*unit, index));
+        let cell = table
+            .parse(row)
+            .map_err(|e| bad(format!("cell {index}: {e}")))?;
+        let slot = cells
+            .get_mut(index)
+            .ok_or_else(|| bad(format!("unit {unit} has more cells than a row")))?;
+        *slot = Some(cell);
+    }
+    if let Some(missing) = cells.iter().position(Option::is_none) {
+        return Err(bad(format!("cell {missing} is in no shard")));
+    }
+    if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        out::create_dir(parent)?;
+    }
+    let summary = write_map(
+        &base,
+        &spec,
+        &table,
+        &cells,
+        path,
+        request.png.as_deref(),
+        color,
+    )?;
+    Ok(format!(
+        "{} cells of {} × {}: {}; written to {} and {}",
         spec.grid.len(),
         spec.grid.x.name,
         spec.grid.y.name,
-        started.elapsed().as_secs_f64(),
-        if resumed > 0 {
-            format!(" ({resumed} from the journal)")
-        } else {
-            String::new()
-        },
         summary.shares(),
         path.display(),
-        json_path.display()
+        path.with_extension("json").display()
     ))
 }
 

@@ -9,8 +9,10 @@ mod basins;
 mod continuation;
 mod info;
 mod map;
+mod merge;
 mod out;
 mod run;
+mod slurm;
 pub mod sweep;
 
 use std::io::IsTerminal;
@@ -82,6 +84,23 @@ pub enum Command {
         /// Output CSV file (the attractors go to the same name with .json).
         #[arg(long)]
         out: PathBuf,
+    },
+    /// Put the shards of a map, sweep or basin picture together (`--shard I/N` runs):
+    /// byte for byte the files of the same run without shards.
+    Merge {
+        /// The shard files, in any order.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// The whole output (CSV; a map or basin picture also writes its .json, and its PNG
+        /// if the shards were asked for one).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Run a map, sweep or basin picture on a Slurm cluster: a job array of shards and a
+    /// merge job after it (afterok); writes the sbatch scripts, or submits them with --submit.
+    Slurm {
+        #[command(subcommand)]
+        study: slurm::Study,
     },
     /// Derived quantities, natural frequencies and the α series.
     Info {
@@ -220,6 +239,8 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             request,
             out,
         }) => basins::run(&input.scenario()?, &request, &out),
+        Some(Command::Merge { files, out }) => merge::run(&files, &out),
+        Some(Command::Slurm { study }) => slurm::run(&study),
         Some(Command::Info { input, json, keys }) => {
             if keys {
                 info::keys()

@@ -16,6 +16,7 @@ use crate::analysis::Classification;
 use crate::model::{Coefficients, build};
 use crate::scenario::{Key, Scenario};
 use crate::schema::Value;
+use crate::shard::Part;
 use crate::simulation::{Monitor, RunError, Session, strobe_steps};
 
 use crate::ensemble::{Batch, Ensemble, LANES, lock_step, with_trains};
@@ -142,13 +143,72 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
 }
 
-/// What a cell's integration found, before it is matched to the attractors.
-#[derive(Debug, Clone)]
-enum Probe {
+/// What a cell's integration found, before it is matched to the attractors (what a shard of
+/// a basin picture keeps of each of its cells).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Probe {
     /// It came onto known attractor `id` during the transient.
     Known(usize),
     /// It ran its stages: classification and the record window's Poincaré points.
     Settled(Classification, Vec<Vec<f64>>),
+}
+
+impl Probe {
+    /// One line: `known,ID`, or `settled,LABEL,DIMENSION,` and the points' values (shortest
+    /// round-trip numbers, so [`Self::parse`] gives the probe back exactly).
+    #[must_use]
+    pub fn row(&self) -> String {
+        match self {
+            Self::Known(id) => format!("known,{id}"),
+            Self::Settled(kind, points) => {
+                let dimension = points.first().map_or(0, Vec::len);
+                let mut row = format!("settled,{},{dimension}", kind.label());
+                for v in points.iter().flatten() {
+                    row.push(',');
+                    row.push_str(&crate::schema::short_number(*v));
+                }
+                row
+            }
+        }
+    }
+
+    /// The probe of a [`Self::row`].
+    ///
+    /// # Errors
+    /// A row that is not one, said.
+    pub fn parse(row: &str) -> Result<Self, String> {
+        let mut fields = row.split(',');
+        let bad = || format!("`{row}` is not a basin probe");
+        match fields.next() {
+            Some("known") => fields
+                .next()
+                .and_then(|id| id.parse().ok())
+                .map(Self::Known)
+                .ok_or_else(bad),
+            Some("settled") => {
+                let kind = fields
+                    .next()
+                    .and_then(Classification::from_label)
+                    .ok_or_else(bad)?;
+                let dimension: usize =
+                    fields.next().and_then(|d| d.parse().ok()).ok_or_else(bad)?;
+                let values = fields
+                    .map(|v| v.parse::<f64>().map_err(|_| bad()))
+                    .collect::<Result<Vec<_>, _>>()?;
+                if dimension == 0 && !values.is_empty()
+                    || dimension > 0 && !values.len().is_multiple_of(dimension)
+                {
+                    return Err(bad());
+                }
+                let points = values
+                    .chunks(dimension.max(1))
+                    .map(<[f64]>::to_vec)
+                    .collect();
+                Ok(Self::Settled(kind, points))
+            }
+            _ => Err(bad()),
+        }
+    }
 }
 
 /// Basins of the attractors of one scenario.
@@ -201,22 +261,21 @@ impl Basins {
     }
 
     /// Resolves a batch of probes in order: matches each to the attractors or adds one.
-    fn resolve(
-        &mut self,
-        batch: Vec<(usize, Probe)>,
-        stability: &Stability,
-    ) -> Vec<(usize, Label)> {
+    fn resolve(&mut self, batch: &[(usize, Probe)], stability: &Stability) -> Vec<(usize, Label)> {
         batch
-            .into_iter()
+            .iter()
             .map(|(index, probe)| {
-                let label = match probe {
-                    Probe::Known(id) => Label::Attractor(id),
-                    Probe::Settled(Classification::Diverged, _) => Label::Diverged,
-                    Probe::Settled(Classification::Aperiodic, _) => Label::Unsettled,
-                    Probe::Settled(kind, points) => self
-                        .identify(kind, points, stability)
-                        .map_or(Label::Unsettled, Label::Attractor),
-                };
+                let (index, label) = (
+                    *index,
+                    match probe {
+                        Probe::Known(id) => Label::Attractor(*id),
+                        Probe::Settled(Classification::Diverged, _) => Label::Diverged,
+                        Probe::Settled(Classification::Aperiodic, _) => Label::Unsettled,
+                        Probe::Settled(kind, points) => self
+                            .identify(*kind, points, stability)
+                            .map_or(Label::Unsettled, Label::Attractor),
+                    },
+                );
                 if let Label::Attractor(id) = label {
                     self.attractors[id - 1].cells += 1;
                 }
@@ -231,7 +290,7 @@ impl Basins {
     fn identify(
         &mut self,
         kind: Classification,
-        points: Vec<Vec<f64>>,
+        points: &[Vec<f64>],
         stability: &Stability,
     ) -> Option<usize> {
         let last = points.last().cloned().unwrap_or_default();
@@ -243,7 +302,7 @@ impl Basins {
                 .map(|a| a.id)
                 .ok_or_else(|| points[points.len().saturating_sub(period)..].to_vec()),
             _ => {
-                let (lo, hi) = bounding_box(&points);
+                let (lo, hi) = bounding_box(points);
                 match self.attractors.iter_mut().find(|a| {
                     a.classification == kind
                         && a.region
@@ -287,7 +346,7 @@ impl Basins {
             }
         }
         let id = self.attractors.len() + 1;
-        let region = (kind.period().is_none()).then(|| bounding_box(&points));
+        let region = (kind.period().is_none()).then(|| bounding_box(points));
         self.attractors.push(Attractor {
             id,
             classification: kind,
@@ -332,63 +391,184 @@ pub fn basins(
     monitor: &dyn Monitor,
     sink: &mut BasinSink<'_>,
 ) -> Result<Basins, MapError> {
-    let coefficients = Coefficients::new(&base.params);
-    let equilibrium = build(&coefficients).equilibrium();
-    let per_strobe = strobe_steps(&coefficients, &base.run, base.run.strobe);
-    let transient_strobes =
-        u64::from(base.run.transient_periods) * u64::from(base.run.steps_per_period) / per_strobe;
-    // After the strobe-by-strobe transient, the stages go on from where it ended.
-    let rest = base.with(&[(Key::named("transient_periods")?, Value::Integer(0))])?;
+    walk(base, spec, None, monitor, &mut |_, labels, attractors| {
+        sink(labels, attractors);
+    })
+}
+
+/// The probes of shard `part` of the basins of `base` over `spec`: the cells of the finest
+/// level that are the shard's, and of the coarser levels (which every shard computes whole,
+/// a quarter of the cells, for the attractors the finest level's cells settle on early) those
+/// that are the shard's. [`basins_from_probes`] of every shard's probes is [`basins`].
+///
+/// Returns `None` when the monitor cancelled.
+///
+/// # Errors
+/// An invalid scenario.
+pub fn basin_probes(
+    base: &Scenario,
+    spec: &BasinSpec,
+    part: Part,
+    monitor: &dyn Monitor,
+) -> Result<Option<Vec<(usize, Probe)>>, MapError> {
+    let mut kept = Vec::new();
+    walk(base, spec, Some(part), monitor, &mut |probes, _, _| {
+        kept.extend(probes.iter().filter(|(c, _)| part.owns(*c)).cloned());
+    })?;
+    kept.sort_by_key(|(c, _)| *c);
+    Ok((kept.len() == part.share(spec.grid.len())).then_some(kept))
+}
+
+/// The basins of `base` over `spec` from the probes of every cell (the shards' together):
+/// resolved level by level, cells in order, as [`basins`] resolves them.
+///
+/// # Errors
+/// An invalid scenario; a cell without its probe.
+pub fn basins_from_probes(
+    base: &Scenario,
+    spec: &BasinSpec,
+    probes: &[(usize, Probe)],
+) -> Result<Basins, String> {
     let grid = &spec.grid;
-    let mut result = Basins {
-        labels: vec![None; grid.len()],
-        attractors: Vec::new(),
-        saddles: Vec::new(),
-    };
-    let stability = Stability {
-        flow: crate::orbits::flow_of_scenario(base),
-        strobe_steps: per_strobe,
-        excitation_steps: strobe_steps(&coefficients, &base.run, crate::analysis::Strobe::Common),
-    };
-    let mut tracker = Tracker::new(monitor, 0, grid.len());
+    let mut by_cell: Vec<Option<&Probe>> = vec![None; grid.len()];
+    for (cell, probe) in probes {
+        if let Some(slot) = by_cell.get_mut(*cell) {
+            *slot = Some(probe);
+        }
+    }
+    let context = Context::new(base).map_err(|e| e.to_string())?;
+    let mut result = Basins::empty(grid.len());
     for level in grid.coarse_to_fine() {
-        let known: Vec<Attractor> = result.attractors.clone();
-        // Cells run [`LANES`] at a time: the transient in one ensemble, the stages of those
-        // that did not settle early in another.
-        let probe = |cells: &Vec<usize>| -> Result<Vec<(usize, Probe)>, RunError> {
-            let starts: Vec<Vec<f64>> = cells
-                .iter()
-                .map(|&index| spec.initial_state(&equilibrium, index))
-                .collect();
-            let scenarios = vec![base.clone(); cells.len()];
-            let approach = Approach {
-                scenarios: &scenarios,
-                starts: &starts,
-                per_strobe,
-                strobes: transient_strobes,
-                known: &known,
-            };
-            let (mut probes, ends, index) = match with_trains(&scenarios, approach).flatten() {
-                Some(walked) => walked,
-                None => approach.walk(&mut Sessions::new(base, &starts)?),
-            };
-            let open: Vec<usize> = (0..cells.len()).filter(|&k| probes[k].is_none()).collect();
-            let open_ends: Vec<Vec<f64>> = open.iter().map(|&k| ends[k].clone()).collect();
-            let rests = vec![rest.clone(); open.len()];
-            let settled = settle_batch(&rests, Some((&open_ends, index)))?;
-            for (k, s) in open.into_iter().zip(settled) {
-                probes[k] = Some(Probe::Settled(s.cell.classification, s.strobes));
-            }
-            Ok(cells
-                .iter()
-                .copied()
-                .zip(probes.into_iter().flatten())
-                .collect())
+        let batch = level
+            .into_iter()
+            .map(|c| {
+                by_cell[c]
+                    .map(|p| (c, p.clone()))
+                    .ok_or_else(|| format!("cell {c} has no probe"))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        result.resolve(&batch, &context.stability);
+    }
+    Ok(result)
+}
+
+/// What every cell of one scenario's basins shares.
+struct Context {
+    equilibrium: Vec<f64>,
+    per_strobe: u64,
+    transient_strobes: u64,
+    /// The scenario without its transient: the stages after the strobe-by-strobe transient.
+    rest: Scenario,
+    stability: Stability,
+}
+
+impl Context {
+    fn new(base: &Scenario) -> Result<Self, MapError> {
+        let coefficients = Coefficients::new(&base.params);
+        let per_strobe = strobe_steps(&coefficients, &base.run, base.run.strobe);
+        Ok(Self {
+            equilibrium: build(&coefficients).equilibrium(),
+            per_strobe,
+            transient_strobes: u64::from(base.run.transient_periods)
+                * u64::from(base.run.steps_per_period)
+                / per_strobe,
+            rest: base.with(&[(Key::named("transient_periods")?, Value::Integer(0))])?,
+            stability: Stability {
+                flow: crate::orbits::flow_of_scenario(base),
+                strobe_steps: per_strobe,
+                excitation_steps: strobe_steps(
+                    &coefficients,
+                    &base.run,
+                    crate::analysis::Strobe::Common,
+                ),
+            },
+        })
+    }
+
+    /// Probes `cells` ([`LANES`] at most): the transient in one ensemble, the stages of those
+    /// that did not settle early on a `known` attractor in another.
+    fn probe(
+        &self,
+        base: &Scenario,
+        spec: &BasinSpec,
+        cells: &[usize],
+        known: &[Attractor],
+    ) -> Result<Vec<(usize, Probe)>, RunError> {
+        let starts: Vec<Vec<f64>> = cells
+            .iter()
+            .map(|&index| spec.initial_state(&self.equilibrium, index))
+            .collect();
+        let scenarios = vec![base.clone(); cells.len()];
+        let approach = Approach {
+            scenarios: &scenarios,
+            starts: &starts,
+            per_strobe: self.per_strobe,
+            strobes: self.transient_strobes,
+            known,
         };
+        let (mut probes, ends, index) = match with_trains(&scenarios, approach).flatten() {
+            Some(walked) => walked,
+            None => approach.walk(&mut Sessions::new(base, &starts)?),
+        };
+        let open: Vec<usize> = (0..cells.len()).filter(|&k| probes[k].is_none()).collect();
+        let open_ends: Vec<Vec<f64>> = open.iter().map(|&k| ends[k].clone()).collect();
+        let rests = vec![self.rest.clone(); open.len()];
+        let settled = settle_batch(&rests, Some((&open_ends, index)))?;
+        for (k, s) in open.into_iter().zip(settled) {
+            probes[k] = Some(Probe::Settled(s.cell.classification, s.strobes));
+        }
+        Ok(cells
+            .iter()
+            .copied()
+            .zip(probes.into_iter().flatten())
+            .collect())
+    }
+}
+
+impl Basins {
+    fn empty(cells: usize) -> Self {
+        Self {
+            labels: vec![None; cells],
+            attractors: Vec::new(),
+            saddles: Vec::new(),
+        }
+    }
+}
+
+/// Sees each batch's probes, its labels (none when not resolved) and the attractors so far.
+type WalkSink<'a> = dyn FnMut(&[(usize, Probe)], &[(usize, Label)], &[Attractor]) + 'a;
+
+/// Probes and resolves the levels coarse to fine; with a `part`, only the shard's cells of
+/// the finest level, which are then not resolved. `sink` sees each batch's probes and labels.
+fn walk(
+    base: &Scenario,
+    spec: &BasinSpec,
+    part: Option<Part>,
+    monitor: &dyn Monitor,
+    sink: &mut WalkSink<'_>,
+) -> Result<Basins, MapError> {
+    let context = Context::new(base)?;
+    let grid = &spec.grid;
+    let mut result = Basins::empty(grid.len());
+    let mut levels = grid.coarse_to_fine();
+    if let (Some(part), Some(finest)) = (part, levels.last_mut()) {
+        finest.retain(|&c| part.owns(c));
+    }
+    let total = levels.iter().map(Vec::len).sum();
+    let finest = levels.len().saturating_sub(1);
+    let mut tracker = Tracker::new(monitor, 0, total);
+    for (level_number, level) in levels.into_iter().enumerate() {
+        let known: Vec<Attractor> = result.attractors.clone();
+        let resolve = part.is_none() || level_number < finest;
         let batches: Vec<Vec<usize>> = level.chunks(LANES).map(<[usize]>::to_vec).collect();
+        let probe = |cells: &Vec<usize>| context.probe(base, spec, cells, &known);
         let finished = driver::compute(&batches, LANES, probe, &mut tracker, &mut |batch| {
-            let labels = result.resolve(batch, &stability);
-            sink(&labels, &result.attractors);
+            let labels = if resolve {
+                result.resolve(&batch, &context.stability)
+            } else {
+                Vec::new()
+            };
+            sink(&batch, &labels, &result.attractors);
             Ok(())
         })?;
         if !finished {
@@ -567,4 +747,47 @@ pub fn basins_csv(
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A shard keeps each probe as a line; the merge reads the same probe back, bit for bit.
+    #[test]
+    fn a_probe_reads_back_from_its_row() {
+        let kinds = [
+            Classification::Periodic { period: 3 },
+            Classification::QuasiPeriodic,
+            Classification::Aperiodic,
+            Classification::Chaotic,
+            Classification::Diverged,
+        ];
+        for kind in kinds {
+            assert_eq!(Classification::from_label(&kind.label()), Some(kind));
+            let points = vec![
+                vec![0.1 + 0.2, -1e-17, 3.5e12],
+                vec![f64::MIN_POSITIVE, -0.0, 7.0],
+            ];
+            for probe in [
+                Probe::Settled(kind, points),
+                Probe::Settled(kind, vec![]),
+                Probe::Known(4),
+            ] {
+                let back = Probe::parse(&probe.row()).expect("reads back");
+                assert_eq!(back.row(), probe.row());
+                assert_eq!(back, probe);
+            }
+        }
+        for bad in [
+            "",
+            "known",
+            "known,x",
+            "settled,period-0,1,2",
+            "settled,chaotic,2,1",
+            "other,1",
+        ] {
+            assert!(Probe::parse(bad).is_err(), "{bad}");
+        }
+    }
 }

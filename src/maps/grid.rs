@@ -1,14 +1,14 @@
 //! The grid of a regime map or a basin picture: two evenly spaced axes, cells numbered row by
 //! row (`index = j·nx + i`, `i` along x, `j` along y), visited coarse to fine.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Most cells of one grid (4096 × 4096): a cell keeps about 64 bytes, so a full grid stays
 /// near 1 GB; a map of a million cells well under 200 MB.
 pub const MAX_CELLS: usize = 1 << 24;
 
 /// One axis: `steps` values from `from` to `to` inclusive.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Axis {
     /// What varies: a scenario key (a map) or a state coordinate (basins).
     pub name: String,

@@ -17,7 +17,10 @@ mod picture;
 mod regime;
 mod table;
 
-pub use basins::{Attractor, BasinSink, BasinSpec, Basins, Label, basins, basins_csv, state_names};
+pub use basins::{
+    Attractor, BasinSink, BasinSpec, Basins, Label, Probe, basin_probes, basins, basins_csv,
+    basins_from_probes, state_names,
+};
 pub use batch::settle_batch;
 pub use cell::{Cell, Settled, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};

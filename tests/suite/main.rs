@@ -16,6 +16,8 @@ mod presets;
 mod properties;
 mod scenario;
 mod schema;
+mod shards;
+mod slurm;
 mod software_renderer;
 mod solver_accuracy;
 mod ui_app;
