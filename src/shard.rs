@@ -154,6 +154,46 @@ pub struct Merged {
     pub rows: Vec<(usize, String)>,
 }
 
+impl Merged {
+    /// The shards' scenario.
+    ///
+    /// # Errors
+    /// A scenario this geardyn does not read.
+    pub fn scenario(&self) -> Result<crate::scenario::Scenario, String> {
+        crate::scenario::Scenario::from_toml(&self.header.scenario, "the shards' scenario")
+            .map_err(|e| e.to_string())
+    }
+
+    /// The shards' request, as the study wrote it.
+    ///
+    /// # Errors
+    /// A request of another shape (another version's).
+    pub fn request<T: serde::de::DeserializeOwned>(&self) -> Result<T, String> {
+        serde_json::from_value(self.header.request.clone()).map_err(|e| {
+            format!(
+                "the shards' {} request does not read back: {e}",
+                self.header.kind
+            )
+        })
+    }
+
+    /// Checks that `hash`, this geardyn's hash of the study the shards describe, is theirs.
+    ///
+    /// # Errors
+    /// Another hash: the shards were made by a geardyn that hashes (writes) them otherwise.
+    pub fn check_hash(&self, hash: u64) -> Result<(), String> {
+        let h = &self.header;
+        if format!("{hash:016x}") == h.hash {
+            Ok(())
+        } else {
+            Err(format!(
+                "the shards' hash {} is not this geardyn's for their {} (made by geardyn {})",
+                h.hash, h.kind, h.version
+            ))
+        }
+    }
+}
+
 /// Reads shard files and checks that they are the whole of one study.
 ///
 /// # Errors

@@ -10,7 +10,7 @@ use crate::maps::{self, Axis, BasinSpec, Grid, Label, Probe};
 use crate::scenario::Scenario;
 use crate::shard::{self, Merged, Part};
 
-use super::map::{CellLengths, Plane, write_png};
+use super::map::{CellLengths, Plane, write_png, written};
 use super::{Failure, Progress, out};
 
 /// What the command line asks a basin picture for.
@@ -79,16 +79,8 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     let basins = maps::basins(&base, &spec, &progress, &mut |_, _| {}).map_err(Failure::input)?;
     drop(progress);
     let summary = write_basins(&base, &spec, &basins, path, request.png.as_deref())?;
-    out::line(format_args!(
-        "{} cells of {} × {} in {:.2} s: {}; written to {} and {}",
-        spec.grid.len(),
-        spec.grid.x.name,
-        spec.grid.y.name,
-        started.elapsed().as_secs_f64(),
-        summary.shares(),
-        path.display(),
-        path.with_extension("json").display()
-    ))
+    let timing = format!(" in {:.2} s", started.elapsed().as_secs_f64());
+    out::line(written(&spec.grid, &timing, &summary.shares(), path))
 }
 
 /// The scenario with the cells' stage lengths and the checked plane of a basins request.
@@ -159,23 +151,12 @@ fn write_basins(
 /// # Errors
 /// Shards this geardyn cannot read back, an unwritable path.
 pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
-    let header = &merged.header;
     let bad = |what: String| Failure::Input(format!("merge: {what}"));
-    let base =
-        Scenario::from_toml(&header.scenario, "the shards' scenario").map_err(Failure::input)?;
-    let request: ShardRequest = serde_json::from_value(header.request.clone()).map_err(|e| {
-        bad(format!(
-            "the shards' basins request does not read back: {e}"
-        ))
-    })?;
+    let base = merged.scenario().map_err(bad)?;
+    let request: ShardRequest = merged.request().map_err(bad)?;
     let grid = Grid::new(request.x, request.y).map_err(Failure::input)?;
     let spec = BasinSpec::new(&base, grid).map_err(Failure::Input)?;
-    if format!("{:016x}", identity(&base, &spec)) != header.hash {
-        return Err(bad(format!(
-            "the shards' hash {} is not this geardyn's for their basins (made by geardyn {})",
-            header.hash, header.version
-        )));
-    }
+    merged.check_hash(identity(&base, &spec)).map_err(bad)?;
     let probes = merged
         .rows
         .iter()
@@ -187,15 +168,7 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
         out::create_dir(parent)?;
     }
     let summary = write_basins(&base, &spec, &basins, path, request.png.as_deref())?;
-    Ok(format!(
-        "{} cells of {} × {}: {}; written to {} and {}",
-        spec.grid.len(),
-        spec.grid.x.name,
-        spec.grid.y.name,
-        summary.shares(),
-        path.display(),
-        path.with_extension("json").display()
-    ))
+    Ok(written(&spec.grid, "", &summary.shares(), path))
 }
 
 /// One attractor in `FILE.json`.

@@ -300,14 +300,11 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
                 request.png.as_deref(),
                 request.color,
             )?;
-            format!(
-                "{} cells of {} × {} in {elapsed:.2} s{from_journal}: {}; written to {} and {}",
-                spec.grid.len(),
-                spec.grid.x.name,
-                spec.grid.y.name,
-                summary.shares(),
-                path.display(),
-                path.with_extension("json").display()
+            written(
+                &spec.grid,
+                &format!(" in {elapsed:.2} s{from_journal}"),
+                &summary.shares(),
+                path,
             )
         }
     };
@@ -368,26 +365,19 @@ fn write_map(
 /// # Errors
 /// Shards this geardyn cannot read back (another version's columns), an unwritable path.
 pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
-    let header = &merged.header;
     let bad = |what: String| Failure::Input(format!("merge: {what}"));
-    let base =
-        Scenario::from_toml(&header.scenario, "the shards' scenario").map_err(Failure::input)?;
-    let request: ShardRequest = serde_json::from_value(header.request.clone())
-        .map_err(|e| bad(format!("the shards' map request does not read back: {e}")))?;
+    let base = merged.scenario().map_err(bad)?;
+    let request: ShardRequest = merged.request().map_err(bad)?;
     let spec = MapSpec {
         x: plane_key("x", &request.x.name)?,
         y: plane_key("y", &request.y.name)?,
         grid: Grid::new(request.x, request.y).map_err(Failure::input)?,
         start: request.start,
     };
-    let color = request.color;
     let table = Table::of(&base, &spec.grid);
-    if format!("{:016x}", identity(&base, &spec, &table)) != header.hash {
-        return Err(bad(format!(
-            "the shards' hash {} is not this geardyn's for their map (made by geardyn {})",
-            header.hash, header.version
-        )));
-    }
+    merged
+        .check_hash(identity(&base, &spec, &table))
+        .map_err(bad)?;
     // A unit is a cell, or with continuation a row whose cells follow in order.
     let nx = spec.grid.x.steps;
     let mut cells: Vec<Option<Cell>> = vec![None; spec.grid.len()];
@@ -420,17 +410,22 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
         &cells,
         path,
         request.png.as_deref(),
-        color,
+        request.color,
     )?;
-    Ok(format!(
-        "{} cells of {} × {}: {}; written to {} and {}",
-        spec.grid.len(),
-        spec.grid.x.name,
-        spec.grid.y.name,
-        summary.shares(),
+    Ok(written(&spec.grid, "", &summary.shares(), path))
+}
+
+/// What a whole map or basin picture says it wrote: "N cells of X × Y{timing}: SHARES;
+/// written to FILE and FILE.json".
+pub(super) fn written(grid: &Grid, timing: &str, shares: &str, path: &Path) -> String {
+    format!(
+        "{} cells of {} × {}{timing}: {shares}; written to {} and {}",
+        grid.len(),
+        grid.x.name,
+        grid.y.name,
         path.display(),
         path.with_extension("json").display()
-    ))
+    )
 }
 
 /// What a journal belongs to: the geardyn version, the scenario, the grid, the start and
