@@ -464,3 +464,34 @@ pub fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<
     });
     csv_rows(&headers, rows)
 }
+
+/// An RGBA image (`width` × `height`, 8 bits a channel, rows top down) as a PNG with text
+/// chunks: `Software` (the geardyn version) and `text`'s (e.g. `Title`, `Scenario`: what made
+/// it, so a figure in a report says how to make it again).
+///
+/// # Errors
+/// The encoder's (pixels of the wrong size).
+pub fn png_with_text(
+    width: usize,
+    height: usize,
+    rgba: &[u8],
+    text: &[(&str, String)],
+) -> Result<Vec<u8>, png::EncodingError> {
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = png::Encoder::new(&mut bytes, width as u32, height as u32);
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.add_itxt_chunk(
+            "Software".into(),
+            format!("geardyn {}", env!("CARGO_PKG_VERSION")),
+        )?;
+        for (key, value) in text {
+            encoder.add_itxt_chunk((*key).to_string(), value.clone())?;
+        }
+        let mut writer = encoder.write_header()?;
+        writer.write_image_data(rgba)?;
+        writer.finish()?;
+    }
+    Ok(bytes)
+}

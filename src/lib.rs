@@ -12,6 +12,7 @@ pub mod cli;
 pub mod ensemble;
 pub mod export;
 pub mod files;
+pub mod lessons;
 pub mod maps;
 pub mod model;
 pub mod orbits;

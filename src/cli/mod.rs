@@ -139,6 +139,29 @@ pub struct GuiArgs {
     /// bifurcation).
     #[arg(long, value_parser = out::choice::<crate::ui::PanelId>())]
     pub panel: Option<crate::ui::PanelId>,
+    /// Window size in points, WIDTHxHEIGHT (default 1280x820; a projector: 1920x1080).
+    #[arg(long, value_parser = window_size)]
+    pub size: Option<[f32; 2]>,
+    /// Open in presentation mode (large fonts, thick lines, light theme).
+    #[arg(long)]
+    pub presentation: bool,
+    /// Open with a shipped lesson (coupling, route-to-chaos, idle-rattle).
+    #[arg(long)]
+    pub lesson: Option<String>,
+}
+
+/// `WIDTHxHEIGHT` in points, each 400 to 8192.
+fn window_size(text: &str) -> Result<[f32; 2], String> {
+    let bad =
+        || format!("--size {text}: expected WIDTHxHEIGHT with each in [400, 8192], e.g. 1920x1080");
+    let (w, h) = text.split_once('x').ok_or_else(bad)?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<f32>()
+            .ok()
+            .filter(|v| (400.0..=8192.0).contains(v))
+    };
+    Ok([parse(w).ok_or_else(bad)?, parse(h).ok_or_else(bad)?])
 }
 
 /// Where the scenario comes from.
@@ -260,6 +283,9 @@ impl From<GuiArgs> for crate::ui::Launch {
             frames: args.frames,
             settings: args.settings,
             panel: args.panel,
+            size: args.size,
+            presentation: args.presentation,
+            lesson: args.lesson,
         }
     }
 }

@@ -10,8 +10,9 @@ use crate::simulation;
 
 use super::{Failure, Progress, out};
 
-/// Integrates `scenario` and writes `history.csv`, `poincare.csv`, `spectrum.csv` and
-/// `summary.json` into `dir`.
+/// Integrates `scenario` and writes `history.csv`, `poincare.csv`, `spectrum.csv`,
+/// `summary.json` and `scenario.toml` (the scenario itself: `geardyn run --params
+/// DIR/scenario.toml` reproduces the run) into `dir`.
 ///
 /// # Errors
 /// Bad input or an unwritable directory (exit 2); a diverged run (exit 3, files written).
@@ -22,6 +23,7 @@ pub fn run(scenario: &Scenario, dir: &Path) -> Result<(), Failure> {
     for (name, bytes) in export::report_csvs(&report, units) {
         out::write(&dir.join(name), &bytes)?;
     }
+    out::write(&dir.join("scenario.toml"), scenario.to_toml().as_bytes())?;
     let summary = export::summary(&report, units);
     let json = serde_json::to_string_pretty(&summary).context("summary")?;
     out::write(&dir.join("summary.json"), json.as_bytes())?;

@@ -33,29 +33,13 @@ pub fn png(
             }
         }
     }
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = png::Encoder::new(&mut bytes, width as u32, height as u32);
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        let axes = format!(
-            "x: {} from {} to {} ({} cells), y: {} from {} to {} ({} cells); row 0 at the bottom",
-            grid.x.name, grid.x.from, grid.x.to, nx, grid.y.name, grid.y.from, grid.y.to, ny
-        );
-        encoder.add_itxt_chunk("Description".into(), axes)?;
-        encoder.add_itxt_chunk("Legend".into(), legend_text(legend))?;
-        encoder.add_itxt_chunk(
-            "Software".into(),
-            format!("geardyn {}", env!("CARGO_PKG_VERSION")),
-        )?;
-        for (key, value) in text {
-            encoder.add_itxt_chunk((*key).to_string(), value.clone())?;
-        }
-        let mut writer = encoder.write_header()?;
-        writer.write_image_data(&pixels)?;
-        writer.finish()?;
-    }
-    Ok(bytes)
+    let axes = format!(
+        "x: {} from {} to {} ({} cells), y: {} from {} to {} ({} cells); row 0 at the bottom",
+        grid.x.name, grid.x.from, grid.x.to, nx, grid.y.name, grid.y.from, grid.y.to, ny
+    );
+    let mut chunks = vec![("Description", axes), ("Legend", legend_text(legend))];
+    chunks.extend(text.iter().map(|(k, v)| (*k, v.clone())));
+    crate::export::png_with_text(width, height, &pixels, &chunks)
 }
 
 /// The legend as lines of text: `name: #rrggbb`, or the scale's label and ends.

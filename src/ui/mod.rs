@@ -10,6 +10,7 @@ pub mod app;
 pub mod controls;
 pub mod dialog;
 pub mod help;
+pub mod lesson;
 pub mod panels;
 pub mod perf;
 pub mod raster;
@@ -20,7 +21,7 @@ pub mod teaching;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-pub use app::{App, AppOptions, Settings, SettingsFile};
+pub use app::{App, AppOptions, MIN_PRESENTATION_TEXT_PX, Settings, SettingsFile};
 pub use dialog::{FileDialog, FileFilter, RfdDialog};
 pub use panels::PanelId;
 pub use shared::{Command, Snapshot};
@@ -42,6 +43,12 @@ pub struct Launch {
     pub settings: Option<PathBuf>,
     /// Capture only this panel.
     pub panel: Option<PanelId>,
+    /// Inner size of the window, points (default 1280 × 820).
+    pub size: Option<[f32; 2]>,
+    /// Open in presentation mode.
+    pub presentation: bool,
+    /// Open with this shipped lesson.
+    pub lesson: Option<String>,
 }
 
 /// Why the window did not open or ended badly.
@@ -69,14 +76,24 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
     if let Some(name) = &launch.preset {
         crate::scenario::preset(name).map_err(|e| LaunchError::Input(e.to_string()))?;
     }
+    if let Some(name) = &launch.lesson {
+        crate::lessons::Lesson::shipped(name)
+            .map_err(|e| LaunchError::Input(format!("--lesson: {e}")))?;
+    }
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
-            .with_inner_size([1280.0, 820.0])
+            .with_inner_size(launch.size.unwrap_or([1280.0, 820.0]))
             .with_min_inner_size([800.0, 520.0])
             .with_title("geardyn: gear transmission explorer")
             .with_app_id("geardyn"),
         renderer: eframe::Renderer::Glow,
         persist_window: launch.screenshot.is_none(),
+        // eframe restores the last window's geometry from its storage whatever the viewport
+        // asks: a screenshot or a `--size` reads none, so it has the size it was given on
+        // every machine.
+        persistence_path: (launch.screenshot.is_some() || launch.size.is_some()).then(|| {
+            std::env::temp_dir().join(format!("geardyn-window-{}.ron", std::process::id()))
+        }),
         // egui's dithering (noise against banding in gradients, which geardyn does not draw)
         // is per-pixel shader work: about 4 ms a frame on Mesa's llvmpipe.
         dithering: false,
@@ -95,6 +112,8 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
         screenshot: launch.screenshot.clone(),
         screenshot_panel: launch.panel,
         frames: launch.frames,
+        presentation: launch.presentation,
+        lesson: launch.lesson.clone(),
         outcome: outcome.clone(),
         settings_file,
         ..AppOptions::default()

@@ -14,6 +14,12 @@
 //! (a paused view, a finished bifurcation diagram); markers whose points are the last ones with
 //! some dropped from the front and some appended (a streaming Poincaré map) update a count of
 //! the disks over each pixel for just those points.
+//!
+//! Markers show density: a pixel's opacity rises with the number of disks over it, in
+//! [`DENSITY_LEVELS`] steps (1, 2–3, 4–7, 8 or more), so a dense cloud shows where the motion
+//! spends its time, and a pixel is uploaded again only when its step changes. Series after the
+//! first are drawn at most [`LATER_SERIES_OPACITY`] opaque, so an overlaid model never hides the
+//! one under it.
 
 use std::cell::{OnceCell, RefCell};
 use std::ops::RangeInclusive;
@@ -26,6 +32,21 @@ use egui_plot::{
 
 /// Largest image side in pixels (a plot frame larger than this is drawn scaled).
 const MAX_SIDE: usize = 4096;
+
+/// Opacity of a marker pixel covered by 1, 2–3, 4–7 and 8 or more disks.
+pub const DENSITY_LEVELS: [f32; 4] = [0.6, 0.75, 0.9, 1.0];
+
+/// Most opacity of a series drawn over another (the overlay's second model).
+pub const LATER_SERIES_OPACITY: f32 = 0.7;
+
+/// The density step of a pixel covered by `count` disks (0: none).
+fn level(count: u32) -> usize {
+    if count == 0 {
+        0
+    } else {
+        (count.ilog2() as usize + 1).min(DENSITY_LEVELS.len())
+    }
+}
 
 /// Textures owned by a panel, one per series, allocated on first use and reused.
 #[derive(Default)]
@@ -43,6 +64,11 @@ impl RasterTextures {
     ) {
         for (k, (name, color, points)) in series.into_iter().enumerate() {
             let layer = self.layer(plot_ui.ctx(), k);
+            let color = if k == 0 {
+                color
+            } else {
+                color.gamma_multiply(LATER_SERIES_OPACITY)
+            };
             plot_ui.add(Raster::new(name, points, color, style, layer));
         }
     }
@@ -245,7 +271,7 @@ fn disk(radius: f32) -> Vec<(i64, i64)> {
 
 /// Adds `delta` to the coverage of every pixel of `stamp` around each of `pixels` (fractional
 /// pixel positions) in a `size` image; points outside it or not finite are skipped. Returns the
-/// rectangle of the pixels it turned on or off.
+/// rectangle of the pixels whose density step ([`level`]) changed.
 fn cover(
     coverage: &mut [u32],
     size: [usize; 2],
@@ -265,9 +291,9 @@ fn cover(
             if (0..w as i64).contains(&px) && (0..h as i64).contains(&py) {
                 let (px, py) = (px as usize, py as usize);
                 let count = &mut coverage[py * w + px];
-                let was_on = *count > 0;
+                let was = level(*count);
                 *count = count.wrapping_add_signed(delta);
-                if was_on != (*count > 0) {
+                if was != level(*count) {
                     changed = union(changed, Some([px, py, px + 1, py + 1]));
                 }
             }
@@ -276,13 +302,16 @@ fn cover(
     changed
 }
 
-/// The image of `rect` of a `size` coverage: `color` where any disk covers the pixel,
-/// transparent elsewhere.
+/// The image of `rect` of a `size` coverage: `color` at the opacity of the pixel's density
+/// step where disks cover it, transparent elsewhere.
 fn paint(coverage: &[u32], size: [usize; 2], rect: PixelRect, color: Color32) -> ColorImage {
     let [x0, y0, x1, y1] = rect;
+    let shades: Vec<Color32> = std::iter::once(Color32::TRANSPARENT)
+        .chain(DENSITY_LEVELS.iter().map(|&a| color.gamma_multiply(a)))
+        .collect();
     let pixels = (y0..y1)
         .flat_map(|y| &coverage[y * size[0] + x0..y * size[0] + x1])
-        .map(|&c| if c > 0 { color } else { Color32::TRANSPARENT })
+        .map(|&c| shades[level(c)])
         .collect();
     ColorImage::new([x1 - x0, y1 - y0], pixels)
 }
@@ -410,7 +439,7 @@ mod tests {
         let red = Color32::RED;
         let image = rasterize([10, 10], [[4.5, 5.5]].into_iter(), &disk(1.5), red);
         let coloured: Vec<(usize, usize)> = (0..100)
-            .filter(|i| image.pixels[*i] == red)
+            .filter(|i| image.pixels[*i] != Color32::TRANSPARENT)
             .map(|i| (i % 10, i / 10))
             .collect();
         // radius 1.5 px: the 3 × 3 block around pixel (4, 5).
@@ -420,6 +449,21 @@ mod tests {
                 .iter()
                 .all(|&(x, y)| (3..=5).contains(&x) && (4..=6).contains(&y))
         );
+    }
+
+    /// Opacity rises with the disks over a pixel, in steps: 1, 2–3, 4–7, 8 or more.
+    #[test]
+    fn a_pixel_under_more_disks_is_more_opaque() {
+        let red = Color32::RED;
+        for (count, opacity) in [(1, 0.6), (3, 0.75), (4, 0.9), (7, 0.9), (8, 1.0), (50, 1.0)] {
+            let pixels = std::iter::repeat_n([0.5, 0.5], count);
+            let image = rasterize([1, 1], pixels, &disk(0.2), red);
+            assert_eq!(
+                image.pixels[0],
+                red.gamma_multiply(opacity),
+                "{count} disks"
+            );
+        }
     }
 
     #[test]

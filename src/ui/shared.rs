@@ -97,6 +97,14 @@ pub enum Command {
     ShowBifurcation(bool),
     /// Let one plot panel fill the central area alone (`None`: all of them again).
     Maximize(Option<PanelId>),
+    /// Start a shipped lesson (by name).
+    OpenLesson(String),
+    /// Start a lesson from a file the user picks.
+    OpenLessonFile,
+    /// Go to step `k` (from 0) of the lesson.
+    LessonStep(usize),
+    /// Close the lesson.
+    EndLesson,
 }
 
 impl Command {
@@ -318,6 +326,18 @@ impl Trace {
             Self::Band { x, .. } => 2 * x.len(),
         }
     }
+
+    /// The points it draws (a band's bottom and top at each column).
+    pub fn points(&self) -> Box<dyn Iterator<Item = PlotPoint> + '_> {
+        match self {
+            Self::Line(points) => Box::new(points.iter().copied()),
+            Self::Band { x, low, high } => Box::new(
+                x.iter()
+                    .zip(low.iter().zip(high))
+                    .flat_map(|(&x, (&l, &h))| [PlotPoint::new(x, l), PlotPoint::new(x, h)]),
+            ),
+        }
+    }
 }
 
 /// Per-pixel-column decimation of `(x, y)` visible in `[x_min, x_max]` (in the data's own
@@ -413,12 +433,81 @@ impl PhaseAxes {
         ))
     }
 
-    /// A plot on these axes, linked with the other phase-plane panel.
+    /// A plot on these axes of `points` of `runs` runs, its automatic range floored
+    /// ([`with_range_floor`]), linked with the other phase-plane panel.
     #[must_use]
-    pub fn plot<'a>(&self, id: &str) -> egui_plot::Plot<'a> {
-        labelled_plot(id, self.labels[0].clone(), self.labels[1].clone())
-            .link_axis(egui::Id::unique("phase_poincare"), [true, true])
+    pub fn plot<'a>(
+        &self,
+        id: &str,
+        runs: usize,
+        points: impl IntoIterator<Item = PlotPoint>,
+    ) -> egui_plot::Plot<'a> {
+        let plot = labelled_plot(id, self.labels[0].clone(), self.labels[1].clone())
+            .id(Self::plot_id(id))
+            .link_axis(egui::Id::unique("phase_poincare"), [true, true]);
+        with_range_floor(with_run_legend(plot, runs), points, self.factors.map(Some))
     }
+
+    /// The id of the plot `id` (for reading its bounds back).
+    #[must_use]
+    pub fn plot_id(id: &str) -> egui::Id {
+        egui::Id::unique(("phase_axes", id))
+    }
+}
+
+/// Least span of an automatic range, as a fraction of the physical scale: 0.1 % of the backlash
+/// (b_c) for a length, of b_c per unit τ for a rate. Round-off is 10⁻¹¹ of it; the smallest real
+/// motion worth a plot (a period-1 orbit far below resonance) is a few per cent.
+pub const RANGE_FLOOR: f64 = 1e-3;
+
+/// `plot` with its automatic range along x and y (where `scale` gives one: the axis's unit,
+/// b_c or b_c per unit τ, in display units) at least [`RANGE_FLOOR`] × scale and 10⁻³ of the
+/// data's magnitude wide, centred on `points`. Without it a motion that repeats to round-off
+/// (a period-1 orbit's Poincaré point, a flat line) is zoomed into 10⁻¹¹ and every tick label
+/// reads the same: with it a period-n orbit shows n points and tick labels stay distinct.
+#[must_use]
+pub fn with_range_floor<'a>(
+    mut plot: egui_plot::Plot<'a>,
+    points: impl IntoIterator<Item = PlotPoint>,
+    scale: [Option<f64>; 2],
+) -> egui_plot::Plot<'a> {
+    let Some([x, y]) = range_floor(points, scale) else {
+        return plot;
+    };
+    if let Some((low, high)) = x {
+        plot = plot.include_x(low).include_x(high);
+    }
+    if let Some((low, high)) = y {
+        plot = plot.include_y(low).include_y(high);
+    }
+    plot
+}
+
+/// The ranges [`with_range_floor`] includes along x and y (`None` where the data spans the
+/// floor already, or the axis has no scale); `None` without finite points.
+#[must_use]
+pub fn range_floor(
+    points: impl IntoIterator<Item = PlotPoint>,
+    scale: [Option<f64>; 2],
+) -> Option<[Option<(f64, f64)>; 2]> {
+    let mut low = [f64::INFINITY; 2];
+    let mut high = [f64::NEG_INFINITY; 2];
+    for p in points {
+        for (k, v) in [p.x, p.y].into_iter().enumerate() {
+            if v.is_finite() {
+                low[k] = low[k].min(v);
+                high[k] = high[k].max(v);
+            }
+        }
+    }
+    if !(low[0] <= high[0] && low[1] <= high[1]) {
+        return None;
+    }
+    Some(std::array::from_fn(|k| {
+        let floor = (RANGE_FLOOR * scale[k]?.abs()).max(1e-3 * low[k].abs().max(high[k].abs()));
+        let centre = 0.5 * (low[k] + high[k]);
+        (high[k] - low[k] < floor).then_some((centre - 0.5 * floor, centre + 0.5 * floor))
+    }))
 }
 
 /// A row of buttons, each with its hover text and the command a click gives.
@@ -487,10 +576,26 @@ pub fn labelled_plot<'a>(
         .y_grid_spacer(grid_1_5)
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
-        // In the order the items are drawn, not alphabetical.
-        .legend(egui_plot::Legend::default().follow_insertion_order(true))
         .x_axis_label(x_label)
         .y_axis_label(y_label)
+}
+
+/// The plots' legend: entries in the order the items are drawn (not alphabetical); a click on
+/// one hides or shows its series.
+#[must_use]
+pub fn legend() -> egui_plot::Legend {
+    egui_plot::Legend::default().follow_insertion_order(true)
+}
+
+/// `plot` with a legend of its runs only when there is more than one to tell apart (one run is
+/// named in the status strip, and its legend would cover a small plot's data).
+#[must_use]
+pub fn with_run_legend(plot: egui_plot::Plot<'_>, runs: usize) -> egui_plot::Plot<'_> {
+    if runs > 1 {
+        plot.legend(legend())
+    } else {
+        plot
+    }
 }
 
 /// Grid marks on a nested 1–5 sequence: the finest step is the first of 1 or 5 × 10^k at or

@@ -21,7 +21,7 @@ Coupled (Lagrange form), 4 DOF:
   δ2 = z2 + α (y1p − y1g) − e2(τ),   Ω_2 = ρΩ = (7/8) Ω
   M1 y1p'' + k̃_s y1p + F1 + α F2 = 0
   M2 y1g'' + k̃_s y1g − F1 − α F2 = 0
-  M_z [z1'', z2'']ᵀ = [F̃ − F1, −F2]ᵀ
+  M_z [z1'', z2'']^T = [F̃ − F1, −F2]^T
 
 Dimensionless: τ = ω_n t, lengths in b_c, forces in k_m b_c,
 ω_n = sqrt(k_m / m_e), Ω = ω_h1 / ω_n (pair 1's mesh frequency).";
@@ -34,6 +34,7 @@ impl Teaching {
     /// Draws the panel's contents.
     pub fn ui(&mut self, ui: &mut Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
+            ui.set_max_width(ui.available_width());
             ui.heading("The model");
             ui.label(
                 "Two gear pairs on two shafts. Pair 1 (1p–1g) carries the load; pair 2 (2p–2g) idles \
@@ -42,21 +43,24 @@ impl Teaching {
                  makes the response jump, double its period and turn chaotic.",
             );
             ui.add_space(6.0);
-            ui.label(RichText::new(EQUATIONS).monospace());
+            egui::ScrollArea::horizontal()
+                .id_salt("equations")
+                .show(ui, |ui| ui.add(egui::Label::new(RichText::new(EQUATIONS).monospace()).extend()));
             ui.add_space(6.0);
             ui.heading("Parameters");
-            egui::Grid::new("teaching_keys")
-                .striped(true)
-                .num_columns(4)
-                .show(ui, |ui| {
-                    for (key, control) in Key::all().filter_map(|k| k.control().map(|c| (k, c))) {
-                        ui.label(control.label);
-                        ui.label(RichText::new(key.name()).monospace());
-                        ui.label(key.unit());
-                        ui.label(key.doc());
-                        ui.end_row();
+            // A key to a paragraph (the name, its key and unit, then what it means, wrapped to
+            // the panel), not a grid whose widest cell would set the panel's width.
+            for (key, control) in Key::all().filter_map(|k| k.control().map(|c| (k, c))) {
+                ui.horizontal_wrapped(|ui| {
+                    ui.strong(control.label);
+                    ui.label(RichText::new(key.name()).monospace());
+                    if !key.unit().is_empty() {
+                        ui.label(format!("[{}]", key.unit()));
                     }
                 });
+                ui.label(key.doc());
+                ui.add_space(2.0);
+            }
             ui.add_space(6.0);
             ui.heading("Reading the panels");
             ui.label(

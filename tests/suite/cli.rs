@@ -280,3 +280,57 @@ fn without_a_display_the_window_says_so_and_names_the_headless_commands() {
         );
     }
 }
+
+/// `run --out DIR` writes the scenario beside its files; `run --params DIR/scenario.toml`
+/// makes the same files again, number for number (issue 12, point 7).
+#[test]
+fn the_scenario_a_run_writes_reproduces_the_run() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (first, second) = (dir.path().join("first"), dir.path().join("second"));
+    let o = geardyn(&[
+        "run",
+        "--preset",
+        "paper-fig4",
+        "--set",
+        "transient_periods=40",
+        "--set",
+        "record_periods=40",
+        "--set",
+        "lyapunov_periods=80",
+        "--set",
+        "speed=0.83",
+        "--out",
+        first.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let sidecar = first.join("scenario.toml");
+    let o = geardyn(&[
+        "run",
+        "--params",
+        sidecar.to_str().expect("utf-8"),
+        "--out",
+        second.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in [
+        "history.csv",
+        "poincare.csv",
+        "spectrum.csv",
+        "scenario.toml",
+    ] {
+        let (a, b) = (
+            std::fs::read(first.join(name)),
+            std::fs::read(second.join(name)),
+        );
+        assert!(a.expect(name) == b.expect(name), "{name} differs");
+    }
+    let summary = |d: &Path| {
+        let mut json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(d.join("summary.json")).expect("json"))
+                .expect("summary");
+        json.as_object_mut().expect("an object").remove("elapsed_s");
+        json
+    };
+    assert_eq!(summary(&first), summary(&second));
+    assert!(summary(&first)["lyapunov_per_period"].is_number());
+}

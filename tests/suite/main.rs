@@ -7,6 +7,7 @@ mod cli;
 mod command;
 mod edges;
 mod ensemble;
+mod lessons;
 mod linear;
 mod lyapunov;
 mod maps;

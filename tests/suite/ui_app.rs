@@ -110,15 +110,25 @@ fn hosted_with(
     builder: egui_kittest::HarnessBuilder<Hosted>,
     options: AppOptions,
 ) -> Harness<'static, Hosted> {
-    // egui_kittest frames a hosted ui with an 8-point margin: the app gets the window's
-    // default 1280 × 820.
-    builder.with_size(egui::vec2(1296.0, 836.0)).build_ui_state(
-        |ui, hosted: &mut Hosted| hosted.frame(ui),
-        Hosted {
-            options: Some(options),
-            app: None,
-        },
-    )
+    hosted_at([1280.0, 820.0], builder, options)
+}
+
+/// The app in a harness of a window of `size` points.
+fn hosted_at(
+    size: [f32; 2],
+    builder: egui_kittest::HarnessBuilder<Hosted>,
+    options: AppOptions,
+) -> Harness<'static, Hosted> {
+    // egui_kittest frames a hosted ui with an 8-point margin.
+    builder
+        .with_size(egui::vec2(size[0] + 16.0, size[1] + 16.0))
+        .build_ui_state(
+            |ui, hosted: &mut Hosted| hosted.frame(ui),
+            Hosted {
+                options: Some(options),
+                app: None,
+            },
+        )
 }
 
 /// The app in a harness, with its doorbell.
@@ -266,7 +276,7 @@ fn exporting_the_time_history_writes_the_engines_own_csv() {
     let scenario = quick("paper-fig4", &["coupled=true"]);
     let dialog = FixedDialog {
         save: Some(path.clone()),
-        open: None,
+        ..FixedDialog::default()
     };
     let mut w = Window::of(&scenario, Some(300.0), dialog);
     w.pump("data", |app| {
@@ -349,8 +359,8 @@ fn loading_a_preset_file_sets_every_control() {
     let custom = custom.expect("valid custom scenario");
     std::fs::write(&file, custom.to_toml()).expect("write preset");
     let dialog = FixedDialog {
-        save: None,
         open: Some(file),
+        ..FixedDialog::default()
     };
     let mut w = Window::of(&quick("paper-fig4", &[]), Some(200.0), dialog);
     w.h.step();
@@ -907,4 +917,410 @@ fn before_its_first_sweep_the_bifurcation_axis_spans_the_configured_range() {
     );
     // No more than egui_plot's margin beyond it: no negative speeds.
     assert!(min > 0.0 && max < to + 0.1 * (to - from), "[{min}, {max}]");
+}
+
+/// A period-1 orbit's Poincaré map is one point on the screen with distinct tick labels: the
+/// automatic range does not zoom into the round-off between its strobes (issue 12, point 1).
+#[test]
+fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
+    let scenario = preset("paper-fig3")
+        .and_then(|s| s.with_assignments(&["record_periods=40", "lyapunov_periods=0"]))
+        .expect("scenario");
+    let report = run(&scenario, &Quiet).expect("engine run");
+    assert_eq!(
+        report.outcome.classification,
+        Classification::Periodic { period: 1 }
+    );
+    let mut w = Window::of(&scenario, None, FixedDialog::default());
+    w.pump("60 strobes past the transient", |app| {
+        app.runs().first().is_some_and(|r| r.strobes.len() >= 60)
+    });
+    w.h.run_steps(3);
+    let run = &w.app().runs()[0];
+    let info = &run.info;
+    let (x, y) = info
+        .phase_pair(&scenario.run.observable)
+        .expect("a phase pair");
+    let strobes: Vec<&Vec<f64>> = run
+        .strobes
+        .as_slice()
+        .iter()
+        .rev()
+        .take(20)
+        .map(|(_, _, r)| r)
+        .collect();
+    let spread = |i: usize| {
+        let values = strobes.iter().map(|r| r[i]);
+        values.clone().fold(f64::NEG_INFINITY, f64::max) - values.fold(f64::INFINITY, f64::min)
+    };
+    assert!(
+        spread(x) < 1e-6 && spread(y) < 1e-6,
+        "a period-1 orbit: the strobes repeat"
+    );
+    let memory = egui_plot::PlotMemory::load(
+        &w.h.ctx,
+        geardyn::ui::shared::PhaseAxes::plot_id("poincare"),
+    )
+    .expect("the Poincaré plot drawn");
+    let transform = memory.transform();
+    let pixels: Vec<egui::Pos2> = strobes
+        .iter()
+        .map(|r| transform.position_from_point(&egui_plot::PlotPoint::new(r[x], r[y])))
+        .collect();
+    let reach = pixels
+        .iter()
+        .map(|p| p.distance(pixels[0]))
+        .fold(0.0_f32, f32::max);
+    assert!(
+        reach < 1.0,
+        "the last 20 strobes land within {reach} px: one visible point"
+    );
+    let bounds = memory.bounds();
+    let units = w.app().settings().units;
+    let factor = |i: usize| {
+        info.scales()
+            .unit(info.observables[i].quantity.dimension(), units)
+            .0
+    };
+    for (axis, column) in [x, y].into_iter().enumerate() {
+        let span = bounds.max()[axis] - bounds.min()[axis];
+        let floor = geardyn::ui::shared::RANGE_FLOOR * factor(column);
+        assert!(
+            span >= 0.9 * floor,
+            "axis {axis} spans {span}, the floor is {floor}"
+        );
+        // Tick labels as the panel writes them, at egui_plot's finest step for the span.
+        let step = span / 10.0;
+        let labels: Vec<String> = (0..10)
+            .map(|k| {
+                let mark = egui_plot::GridMark {
+                    value: bounds.min()[axis] + k as f64 * step,
+                    step_size: step,
+                };
+                geardyn::ui::shared::tick_label(mark, &(0.0..=1.0))
+            })
+            .collect();
+        let mut distinct = labels.clone();
+        distinct.dedup();
+        assert_eq!(distinct.len(), labels.len(), "{labels:?}");
+        assert!(
+            labels.iter().all(|l| l.len() <= 8),
+            "short labels: {labels:?}"
+        );
+    }
+}
+
+/// On a desktop without a file dialog, CSV and PNG exports go to the default folder, named
+/// by the time, and the status strip says where; the CSV has the scenario beside it and the
+/// PNG carries it in its text (issue 12, points 5 and 7).
+#[test]
+fn without_a_file_dialog_exports_go_to_the_default_folder_and_say_where() {
+    let folder = tempfile::tempdir().expect("temp dir");
+    let scenario = quick("paper-fig4", &[]);
+    let bell = Arc::new(Doorbell::default());
+    let ringer = bell.clone();
+    let options = AppOptions {
+        dialog: Box::new(FixedDialog {
+            unavailable: true,
+            ..FixedDialog::default()
+        }),
+        settings_json: Some(settings_json(&scenario, Some(300.0))),
+        settings_file: None,
+        export_folder: Some(folder.path().to_path_buf()),
+        wake: Some(Arc::new(move || ringer.ring())),
+        ..AppOptions::default()
+    };
+    // A renderer, so the PNG capture gets its image.
+    let builder = Harness::<Hosted>::builder().renderer(SoftwareRenderer::default());
+    let mut w = Window {
+        h: hosted_with(builder, options),
+        bell,
+    };
+    w.pump("data", |app| {
+        app.runs().first().is_some_and(|r| r.strobes.len() >= 8)
+    });
+    w.h.get_all_by_label("CSV")
+        .next()
+        .expect("a CSV button")
+        .click();
+    w.h.step();
+    let message = w.app().messages().last().expect("a message").clone();
+    assert!(!message.error, "{}", message.text);
+    assert!(message.text.contains("no file dialog"), "{}", message.text);
+    let files: Vec<PathBuf> = std::fs::read_dir(folder.path())
+        .expect("the folder")
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    let csv = files
+        .iter()
+        .find(|p| p.extension().is_some_and(|e| e == "csv"))
+        .expect("a CSV in the default folder");
+    assert!(
+        message.text.contains(&csv.display().to_string()),
+        "{}",
+        message.text
+    );
+    let name = csv
+        .file_name()
+        .expect("a name")
+        .to_string_lossy()
+        .into_owned();
+    assert!(
+        name.len() > "-YYYYMMDD-HHMMSS.csv".len(),
+        "named by the time: {name}"
+    );
+    let sidecar = csv.with_extension("scenario.toml");
+    let written = Scenario::from_file(&sidecar).expect("the scenario beside the CSV");
+    assert_eq!(written.to_toml(), w.app().runs()[0].info.scenario.to_toml());
+
+    // A PNG of one panel, in the same folder, with the scenario in its text.
+    w.h.get_all_by_label("PNG")
+        .next()
+        .expect("a PNG button")
+        .click();
+    w.pump("the PNG written", |app| {
+        app.messages()
+            .last()
+            .is_some_and(|m| m.text.starts_with("saved"))
+    });
+    let png = std::fs::read_dir(folder.path())
+        .expect("the folder")
+        .flatten()
+        .map(|e| e.path())
+        .find(|p| p.extension().is_some_and(|e| e == "png"))
+        .expect("a PNG in the default folder");
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(&png).expect("png"),
+    ));
+    let reader = decoder.read_info().expect("a PNG");
+    let text: Vec<(String, String)> = reader
+        .info()
+        .utf8_text
+        .iter()
+        .map(|t| (t.keyword.clone(), t.get_text().unwrap_or_default()))
+        .collect();
+    assert!(
+        text.iter()
+            .any(|(k, v)| k == "Scenario" && *v == w.app().scenario().to_toml()),
+        "{text:?}"
+    );
+    assert!(
+        text.iter()
+            .any(|(k, v)| k == "Software" && v.starts_with("geardyn ")),
+        "{text:?}"
+    );
+}
+
+/// A lesson from the Lessons menu steps through its scenarios with Next and Back, each step
+/// with its panel in view, and ends (issue 12, point 8).
+#[test]
+fn a_lesson_steps_through_all_its_scenarios() {
+    let lesson = geardyn::lessons::Lesson::shipped("route-to-chaos").expect("lesson");
+    let mut w = Window::of(&quick("paper-fig3", &[]), None, FixedDialog::default());
+    w.h.run_steps(2);
+    w.h.get_by_label("Lessons").click();
+    w.h.run_steps(2);
+    w.h.get_by_label(&lesson.title).click();
+    w.h.run_steps(2);
+    let n = lesson.steps.len();
+    for (k, step) in lesson.steps.iter().enumerate() {
+        let state = w.app().lesson().expect("a lesson under way").clone();
+        assert_eq!(state.step, k);
+        assert_eq!(
+            w.app().scenario(),
+            &step.scenario().expect("scenario"),
+            "step {k}"
+        );
+        assert_eq!(w.app().settings().overlay, step.overlay);
+        let panel = state.panel().expect("the step's panel");
+        assert_eq!(geardyn::schema::Choice::word(panel), step.panel);
+        if step.panel == "bifurcation" {
+            assert!(
+                w.app().settings().show_bifurcation,
+                "the studies row is shown"
+            );
+        }
+        assert!(
+            w.h.query_by_label_contains(&format!("step {} of {n}", k + 1))
+                .is_some()
+        );
+        if k + 1 < n {
+            w.h.get_by_label("Next").click();
+            w.h.run_steps(2);
+        }
+    }
+    // Page Up is Back, as a presenter's remote sends it.
+    w.h.key_press(egui::Key::PageUp);
+    w.h.run_steps(2);
+    assert_eq!(w.app().lesson().map(|l| l.step), Some(n - 2));
+    w.h.get_by_label("Back").click();
+    w.h.run_steps(2);
+    assert_eq!(w.app().lesson().map(|l| l.step), Some(n - 3));
+    w.h.get_by_label("End lesson").click();
+    w.h.run_steps(2);
+    assert!(w.app().lesson().is_none());
+}
+
+/// The panel names a lesson may use are the window's panels.
+#[test]
+fn lesson_panels_are_the_windows_panels() {
+    assert_eq!(
+        <geardyn::ui::PanelId as geardyn::schema::Choice>::WORDS,
+        geardyn::lessons::PANELS
+    );
+}
+
+/// Presentation mode keeps every text style at 14 px or more (the plots' tick labels use the
+/// small style) and draws lines twice as thick (issue 12, point 9).
+#[test]
+fn presentation_mode_keeps_every_text_legible() {
+    let settings = Settings {
+        scenario_toml: quick("paper-fig4", &[]).to_toml(),
+        presentation: true,
+        ..Settings::default()
+    };
+    let mut w = Window::with(&settings);
+    w.h.run_steps(3);
+    let ctx = &w.h.ctx;
+    let zoom = ctx.zoom_factor();
+    let smallest = ctx
+        .global_style()
+        .text_styles
+        .values()
+        .map(|f| f.size * zoom)
+        .fold(f32::INFINITY, f32::min);
+    assert!(
+        smallest >= geardyn::ui::MIN_PRESENTATION_TEXT_PX - 1e-3,
+        "{smallest} px"
+    );
+    assert!(w.app().settings().presentation);
+}
+
+/// Where a panel header's title and buttons overlap each other (none should).
+fn header_overlaps(h: &Harness<'static, Hosted>) -> Vec<String> {
+    let buttons: Vec<(String, egui::Rect)> = ["Maximize", "PNG", "CSV", "…"]
+        .into_iter()
+        .flat_map(|label| {
+            h.query_all_by_label(label)
+                .map(move |n| (label.to_string(), n.rect()))
+        })
+        .collect();
+    let titles: Vec<(String, egui::Rect)> =
+        <geardyn::ui::PanelId as geardyn::schema::Choice>::VARIANTS
+            .iter()
+            .flat_map(|p| {
+                let title = geardyn::schema::Choice::label(*p);
+                h.query_all_by_label(title)
+                    .map(move |n| (title.to_string(), n.rect()))
+            })
+            .collect();
+    let mut overlaps = Vec::new();
+    let all: Vec<&(String, egui::Rect)> = titles.iter().chain(&buttons).collect();
+    for (i, (a, ra)) in all.iter().enumerate() {
+        for (b, rb) in &all[i + 1..] {
+            if ra.shrink(0.5).intersects(rb.shrink(0.5)) {
+                overlaps.push(format!("{a} {ra:?} and {b} {rb:?}"));
+            }
+        }
+    }
+    let headers = buttons
+        .iter()
+        .filter(|(l, _)| l == "Maximize" || l == "…")
+        .count();
+    assert!(
+        headers >= 5,
+        "every panel's header has its buttons or its menu: {buttons:?}"
+    );
+    overlaps
+}
+
+/// With the teaching panel open, no panel title and no header button overlap, at the
+/// default 1280 × 820 and on a 1920 × 1080 projector in presentation mode (issue 12, point 3).
+#[test]
+fn with_the_teaching_panel_open_no_header_overlaps() {
+    for (size, presentation) in [([1280.0, 820.0], false), ([1920.0, 1080.0], true)] {
+        let settings = Settings {
+            scenario_toml: quick("paper-fig4", &[]).to_toml(),
+            show_teaching: true,
+            show_bifurcation: true,
+            presentation,
+            ..Settings::default()
+        };
+        let options = AppOptions {
+            dialog: Box::new(FixedDialog::default()),
+            settings_json: Some(serde_json::to_string(&settings).expect("settings")),
+            settings_file: None,
+            ..AppOptions::default()
+        };
+        let builder = Harness::<Hosted>::builder().renderer(SoftwareRenderer::default());
+        let mut h = hosted_at(size, builder, options);
+        h.run_steps(4);
+        if let Ok(path) = std::env::var("GEARDYN_LAYOUT_PNG") {
+            let _ = h
+                .render()
+                .map(|i| i.save(format!("{path}-{}.png", size[0])));
+        }
+        let overlaps = header_overlaps(&h);
+        assert!(overlaps.is_empty(), "{size:?}: {overlaps:#?}");
+    }
+}
+
+/// With both models overlaid on paper-fig4, the Poincaré panel shows pixels of both models'
+/// colours: the second cloud is drawn translucent over the first, which shows through
+/// (issue 12, point 2).
+#[test]
+fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
+    let settings = Settings {
+        scenario_toml: quick("paper-fig4", &[]).to_toml(),
+        overlay: true,
+        ..Settings::default()
+    };
+    let bell = Arc::new(Doorbell::default());
+    let ringer = bell.clone();
+    let options = AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(serde_json::to_string(&settings).expect("settings")),
+        settings_file: None,
+        wake: Some(Arc::new(move || ringer.ring())),
+        ..AppOptions::default()
+    };
+    let builder = Harness::<Hosted>::builder()
+        .with_render_cursor(false)
+        .renderer(SoftwareRenderer::default());
+    let mut w = Window {
+        h: hosted_with(builder, options),
+        bell,
+    };
+    w.pump("both clouds", |app| {
+        app.runs().len() == 2 && app.runs().iter().all(|r| r.strobes.len() >= 400)
+    });
+    w.h.get_by_role_and_label(Role::Button, "Pause").click();
+    w.h.run_steps(4);
+    let poincare = w.h.get_by_label("Poincaré map").rect();
+    let spectrum = w.h.get_by_label("Spectrum (FFT)").rect();
+    let image = w.h.render().expect("a software rendering");
+    let ppp = w.h.ctx.pixels_per_point();
+    // The run colours over the plot background at any opacity: blue has more blue than red,
+    // orange more red than blue; the background, grid and text are grey.
+    let hue = |p: &image::Rgba<u8>| i32::from(p.0[2]) - i32::from(p.0[0]);
+    let (mut blue, mut orange) = (0, 0);
+    let (x0, x1) = ((poincare.min.x * ppp) as u32, (spectrum.min.x * ppp) as u32);
+    let (y0, y1) = (
+        (poincare.max.y * ppp) as u32,
+        ((poincare.max.y + 200.0) * ppp) as u32,
+    );
+    for y in y0..y1.min(image.height()) {
+        for x in x0..x1.min(image.width()) {
+            match hue(image.get_pixel(x, y)) {
+                h if h > 40 => blue += 1,
+                h if h < -40 => orange += 1,
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        blue > 100 && orange > 100,
+        "blue {blue}, orange {orange} pixels"
+    );
 }

@@ -11,33 +11,27 @@ fn xvfb_available() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-#[test]
-fn screenshot_mode_saves_a_non_blank_png_and_exits_zero() {
+/// Runs `geardyn gui ARGS --screenshot FILE` under Xvfb on a `screen` (`WxH`) and returns the
+/// PNG; `None` (after saying so) without Xvfb, which fails in CI.
+fn screenshot(screen: &str, args: &[&str]) -> Option<image::RgbaImage> {
     if !xvfb_available() {
         assert!(
             std::env::var_os("CI").is_none(),
             "CI must provide xvfb-run (see .ci/run)"
         );
         eprintln!("xvfb-run not installed: skipping the real-window screenshot");
-        return;
+        return None;
     }
     let dir = tempfile::tempdir().expect("temp dir");
     let png = dir.path().join("window.png");
     let runtime = dir.path().join("xdg");
     std::fs::create_dir_all(&runtime).expect("runtime dir");
     let output = Command::new("xvfb-run")
-        .args([
-            "-a",
-            "-s",
-            "-screen 0 1280x820x24",
-            env!("CARGO_BIN_EXE_geardyn"),
-            "gui",
-            "--preset",
-            "paper-fig4",
-            "--frames",
-            "30",
-            "--screenshot",
-        ])
+        .args(["-a", "-s", &format!("-screen 0 {screen}x24")])
+        .arg(env!("CARGO_BIN_EXE_geardyn"))
+        .arg("gui")
+        .args(args)
+        .arg("--screenshot")
         .arg(&png)
         .env("XDG_RUNTIME_DIR", &runtime)
         .output()
@@ -48,7 +42,14 @@ fn screenshot_mode_saves_a_non_blank_png_and_exits_zero() {
         output.status.code(),
         String::from_utf8_lossy(&output.stderr)
     );
-    let image = image::open(&png).expect("a PNG").to_rgba8();
+    Some(image::open(&png).expect("a PNG").to_rgba8())
+}
+
+#[test]
+fn screenshot_mode_saves_a_non_blank_png_and_exits_zero() {
+    let Some(image) = screenshot("1280x820", &["--preset", "paper-fig4", "--frames", "30"]) else {
+        return;
+    };
     assert!(
         image.width() >= 800 && image.height() >= 600,
         "{}x{}",
@@ -67,4 +68,23 @@ fn screenshot_mode_saves_a_non_blank_png_and_exits_zero() {
         dominant < total * 9 / 10,
         "one colour covers {dominant} of {total} pixels"
     );
+}
+
+/// Presentation mode on a 1920 × 1080 projector with a lesson open: the real window renders
+/// at that size, whatever size the last window had (issue 12, point 9; the text sizes are
+/// `ui_app::presentation_mode_keeps_every_text_legible`'s).
+#[test]
+fn presentation_mode_renders_at_1920_by_1080_with_a_lesson() {
+    let args = [
+        "--size",
+        "1920x1080",
+        "--presentation",
+        "--lesson",
+        "coupling",
+        "--frames",
+        "30",
+    ];
+    if let Some(image) = screenshot("1920x1080", &args) {
+        assert_eq!((image.width(), image.height()), (1920, 1080));
+    }
 }

@@ -5,6 +5,10 @@ use crate::scenario::{self, Key, Scenario};
 use crate::schema::Value;
 use crate::worker::{Cmd, StartFrom, Study};
 
+use crate::lessons::Lesson;
+
+use super::super::lesson::LessonState;
+use super::super::panels::PanelId;
 use super::super::shared::Command;
 use super::App;
 
@@ -119,6 +123,49 @@ impl App {
             Command::ShowHelp(on) => self.settings.show_help = on,
             Command::ShowBifurcation(on) => self.settings.show_bifurcation = on,
             Command::Maximize(panel) => self.settings.maximized = panel,
+            Command::OpenLesson(name) => match Lesson::shipped(&name) {
+                Ok(lesson) => self.start_lesson(lesson),
+                Err(e) => self.note(e.to_string(), true),
+            },
+            Command::OpenLessonFile => {
+                if let Some(lesson) = self.open_lesson_file() {
+                    self.start_lesson(lesson);
+                }
+            }
+            Command::LessonStep(k) => self.lesson_step(k),
+            Command::EndLesson => self.lesson = None,
+        }
+    }
+
+    /// Starts `lesson` at its first step.
+    fn start_lesson(&mut self, lesson: Lesson) {
+        self.note(format!("lesson: {}", lesson.title), false);
+        self.lesson = Some(LessonState { lesson, step: 0 });
+        self.lesson_step(0);
+    }
+
+    /// Goes to step `k` of the lesson: its scenario (and overlay), its panel in view.
+    fn lesson_step(&mut self, k: usize) {
+        let Some(state) = &mut self.lesson else {
+            return;
+        };
+        let Some(step) = state.lesson.steps.get(k).cloned() else {
+            return;
+        };
+        state.step = k;
+        let panel = state.panel();
+        match step.scenario() {
+            Ok(scenario) => {
+                self.settings.overlay = step.overlay;
+                if matches!(panel, Some(PanelId::Bifurcation | PanelId::Map)) {
+                    self.settings.show_bifurcation = true;
+                }
+                if self.settings.maximized.is_some_and(|m| Some(m) != panel) {
+                    self.settings.maximized = None;
+                }
+                self.set_scenario(scenario, Some(step.preset.clone()));
+            }
+            Err(e) => self.note(format!("lesson step {}: {e}", k + 1), true),
         }
     }
 

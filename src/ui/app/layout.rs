@@ -1,6 +1,7 @@
 //! The frame's layout: the toolbar, the status strip, the controls, the teaching panel, the
 //! plot panels and the help window, each returning its command.
 
+use super::super::lesson::LessonState;
 use super::super::panels::Arrangement;
 use super::super::shared::Command;
 use super::{App, snapshot, toolbar};
@@ -15,6 +16,13 @@ impl App {
                 })
                 .inner,
         ];
+        if let Some(state) = &self.lesson {
+            commands.push(
+                egui::Panel::top("lesson")
+                    .show(ui, |ui| super::super::lesson::bar(ui, state))
+                    .inner,
+            );
+        }
         let Self {
             side,
             panels,
@@ -24,6 +32,7 @@ impl App {
             live,
             messages,
             worker,
+            lesson,
             ..
         } = self;
         let snap = snapshot(settings, scenario, live, messages, worker.generation());
@@ -46,9 +55,12 @@ impl App {
                 .inner,
         );
         if settings.show_teaching {
+            // Bounded, so its text wraps (and its equations scroll) instead of widening the
+            // panel over the plots.
             egui::Panel::right("teaching")
                 .resizable(true)
-                .default_size(420.0)
+                .default_size(320.0)
+                .size_range(260.0..=520.0)
                 .show(ui, |ui| side.teaching.ui(ui));
         }
         let arrangement = Arrangement {
@@ -60,6 +72,9 @@ impl App {
                 .show(ui, |ui| panels.layout(ui, &snap, arrangement, panel_rects))
                 .inner,
         );
+        if let Some(panel) = lesson.as_ref().and_then(LessonState::panel) {
+            super::super::lesson::highlight(ui.ctx(), panel_rects, panel);
+        }
         if settings.show_help {
             let mut open = true;
             egui::Window::new("Help")

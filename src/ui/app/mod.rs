@@ -22,9 +22,10 @@ use crate::worker::{Cmd, RunHistory, StartFrom, Wake, Worker};
 use super::controls::Controls;
 use super::dialog::{FileDialog, RfdDialog};
 use super::help::Help;
+use super::lesson::LessonState;
 use super::panels::{PanelId, Panels};
 use super::perf::Perf;
-use super::shared::{BranchesView, Message, Snapshot, SweepView};
+use super::shared::{BranchesView, Command, Message, Snapshot, SweepView};
 
 use super::status::StatusStrip;
 use super::teaching::Teaching;
@@ -39,6 +40,12 @@ pub const DRAIN_BUDGET: Duration = Duration::from_millis(10);
 
 /// Longest wait of the screenshot mode for the analysis and the sweep after its frames.
 const SCREENSHOT_WAIT: Duration = Duration::from_secs(30);
+
+/// Zoom of presentation mode.
+pub const PRESENTATION_ZOOM: f32 = 1.4;
+
+/// Smallest text in presentation mode, in pixels.
+pub const MIN_PRESENTATION_TEXT_PX: f32 = 14.0;
 
 /// Messages kept for the status strip.
 const MESSAGES_KEPT: usize = 20;
@@ -65,6 +72,12 @@ pub struct AppOptions {
     pub autostart: bool,
     /// Called after each worker event, besides the repaint request (tests wait on it).
     pub wake: Option<Wake>,
+    /// Where files go when the desktop has no file dialog (default: [`default_folder`]).
+    pub export_folder: Option<PathBuf>,
+    /// Open in presentation mode (else as the settings say).
+    pub presentation: bool,
+    /// Open with this shipped lesson at its first step.
+    pub lesson: Option<String>,
 }
 
 impl Default for AppOptions {
@@ -80,6 +93,9 @@ impl Default for AppOptions {
             outcome: Arc::new(Mutex::new(None)),
             autostart: true,
             wake: None,
+            export_folder: None,
+            presentation: false,
+            lesson: None,
         }
     }
 }
@@ -112,6 +128,9 @@ pub struct App {
     live: Live,
     messages: Vec<Message>,
     dialog: Box<dyn FileDialog>,
+    export_folder: Option<PathBuf>,
+    /// The lesson under way.
+    lesson: Option<LessonState>,
     side: Side,
     panels: Panels,
     /// Each plot panel's cell in the last frame (for PNG crops).
@@ -179,6 +198,8 @@ impl App {
             live: Live::default(),
             messages,
             dialog: options.dialog,
+            export_folder: options.export_folder,
+            lesson: None,
             side: Side::default(),
             panel_rects: Vec::new(),
             capture: options
@@ -189,6 +210,12 @@ impl App {
             style_applied: None,
             perf: Perf::from_env(),
         };
+        app.settings.presentation |= options.presentation;
+        if let Some(name) = &options.lesson {
+            app.apply(ctx, Command::OpenLesson(name.clone()));
+        }
+        let text = app.png_text(options.screenshot_panel.map_or("window", PanelId::stem));
+        app.capture = app.capture.take().map(|c| c.with_text(text));
         app.worker.send(Cmd::Pace(app.settings.pace));
         if options.autostart {
             app.restart(StartFrom::Equilibrium);
@@ -201,7 +228,7 @@ impl App {
                 if !app.scenario.run.plane_x.is_empty() {
                     app.panels.map.settings.adopt(&app.scenario);
                     if let Ok((study, lengths)) = app.panels.map.settings.study(&app.scenario) {
-                        app.apply(ctx, super::shared::Command::ComputeMap { study, lengths });
+                        app.apply(ctx, Command::ComputeMap { study, lengths });
                     }
                 }
             }
@@ -219,6 +246,12 @@ impl App {
     #[must_use]
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
+    }
+
+    /// The lesson under way, and its step.
+    #[must_use]
+    pub fn lesson(&self) -> Option<&LessonState> {
+        self.lesson.as_ref()
     }
 
     /// The live runs of the current generation.
@@ -313,13 +346,23 @@ impl App {
             return;
         }
         self.style_applied = Some(presentation);
-        if presentation {
-            ctx.set_theme(egui::Theme::Light);
-            ctx.set_zoom_factor(1.4);
+        let zoom = if presentation { PRESENTATION_ZOOM } else { 1.0 };
+        ctx.set_theme(if presentation {
+            egui::Theme::Light
         } else {
-            ctx.set_theme(egui::Theme::Dark);
-            ctx.set_zoom_factor(1.0);
-        }
+            egui::Theme::Dark
+        });
+        ctx.set_zoom_factor(zoom);
+        // On a projector no text below MIN_PRESENTATION_TEXT_PX pixels (egui's small text,
+        // which the plots' tick labels use, is 9 points: 12.6 px at this zoom).
+        ctx.all_styles_mut(|style| {
+            style.text_styles = egui::Style::default().text_styles;
+            if presentation {
+                for font in style.text_styles.values_mut() {
+                    font.size = font.size.max(MIN_PRESENTATION_TEXT_PX / zoom);
+                }
+            }
+        });
     }
 }
 

@@ -11,6 +11,10 @@ use super::{App, SCREENSHOT_WAIT};
 /// A PNG being captured.
 pub struct Capture {
     path: PathBuf,
+    /// Its text chunks: the title, the scenario.
+    text: Vec<(&'static str, String)>,
+    /// Added to the status strip's line (why it went where it went).
+    remark: &'static str,
     /// Region in points (one panel), or the whole window.
     crop: Option<egui::Rect>,
     requested: bool,
@@ -23,10 +27,26 @@ impl Capture {
     pub fn new(path: PathBuf, crop: Option<egui::Rect>) -> Self {
         Self {
             path,
+            text: Vec::new(),
+            remark: "",
             crop,
             requested: false,
             result: Arc::new(Mutex::new(None)),
         }
+    }
+
+    /// With `text` chunks in the PNG (what it shows, the scenario).
+    #[must_use]
+    pub fn with_text(mut self, text: Vec<(&'static str, String)>) -> Self {
+        self.text = text;
+        self
+    }
+
+    /// With `remark` after the status strip's line.
+    #[must_use]
+    pub fn with_remark(mut self, remark: &'static str) -> Self {
+        self.remark = remark;
+        self
     }
 
     /// The target file.
@@ -54,13 +74,14 @@ impl Capture {
             self.result.clone(),
             ctx.clone(),
         );
+        let text = self.text.clone();
         let ppp = ctx.pixels_per_point();
         ctx.request_screenshot(move |image: Arc<egui::ColorImage>| {
             let image = match crop {
                 Some(rect) => Arc::new(image.region(&rect, Some(ppp))),
                 None => image,
             };
-            let saved = save_png(&image, &path);
+            let saved = save_png(&image, &path, &text);
             if let Ok(mut slot) = result.lock() {
                 *slot = Some(saved);
             }
@@ -81,24 +102,24 @@ impl Capture {
     }
 }
 
-/// Encodes an egui image as PNG and writes it whole or not at all.
+/// Encodes an egui image as PNG with `text` chunks (what made it) and writes it whole or not
+/// at all.
 ///
 /// # Errors
 /// Encoding or I/O, as text.
-pub fn save_png(image: &egui::ColorImage, path: &Path) -> Result<(), String> {
+pub fn save_png(
+    image: &egui::ColorImage,
+    path: &Path,
+    text: &[(&str, String)],
+) -> Result<(), String> {
     let [w, h] = image.size;
     let rgba: Vec<u8> = image
         .pixels
         .iter()
         .flat_map(|c| c.to_srgba_unmultiplied())
         .collect();
-    let buffer = image::RgbaImage::from_raw(w as u32, h as u32, rgba)
-        .ok_or_else(|| "image buffer of the wrong size".to_string())?;
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    buffer
-        .write_to(&mut bytes, image::ImageFormat::Png)
-        .map_err(|e| e.to_string())?;
-    files::write_atomic(path, bytes.get_ref()).map_err(|e| e.to_string())
+    let bytes = crate::export::png_with_text(w, h, &rgba, text).map_err(|e| e.to_string())?;
+    files::write_atomic(path, &bytes).map_err(|e| e.to_string())
 }
 
 impl App {
@@ -134,9 +155,10 @@ impl App {
         }
         if let Some(result) = capture.finished() {
             let path = capture.path().display().to_string();
+            let remark = capture.remark;
             self.capture = None;
             match result {
-                Ok(()) => self.note(format!("saved {path}"), false),
+                Ok(()) => self.note(format!("saved {path}{remark}"), false),
                 Err(e) => {
                     self.note(format!("screenshot failed: {e}"), true);
                     if let Some(mode) = &self.screenshot_mode

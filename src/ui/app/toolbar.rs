@@ -134,6 +134,26 @@ pub fn toolbar(ui: &mut egui::Ui, settings: &Settings, scenario: &Scenario) -> C
         {
             command = Command::ScreenshotWindow;
         }
+        ui.separator();
+        ui.menu_button("Lessons", |ui| {
+            for (name, _) in crate::lessons::LESSONS {
+                let title = crate::lessons::Lesson::shipped(name)
+                    .map_or_else(|e| e.to_string(), |l| l.title);
+                if ui.button(title).clicked() {
+                    command = Command::OpenLesson((*name).to_string());
+                }
+            }
+            ui.separator();
+            if ui
+                .button("Open a lesson file…")
+                .on_hover_text(
+                    "A lesson of your own: a TOML file of steps (see lessons/ for the format)",
+                )
+                .clicked()
+            {
+                command = Command::OpenLessonFile;
+            }
+        });
     });
     command
 }

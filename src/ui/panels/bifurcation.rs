@@ -399,6 +399,7 @@ impl Bifurcation {
             "Ω = ω_h1 / ω_n",
             format!("{} at strobes", axis_label(observable, unit)),
         )
+        .legend(crate::ui::shared::legend())
         .id(plot_id())
         // Before the first sweep the axis shows the range it will cover.
         .include_x(settings.from)

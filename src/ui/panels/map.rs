@@ -378,6 +378,7 @@ impl MapPanel {
                 label(&grid.x.name, ux),
                 label(&grid.y.name, uy),
             )
+            .legend(crate::ui::shared::legend())
             .id(plot_id())
             .width(plot_width.max(50.0))
             .height(height.max(50.0))
@@ -528,7 +529,22 @@ fn describe(
             Some(cell) => {
                 lines.push(cell.classification.label());
                 if let Some((lambda, error)) = cell.lyapunov {
-                    lines.push(format!("λ = {lambda:.3} ± {error:.3} per strobe period"));
+                    // The same words as the status strip and `geardyn run`: which period.
+                    let unit = map.scenario.as_ref().map_or_else(
+                        || "per strobe period".to_string(),
+                        |s| {
+                            let coefficients = crate::model::Coefficients::new(&s.params);
+                            let steps = crate::simulation::strobe_steps(
+                                &coefficients,
+                                &s.run,
+                                s.run.strobe,
+                            );
+                            crate::export::lyapunov_unit(
+                                (steps / u64::from(s.run.steps_per_period)) as u32,
+                            )
+                        },
+                    );
+                    lines.push(format!("λ = {lambda:.3} ± {error:.3} {unit}"));
                 }
                 for (mesh, regime) in cell.contact.iter().enumerate() {
                     if let Some(regime) = regime {

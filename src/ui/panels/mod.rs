@@ -245,36 +245,78 @@ pub struct Arrangement {
     pub maximized: Option<PanelId>,
 }
 
-/// A panel's header row: its title and the maximize/restore, CSV and PNG buttons.
+/// A panel's header row: its title and the maximize/restore, CSV and PNG buttons; in a cell
+/// too narrow for both on one row (the teaching panel open, presentation mode), the buttons go
+/// on a row of their own below the title rather than over it.
 fn header(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command {
     let mut command = Command::Nothing;
+    let width = |t: &str, style: egui::TextStyle| {
+        let font = style.resolve(ui.style());
+        ui.fonts_mut(|f| {
+            f.layout_no_wrap(t.to_string(), font, egui::Color32::WHITE)
+                .size()
+                .x
+        })
+    };
+    let padding = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
+    let buttons: f32 = ["Maximize", "PNG", "CSV"]
+        .iter()
+        .map(|b| width(b, egui::TextStyle::Button) + padding)
+        .sum();
+    let needed = width(title, egui::TextStyle::Body) + ui.spacing().item_spacing.x + buttons;
+    let available = ui.available_width();
+    let right = |ui: &mut Ui, align| {
+        ui.with_layout(egui::Layout::right_to_left(align), |ui| {
+            header_buttons(ui, title, panel, maximized)
+        })
+        .inner
+    };
     ui.horizontal(|ui| {
         ui.strong(title);
-        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-            let (word, hint, next) = if maximized {
-                ("Restore", "Show every panel again (Esc)", None)
-            } else {
-                ("Maximize", "Let this panel fill the plot area", Some(panel))
-            };
-            if ui.small_button(word).on_hover_text(hint).clicked() {
-                command = Command::Maximize(next);
-            }
-            if ui
-                .small_button("PNG")
-                .on_hover_text(format!("Save a PNG of the {title} panel"))
-                .clicked()
-            {
-                command = Command::ScreenshotPanel(panel);
-            }
-            if ui
-                .small_button("CSV")
-                .on_hover_text(format!("Export what the {title} panel shows as CSV"))
-                .clicked()
-            {
-                command = Command::ExportCsv(panel);
-            }
-        });
+        if available >= needed {
+            command = right(ui, egui::Align::Center);
+        } else if available < buttons {
+            // Not even the buttons fit: they go in a menu.
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                ui.menu_button("…", |ui| {
+                    command = header_buttons(ui, title, panel, maximized)
+                })
+                .response
+                .on_hover_text(format!("Maximize, PNG and CSV of the {title} panel"));
+            });
+        }
     });
+    if (buttons..needed).contains(&available) {
+        command = right(ui, egui::Align::Min);
+    }
+    command
+}
+
+/// The header's buttons, right to left: maximize/restore, PNG, CSV.
+fn header_buttons(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command {
+    let mut command = Command::Nothing;
+    let (word, hint, next) = if maximized {
+        ("Restore", "Show every panel again (Esc)", None)
+    } else {
+        ("Maximize", "Let this panel fill the plot area", Some(panel))
+    };
+    if ui.small_button(word).on_hover_text(hint).clicked() {
+        command = Command::Maximize(next);
+    }
+    if ui
+        .small_button("PNG")
+        .on_hover_text(format!("Save a PNG of the {title} panel"))
+        .clicked()
+    {
+        command = Command::ScreenshotPanel(panel);
+    }
+    if ui
+        .small_button("CSV")
+        .on_hover_text(format!("Export what the {title} panel shows as CSV"))
+        .clicked()
+    {
+        command = Command::ExportCsv(panel);
+    }
     command
 }
 

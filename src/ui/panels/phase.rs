@@ -133,12 +133,14 @@ impl Panel for Phase {
         }
         let width = 1.0 * snap.line_scale;
         let lines = &*lines;
-        axes.plot("phase").show(ui, |plot_ui| {
-            *cell = data_per_pixel(plot_ui.transform());
-            let series =
-                per_run(lines, snap.runs).map(|(name, color, line)| (name, color, line.as_slice()));
-            textures.show(plot_ui, series, Style::Line(width));
-        });
+        let points = lines.iter().flatten().copied();
+        axes.plot("phase", snap.runs.len(), points)
+            .show(ui, |plot_ui| {
+                *cell = data_per_pixel(plot_ui.transform());
+                let series = per_run(lines, snap.runs)
+                    .map(|(name, color, line)| (name, color, line.as_slice()));
+                textures.show(plot_ui, series, Style::Line(width));
+            });
         command
     }
 }

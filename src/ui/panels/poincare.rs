@@ -110,11 +110,15 @@ impl Panel for Poincare {
         ));
         let radius = 1.5 * snap.line_scale;
         let clouds = &*clouds;
-        axes.plot("poincare").show(ui, |plot_ui| {
-            let series = per_run(clouds, snap.runs)
-                .map(|(name, color, cloud)| (name, color, cloud.points.as_slice()));
-            textures.show(plot_ui, series, Style::Markers(radius));
-        });
+        let points = clouds
+            .iter()
+            .flat_map(|c| c.points.as_slice().iter().copied());
+        axes.plot("poincare", snap.runs.len(), points)
+            .show(ui, |plot_ui| {
+                let series = per_run(clouds, snap.runs)
+                    .map(|(name, color, cloud)| (name, color, cloud.points.as_slice()));
+                textures.show(plot_ui, series, Style::Markers(radius));
+            });
         command
     }
 }

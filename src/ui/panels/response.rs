@@ -154,6 +154,7 @@ impl Response {
             "Ω = ω_h1 / ω_n",
             format!("δ1 {measure} [{unit}]"),
         )
+        .legend(crate::ui::shared::legend())
         .id(plot_id())
         .include_x(settings.from)
         .include_x(settings.to)

@@ -141,9 +141,9 @@ impl Panel for SpectrumPanel {
         let lines = &*lines;
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
-        crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label).show(
-            ui,
-            |plot_ui| {
+        crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label)
+            .legend(crate::ui::shared::legend())
+            .show(ui, |plot_ui| {
                 plot_ui.vline(
                     VLine::new("Ω (mesh 1)", speed * frequency_factor)
                         .color(egui::Color32::GRAY)
@@ -157,8 +157,7 @@ impl Panel for SpectrumPanel {
                     );
                 }
                 crate::ui::shared::run_lines(plot_ui, lines, snap.runs, width);
-            },
-        );
+            });
         command
     }
 }

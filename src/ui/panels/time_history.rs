@@ -149,15 +149,25 @@ impl Panel for TimeHistory {
         *drawn = (traces.iter().map(Trace::vertices).sum(), samples);
         let width = 1.5 * snap.line_scale;
         let traces = &*traces;
-        let response =
+        // The value's floor: its unit (b_c, or b_c per unit τ) in display units.
+        let value_scale = first
+            .info
+            .observable_index(key)
+            .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).0);
+        let plot =
             crate::ui::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
-                .auto_bounds([following, true])
-                .show(ui, |plot_ui| {
-                    if following && newest.is_finite() {
-                        plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
-                    }
-                    crate::ui::shared::run_traces(plot_ui, traces, snap.runs, width);
-                });
+                .auto_bounds([following, true]);
+        let plot = crate::ui::shared::with_run_legend(plot, snap.runs.len());
+        let points = traces.iter().flat_map(Trace::points);
+        let response = crate::ui::shared::with_range_floor(plot, points, [None, value_scale]).show(
+            ui,
+            |plot_ui| {
+                if following && newest.is_finite() {
+                    plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
+                }
+                crate::ui::shared::run_traces(plot_ui, traces, snap.runs, width);
+            },
+        );
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));
         command
