@@ -1267,8 +1267,8 @@ fn with_the_teaching_panel_open_no_header_overlaps() {
 }
 
 /// With both models overlaid on paper-fig4, the Poincaré panel shows pixels of both models'
-/// colours: the second cloud is drawn translucent over the first, which shows through
-/// (issue 12, point 2).
+/// colours: the second cloud is drawn translucent over the first, which shows through; a
+/// click on its legend entry hides it (issue 12, point 2).
 #[test]
 fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
     let settings = Settings {
@@ -1322,5 +1322,26 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
     assert!(
         blue > 100 && orange > 100,
         "blue {blue}, orange {orange} pixels"
+    );
+
+    // A click on the second model's entry in the Poincaré legend hides its cloud.
+    let label = w.app().runs()[1].info.label.clone();
+    let entry =
+        w.h.get_all_by_role_and_label(Role::CheckBox, &label)
+            .find(|n| (x0 as f32..x1 as f32).contains(&(n.rect().center().x * ppp)))
+            .expect("the second model's legend entry in the Poincaré panel");
+    entry.click();
+    w.h.run_steps(3);
+    let id = geardyn::ui::shared::PhaseAxes::plot_id("poincare");
+    let memory = egui_plot::PlotMemory::load(&w.h.ctx, id).expect("the plot");
+    assert_eq!(memory.hidden_items.len(), 1, "one series hidden");
+    let image = w.h.render().expect("a software rendering");
+    let orange_left = (y0..y1.min(image.height()))
+        .flat_map(|y| (x0..x1.min(image.width())).map(move |x| (x, y)))
+        .filter(|&(x, y)| hue(image.get_pixel(x, y)) < -40)
+        .count();
+    assert!(
+        orange_left < orange / 10,
+        "{orange_left} orange pixels left of {orange}"
     );
 }
