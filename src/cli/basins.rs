@@ -5,12 +5,11 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::files;
 use crate::maps::{self, Axis, BasinSpec, Grid, Label, Probe};
 use crate::scenario::Scenario;
 use crate::shard::{self, Merged, Part};
 
-use super::map::{CellLengths, Plane, write_png, written};
+use super::map::{CellLengths, Plane, write_csv_and_json, write_png, written};
 use super::{Failure, Progress, out};
 
 /// What the command line asks a basin picture for.
@@ -127,13 +126,11 @@ fn write_basins(
     path: &Path,
     png: Option<&Path>,
 ) -> Result<Summary, Failure> {
-    files::write_atomic_with(path, |out| {
-        maps::basins_csv(&spec.grid, &basins.labels, &basins.attractors, out)
-    })
-    .map_err(Failure::input)?;
     let summary = Summary::of(base, spec, basins);
-    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
-    out::write(&path.with_extension("json"), json.as_bytes())?;
+    let csv = |out: &mut dyn std::io::Write| {
+        maps::basins_csv(&spec.grid, &basins.labels, &basins.attractors, out)
+    };
+    write_csv_and_json(path, csv, &summary)?;
     if let Some(png_path) = png {
         let title = format!(
             "geardyn basins: {} × {} on the Poincaré section",

@@ -334,6 +334,17 @@ pub(super) fn prepare(
     Ok((base, spec))
 }
 
+/// Writes `path` (the CSV `csv` writes) and `path.json` (`summary`), each whole or not at all.
+pub(super) fn write_csv_and_json(
+    path: &Path,
+    csv: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+    summary: &impl Serialize,
+) -> Result<(), Failure> {
+    files::write_atomic_with(path, csv).map_err(Failure::input)?;
+    let json = serde_json::to_string_pretty(summary).map_err(anyhow::Error::from)?;
+    out::write(&path.with_extension("json"), json.as_bytes())
+}
+
 /// Writes a whole map: `path` (CSV), `path.json` (summary) and the PNG if asked.
 fn write_map(
     base: &Scenario,
@@ -344,10 +355,8 @@ fn write_map(
     png: Option<&Path>,
     color: Colouring,
 ) -> Result<Summary, Failure> {
-    files::write_atomic_with(path, |out| table.write(cells, out)).map_err(Failure::input)?;
     let summary = Summary::of(base, spec, cells);
-    let json = serde_json::to_string_pretty(&summary).map_err(anyhow::Error::from)?;
-    out::write(&path.with_extension("json"), json.as_bytes())?;
+    write_csv_and_json(path, |out| table.write(cells, out), &summary)?;
     if let Some(png_path) = png {
         let title = format!(
             "geardyn map: {} × {} coloured by {}",
