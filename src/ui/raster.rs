@@ -37,7 +37,7 @@ const MAX_SIDE: usize = 4096;
 pub const DENSITY_LEVELS: [f32; 4] = [0.6, 0.75, 0.9, 1.0];
 
 /// Most opacity of a series drawn over another (the overlay's second model).
-pub const LATER_SERIES_OPACITY: f32 = 0.7;
+pub const LATER_SERIES_OPACITY: f32 = 0.5;
 
 /// The density step of a pixel covered by `count` disks (0: none).
 fn level(count: u32) -> usize {

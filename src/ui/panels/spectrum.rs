@@ -10,6 +10,9 @@ use crate::ui::shared::{Command, Snapshot, axis_label, value_unit};
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
 
+/// Narrowest spectrum plot (points) that shows its legend.
+const MIN_LEGEND_WIDTH: f32 = 300.0;
+
 /// Samples the live spectrum uses (the newest, a power of two).
 pub const SPECTRUM_SAMPLES: usize = 1 << 14;
 
@@ -141,23 +144,29 @@ impl Panel for SpectrumPanel {
         let lines = &*lines;
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
-        crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label)
-            .legend(crate::ui::shared::legend())
-            .show(ui, |plot_ui| {
+        let plot = crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label);
+        // Its legend names the mesh lines and the runs in wide text: in a narrow cell (the
+        // teaching panel open) it would cover the spectrum, so it shows only where it fits.
+        let plot = if ui.available_width() >= MIN_LEGEND_WIDTH {
+            plot.legend(crate::ui::shared::legend())
+        } else {
+            plot
+        };
+        plot.show(ui, |plot_ui| {
+            plot_ui.vline(
+                VLine::new("Ω (mesh 1)", speed * frequency_factor)
+                    .color(egui::Color32::GRAY)
+                    .width(0.8),
+            );
+            if coupled || snap.overlay {
                 plot_ui.vline(
-                    VLine::new("Ω (mesh 1)", speed * frequency_factor)
-                        .color(egui::Color32::GRAY)
+                    VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
+                        .color(egui::Color32::DARK_GRAY)
                         .width(0.8),
                 );
-                if coupled || snap.overlay {
-                    plot_ui.vline(
-                        VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
-                            .color(egui::Color32::DARK_GRAY)
-                            .width(0.8),
-                    );
-                }
-                crate::ui::shared::run_lines(plot_ui, lines, snap.runs, width);
-            });
+            }
+            crate::ui::shared::run_lines(plot_ui, lines, snap.runs, width);
+        });
         command
     }
 }
