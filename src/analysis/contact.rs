@@ -90,6 +90,14 @@ pub struct ContactSummary {
 }
 
 impl ContactCounter {
+    /// The counter of `drive`, `separated` and `back` samples.
+    #[must_use]
+    pub fn from_counts(drive: u64, separated: u64, back: u64) -> Self {
+        Self {
+            counts: [drive, separated, back],
+        }
+    }
+
     /// Counts one sample.
     #[inline]
     pub fn push(&mut self, state: ContactState) {

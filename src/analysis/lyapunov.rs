@@ -144,7 +144,7 @@ pub fn largest_lyapunov<const N: usize, S: Linearized<N> + ?Sized>(
         }
         for _ in 0..settings.steps_per_renormalisation {
             let t = t0 + steps as f64 * h;
-            rk4::step(&mut x, h, |node, s, ds| {
+            rk4::step(&mut x, rk4::StepSize::new(h), |node, s, ds| {
                 let at = t + node.fraction() * h;
                 sys.rhs(at, &s.y, &mut ds.y);
                 sys.tangent(at, &s.y, &s.v, &mut ds.v);

@@ -1,31 +1,34 @@
 //! Running statistics of a signal (peak-to-peak, mean, RMS), in one pass, no storage.
 
-/// Accumulates min, max, mean and RMS of a stream of values.
+use crate::solver::lanes::{Lanes, Real};
+
+/// Accumulates min, max, mean and RMS of a stream of values: of one signal (`f64`), or of
+/// one signal per SIMD lane ([`Lanes`]), each lane as the `f64` statistics would.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RunningStats {
+pub struct RunningStats<S = f64> {
     count: u64,
-    sum: f64,
-    sum_squares: f64,
-    min: f64,
-    max: f64,
+    sum: S,
+    sum_squares: S,
+    min: S,
+    max: S,
 }
 
-impl Default for RunningStats {
+impl<S: Real> Default for RunningStats<S> {
     fn default() -> Self {
         Self {
             count: 0,
-            sum: 0.0,
-            sum_squares: 0.0,
-            min: f64::INFINITY,
-            max: f64::NEG_INFINITY,
+            sum: S::splat(0.0),
+            sum_squares: S::splat(0.0),
+            min: S::splat(f64::INFINITY),
+            max: S::splat(f64::NEG_INFINITY),
         }
     }
 }
 
-impl RunningStats {
+impl<S: Real> RunningStats<S> {
     /// Adds one value.
-    #[inline]
-    pub fn push(&mut self, value: f64) {
+    #[inline(always)]
+    pub fn push(&mut self, value: S) {
         self.count += 1;
         self.sum += value;
         self.sum_squares += value * value;
@@ -38,7 +41,23 @@ impl RunningStats {
     pub fn count(&self) -> u64 {
         self.count
     }
+}
 
+impl<const L: usize> RunningStats<Lanes<L>> {
+    /// Lane `k`'s statistics.
+    #[must_use]
+    pub fn lane(&self, k: usize) -> RunningStats {
+        RunningStats {
+            count: self.count,
+            sum: self.sum.lane(k),
+            sum_squares: self.sum_squares.lane(k),
+            min: self.min.lane(k),
+            max: self.max.lane(k),
+        }
+    }
+}
+
+impl RunningStats {
     /// Mean (NaN when empty).
     #[must_use]
     pub fn mean(&self) -> f64 {

@@ -6,7 +6,9 @@
 //!
 //! The equations and the RK4 step are the scalar path's own ([`Equations`] over [`Lanes`],
 //! [`crate::solver::rk4::step`]); lane arithmetic is f64's operation for operation, so each
-//! member's trajectory is the scalar path's, bit for bit. The backlash is branch-free
+//! member's trajectory is the scalar path's, number for number. The lanes skip the terms of
+//! the model's structural zeros and add the terms of its ±1 ([`structure`]), which changes
+//! no value (at most the sign of an exact zero). The backlash is branch-free
 //! (x − clamp(x, −b, b)). The loop is compiled for AVX-512, AVX2 + FMA and baseline x86-64
 //! and the best the CPU has is chosen at run time (pulp's [`Arch`]).
 
@@ -17,9 +19,9 @@ mod batch;
 pub use batch::{Batch, lock_step, with_trains};
 
 use crate::model::train::{Equations, MAX_COORDINATES};
-use crate::model::{GearTrain, MeshForcing};
+use crate::model::{GearTrain, MeshForcing, Structure, structure};
 use crate::solver::lanes::{Lanes, Real};
-use crate::solver::rk4::step;
+use crate::solver::rk4::{StepSize, step};
 use crate::solver::{PeriodicForcing, SolverError};
 
 /// Members per batch: 8 f64 lanes fill one AVX-512 register (two AVX2 ones).
@@ -45,6 +47,9 @@ pub enum EnsembleError {
     /// No members, or more than [`LANES`].
     #[error("a batch holds 1 to {LANES} members, not {0}")]
     Size(usize),
+    /// A member whose coefficients are not its shape's [`structure`] (its zeros and ±1).
+    #[error("member {0}'s coefficients are not of its model's structure")]
+    Structure(usize),
     /// Members on different step grids.
     #[error("member {member} has {steps} steps per excitation period where member 0 has {first}")]
     Grid {
@@ -87,6 +92,7 @@ impl<const N: usize, const NM: usize> LaneTrain<N, NM> {
 
 impl<const N: usize, const NM: usize> Equations<N, NM> for LaneTrain<N, NM> {
     type Real = Lane;
+    const STRUCTURE: Structure = structure(N / 2, NM);
 
     #[inline(always)]
     fn support(&self, j: usize) -> Lane {
@@ -144,7 +150,8 @@ pub struct Ensemble<const N: usize, const NM: usize> {
     train: LaneTrain<N, NM>,
     /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
     table: Vec<[MeshForcing<Lane>; NM]>,
-    h: Lane,
+    /// Every lane's step size (with its halves and sixths, computed once).
+    h: StepSize<Lane>,
     state: [Lane; N],
     index: u64,
     bound: f64,
@@ -152,6 +159,8 @@ pub struct Ensemble<const N: usize, const NM: usize> {
     /// A diverged member's error and its last bounded state (its lane then runs on from
     /// rest, unread).
     diverged: [Option<(SolverError, [f64; N])>; LANES],
+    /// How many members have diverged.
+    stopped: usize,
     /// Table index of the current grid point.
     at: usize,
     arch: Arch,
@@ -191,6 +200,12 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
                 first: first.steps,
             });
         }
+        if let Some(member) = members
+            .iter()
+            .position(|m| !structure(N / 2, NM).admits(&m.system))
+        {
+            return Err(EnsembleError::Structure(member));
+        }
         // Lanes past the members repeat member 0 (and are never read).
         let lane_member = |k: usize| &members[if k < members.len() { k } else { 0 }];
         let systems: [&GearTrain<N, NM>; LANES] = std::array::from_fn(|k| &lane_member(k).system);
@@ -212,12 +227,13 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
         Ok(Self {
             train: LaneTrain::new(&systems),
             table,
-            h,
+            h: StepSize::new(h),
             state: std::array::from_fn(|c| Lane::from_fn(|k| lane_member(k).state[c])),
             index,
             bound,
             members: members.len(),
             diverged: std::array::from_fn(|_| None),
+            stopped: 0,
             at: (2 * (index % steps as u64)) as usize,
             arch,
         })
@@ -238,7 +254,7 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     /// Member `k`'s step size h (τ).
     #[must_use]
     pub fn step_size(&self, k: usize) -> f64 {
-        self.h.lane(k)
+        self.h.h().lane(k)
     }
 
     /// Member `k`'s state (its last bounded one, if it diverged).
@@ -264,6 +280,7 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
 
     /// Mesh `i`'s deflection δ_i in every lane now.
     #[must_use]
+    #[inline(always)]
     pub fn deflection(&self, i: usize) -> Lane {
         self.train
             .mesh(i, &self.state, &self.forcing()[i])
@@ -287,6 +304,12 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
                 error_rate: f.error_rate.lane(k),
             }
         })
+    }
+
+    /// How many members have diverged so far (a cheap test for a change of [`Self::alive`]).
+    #[must_use]
+    pub fn stopped(&self) -> usize {
+        self.stopped
     }
 
     /// Why member `k` stopped, if it diverged.
@@ -359,12 +382,13 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
             if !(magnitude.lane(k) <= self.bound) {
                 if self.diverged[k].is_none() {
                     let error = SolverError::Diverged {
-                        t: n as f64 * self.h.lane(k),
+                        t: n as f64 * self.h.h().lane(k),
                         magnitude: magnitude.lane(k),
                         bound: self.bound,
                     };
                     let last = std::array::from_fn(|c| self.state[c].lane(k));
                     self.diverged[k] = Some((error, last));
+                    self.stopped += 1;
                 }
                 for lane in y.iter_mut() {
                     lane.0[k] = 0.0;

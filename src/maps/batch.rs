@@ -5,8 +5,8 @@
 //! member by member on the scalar path from the member's end state. Each member's result is
 //! [`settle`]'s, number for number.
 
-use crate::analysis::{Classification, ContactCounter, ContactState, RunningStats};
-use crate::ensemble::{Batch, LANES, Lane, lock_step, with_trains};
+use crate::analysis::{Classification, ContactCounter, RunningStats};
+use crate::ensemble::{Batch, Ensemble, LANES, Lane, lock_step, with_trains};
 use crate::model::GearTrain;
 use crate::model::observables::{Dimension, Scales};
 use crate::scenario::Scenario;
@@ -49,10 +49,78 @@ struct SettleBatch<'a> {
 /// What a member's record window has seen.
 #[derive(Clone)]
 struct Record<const NM: usize> {
-    recording: bool,
     contact: [ContactCounter; NM],
     dte: RunningStats,
     strobes: Vec<Vec<f64>>,
+}
+
+/// The record window's tally of every lane at once: δ1's statistics and, per mesh, the
+/// steps in drive-side (δ > b) and back-side (δ < −b) contact, the rest separated, as
+/// [`crate::analysis::ContactState::of`] counts them. A member that stops keeps the tally
+/// it had ([`Tallies`]).
+#[derive(Clone, Copy)]
+struct Tally<const NM: usize> {
+    dte: RunningStats<Lane>,
+    drive: [Lane; NM],
+    back: [Lane; NM],
+}
+
+impl<const NM: usize> Tally<NM> {
+    fn new() -> Self {
+        Self {
+            dte: RunningStats::default(),
+            drive: [Lane::splat(0.0); NM],
+            back: [Lane::splat(0.0); NM],
+        }
+    }
+
+    #[inline(always)]
+    fn push(&mut self, deflections: &[Lane; NM], backlash: &[Lane; NM]) {
+        self.dte.push(deflections[0]);
+        let one_where =
+            |test: &dyn Fn(usize) -> bool| Lane::from_fn(|k| if test(k) { 1.0 } else { 0.0 });
+        for i in 0..NM {
+            let (d, b) = (deflections[i], backlash[i]);
+            self.drive[i] += one_where(&|k| d.lane(k) > b.lane(k));
+            self.back[i] += one_where(&|k| d.lane(k) < -b.lane(k));
+        }
+    }
+
+    /// Lane `k`'s statistics and contact counts.
+    fn member(&self, k: usize) -> (RunningStats, [ContactCounter; NM]) {
+        let steps = self.dte.count();
+        let contact = std::array::from_fn(|i| {
+            let (drive, back) = (self.drive[i].lane(k) as u64, self.back[i].lane(k) as u64);
+            ContactCounter::from_counts(drive, steps - drive - back, back)
+        });
+        (self.dte.lane(k), contact)
+    }
+}
+
+/// Every lane's tally, and the tally each stopped member had when it stopped.
+struct Tallies<const NM: usize> {
+    running: Tally<NM>,
+    stopped: [Option<Tally<NM>>; LANES],
+    seen: usize,
+}
+
+impl<const NM: usize> Tallies<NM> {
+    /// Keeps the tally of members that stopped since the last call.
+    fn note_stops<const N: usize>(&mut self, ensemble: &Ensemble<N, NM>) {
+        if ensemble.stopped() == self.seen {
+            return;
+        }
+        self.seen = ensemble.stopped();
+        for (k, slot) in self.stopped.iter_mut().enumerate() {
+            if slot.is_none() && !ensemble.alive(k) {
+                *slot = Some(self.running);
+            }
+        }
+    }
+
+    fn member(&self, k: usize) -> (RunningStats, [ContactCounter; NM]) {
+        self.stopped[k].as_ref().unwrap_or(&self.running).member(k)
+    }
 }
 
 impl Batch for SettleBatch<'_> {
@@ -86,46 +154,54 @@ impl Batch for SettleBatch<'_> {
         let per_period = u64::from(run.steps_per_period);
         ensemble.advance(per_period * u64::from(run.transient_periods), |_| {});
         // A member that diverged in the transient records nothing, as on its own.
-        let mut records: Vec<Record<NM>> = (0..scenarios.len())
-            .map(|k| Record {
-                recording: ensemble.alive(k),
-                contact: [ContactCounter::default(); NM],
-                dte: RunningStats::default(),
-                strobes: Vec::new(),
-            })
-            .collect();
+        let mut tallies = Tallies {
+            running: Tally::new(),
+            stopped: [None; LANES],
+            seen: usize::MAX,
+        };
+        tallies.note_stops(&ensemble);
+        let mut strobes: Vec<Vec<Vec<f64>>> = vec![Vec::new(); scenarios.len()];
         let backlash: [Lane; NM] = std::array::from_fn(|i| {
             Lane::from_fn(|k| systems[k.min(systems.len() - 1)].meshes[i].backlash)
         });
         let mut low = [Lane::splat(f64::INFINITY); N];
         let mut high = [Lane::splat(f64::NEG_INFINITY); N];
-        ensemble.advance(per_period * u64::from(run.record_periods), |e| {
-            let y = e.lanes();
-            for c in 0..N {
-                low[c] = Lane::from_fn(|k| low[c].lane(k).min(y[c].lane(k)));
-                high[c] = Lane::from_fn(|k| high[c].lane(k).max(y[c].lane(k)));
-            }
-            let deflections: [Lane; NM] = std::array::from_fn(|i| e.deflection(i));
-            let strobed = e.index() % strobe == 0;
-            for (k, record) in records.iter_mut().enumerate() {
-                if !(record.recording && e.alive(k)) {
-                    continue;
+        // Grid points to the next strobe (a countdown: no division a step).
+        let mut to_strobe = strobe - ensemble.index() % strobe;
+        ensemble.advance(
+            per_period * u64::from(run.record_periods),
+            #[inline(always)]
+            |e| {
+                tallies.note_stops(e);
+                let y = e.lanes();
+                for c in 0..N {
+                    low[c] = low[c].min(y[c]);
+                    high[c] = high[c].max(y[c]);
                 }
-                record.dte.push(deflections[0].lane(k));
-                for i in 0..NM {
-                    let state = ContactState::of(deflections[i].lane(k), backlash[i].lane(k));
-                    record.contact[i].push(state);
+                let deflections: [Lane; NM] = std::array::from_fn(|i| e.deflection(i));
+                tallies.running.push(&deflections, &backlash);
+                to_strobe -= 1;
+                if to_strobe == 0 {
+                    to_strobe = strobe;
+                    for (k, member) in strobes.iter_mut().enumerate() {
+                        if tallies.stopped[k].is_none() {
+                            member.push(y.iter().map(|v| v.lane(k)).collect());
+                        }
+                    }
                 }
-                if strobed {
-                    record.strobes.push(y.iter().map(|v| v.lane(k)).collect());
-                }
-            }
-        });
+            },
+        );
         let lyapunov_steps = per_period * u64::from(run.lyapunov_periods);
-        let settled = records
+        let settled = strobes
             .into_iter()
             .enumerate()
-            .map(|(k, record)| {
+            .map(|(k, strobes)| {
+                let (dte, contact) = tallies.member(k);
+                let record = Record {
+                    contact,
+                    dte,
+                    strobes,
+                };
                 let spread = (0..N)
                     .map(|c| high[c].lane(k) - low[c].lane(k))
                     .fold(0.0, f64::max);

@@ -14,7 +14,7 @@ pub mod train;
 pub use derived::{Coefficients, Geometry, MeshCoefficients, ModelKind};
 pub use observables::{Observable, Quantity, UnitSystem};
 pub use params::{CouplingForm, Params, Supports};
-pub use train::{GearTrain, Mesh, MeshForcing, backlash};
+pub use train::{Entry, GearTrain, Mesh, MeshForcing, Structure, backlash};
 
 /// A gear model of any of the four shapes, ready to integrate.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,6 +90,47 @@ impl Torsion {
             force_map: [[relative, 0.0], [c.beta / c.mb, 1.0 / c.mc]],
             load: [relative * c.fm, c.beta * c.fm / c.mb],
         }
+    }
+}
+
+/// The structural zeros and ±1 of the coefficients [`build`] writes for the shape with
+/// `coordinates` coordinates and `meshes` meshes (each of the four shapes has its own
+/// count), whatever the parameters: the B of the coupled models stays dense (the paper's
+/// form has zeros there, the Lagrange form none).
+#[must_use]
+pub const fn structure(coordinates: usize, meshes: usize) -> Structure {
+    use Entry::{Any, MinusOne, One, Zero};
+    let unused = [Any; 4];
+    match (coordinates, meshes) {
+        // y1p, y1g, z1: δ1 = y1p − y1g + z1; z1'' = F̃ − F1.
+        (3, 1) => Structure {
+            gap_map: [[One, MinusOne, One, Any], unused],
+            force_map: [[Any, Any], [Any, Any], [One, Any], [Any, Any]],
+            support: [Any, Any, Zero, Any],
+            load: [Zero, Zero, Any, Any],
+        },
+        // z1.
+        (1, 1) => Structure {
+            gap_map: [[One, Any, Any, Any], unused],
+            force_map: [[One, Any], [Any, Any], [Any, Any], [Any, Any]],
+            support: [Zero, Any, Any, Any],
+            load: [Any; 4],
+        },
+        // y1p, y1g, z1, z2: δ1 = y1p − y1g + z1, δ2 = α(y1p − y1g) + z2.
+        (4, 2) => Structure {
+            gap_map: [[One, MinusOne, One, Zero], [Any, Any, Zero, One]],
+            force_map: [[Any; 2]; 4],
+            support: [Any, Any, Zero, Zero],
+            load: [Zero, Zero, Any, Any],
+        },
+        // z1, z2.
+        (2, 2) => Structure {
+            gap_map: [[One, Zero, Any, Any], [Zero, One, Any, Any]],
+            force_map: [[Any; 2]; 4],
+            support: [Zero, Zero, Any, Any],
+            load: [Any; 4],
+        },
+        _ => Structure::DENSE,
     }
 }
 
@@ -193,5 +234,56 @@ impl Model {
     #[must_use]
     pub fn excitation_period(&self) -> f64 {
         with_model!(self, sys => sys.excitation_period)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{PRESETS, preset};
+
+    /// Every shape the builder makes, in both coupling forms and at every preset's
+    /// parameters (and some others), has the coefficients [`structure`] declares.
+    #[test]
+    fn every_built_model_has_its_declared_structure() {
+        let mut shapes = std::collections::BTreeSet::new();
+        for (name, _) in PRESETS {
+            for model in [
+                "coupled=false supports=elastic",
+                "coupled=false supports=rigid",
+                "coupled=true supports=elastic coupling_form=lagrange",
+                "coupled=true supports=elastic coupling_form=paper",
+                "coupled=true supports=rigid coupling_form=lagrange",
+                "coupled=true supports=rigid coupling_form=paper",
+            ] {
+                for extra in ["", "transmission_error=0", "backlash=1e-4 input_torque=7"] {
+                    let assignments: Vec<&str> =
+                        model.split(' ').chain(extra.split_whitespace()).collect();
+                    let scenario = preset(name)
+                        .and_then(|s| s.with_assignments(&assignments))
+                        .expect("scenario");
+                    let built = build(&Coefficients::new(&scenario.params));
+                    let admitted = crate::with_model!(&built, train => {
+                        shapes.insert(train.coordinates.len() * 10 + train.meshes.len());
+                        structure(train.coordinates.len(), train.meshes.len()).admits(train)
+                    });
+                    assert!(admitted, "{name} {model} {extra}");
+                }
+            }
+        }
+        assert_eq!(shapes.len(), 4, "{shapes:?}");
+    }
+
+    /// A coefficient other than the structure says is noticed.
+    #[test]
+    fn a_coefficient_off_its_structure_is_not_admitted() {
+        let scenario = preset("paper-fig4").expect("preset");
+        let Model::Coupled(mut train) = build(&Coefficients::new(&scenario.params)) else {
+            panic!("coupled");
+        };
+        assert!(structure(4, 2).admits(&train));
+        train.gap_map[1][3] = 0.5;
+        assert!(!structure(4, 2).admits(&train));
+        assert!(Structure::DENSE.admits(&train));
     }
 }

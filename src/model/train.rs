@@ -101,12 +101,103 @@ impl Mesh {
     }
 }
 
+/// What a coefficient of G, B, s or c is in a model's structure, whatever the parameters: a
+/// term of a structural zero is skipped, one of ±1 added or subtracted (exact: 1·x = x and
+/// (−1)·x = −x, so the result is the full product's but for the sign of an exact zero).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Entry {
+    /// Always 0.
+    Zero,
+    /// Always 1.
+    One,
+    /// Always −1.
+    MinusOne,
+    /// Any value.
+    Any,
+}
+
+impl Entry {
+    /// `acc + coefficient·x` as the entry allows (`coefficient` is read only for [`Self::Any`]).
+    #[inline(always)]
+    pub fn add_product<R: Real>(self, acc: R, coefficient: impl FnOnce() -> R, x: R) -> R {
+        match self {
+            Self::Zero => acc,
+            Self::One => acc + x,
+            Self::MinusOne => acc - x,
+            Self::Any => acc + coefficient() * x,
+        }
+    }
+
+    /// `acc − coefficient·x` as the entry allows.
+    #[inline(always)]
+    pub fn sub_product<R: Real>(self, acc: R, coefficient: impl FnOnce() -> R, x: R) -> R {
+        match self {
+            Self::Zero => acc,
+            Self::One => acc - x,
+            Self::MinusOne => acc + x,
+            Self::Any => acc - coefficient() * x,
+        }
+    }
+
+    /// Whether `value` is what the entry says.
+    #[must_use]
+    pub fn admits(self, value: f64) -> bool {
+        match self {
+            Self::Zero => value == 0.0,
+            Self::One => value == 1.0,
+            Self::MinusOne => value == -1.0,
+            Self::Any => true,
+        }
+    }
+}
+
+/// Which coefficients of a model shape's G, B, s and c are structural zeros or ±1
+/// ([`Entry`]); indices as [`GearTrain`]'s arrays (meshes beyond the shape's unused).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Structure {
+    /// G_ij.
+    pub gap_map: [[Entry; MAX_COORDINATES]; 2],
+    /// B_ji.
+    pub force_map: [[Entry; 2]; MAX_COORDINATES],
+    /// s_j.
+    pub support: [Entry; MAX_COORDINATES],
+    /// c_j.
+    pub load: [Entry; MAX_COORDINATES],
+}
+
+impl Structure {
+    /// Every coefficient any value.
+    pub const DENSE: Self = Self {
+        gap_map: [[Entry::Any; MAX_COORDINATES]; 2],
+        force_map: [[Entry::Any; 2]; MAX_COORDINATES],
+        support: [Entry::Any; MAX_COORDINATES],
+        load: [Entry::Any; MAX_COORDINATES],
+    };
+
+    /// Whether `train`'s coefficients are as the structure says.
+    #[must_use]
+    pub fn admits<const N: usize, const NM: usize>(&self, train: &GearTrain<N, NM>) -> bool {
+        let n = N / 2;
+        (0..n).all(|j| {
+            self.support[j].admits(train.support[j])
+                && self.load[j].admits(train.load[j])
+                && (0..NM).all(|i| {
+                    self.gap_map[i][j].admits(train.gap_map[i][j])
+                        && self.force_map[j][i].admits(train.force_map[j][i])
+                })
+        })
+    }
+}
+
 /// The equations of the module documentation, written once over the number type
 /// [`Self::Real`]: `f64` for one [`GearTrain`], one lane per train for an ensemble
 /// ([`crate::ensemble`]). An implementation gives the coefficients; the methods evaluate.
 pub trait Equations<const N: usize, const NM: usize> {
     /// The numbers: `f64`, or lanes.
     type Real: Real;
+    /// The structural zeros and ±1 of the coefficients that the evaluation may use
+    /// ([`Structure::DENSE`]: none).
+    const STRUCTURE: Structure = Structure::DENSE;
     /// s_j, support stiffness over mass.
     fn support(&self, j: usize) -> Self::Real;
     /// B_ji.
@@ -132,8 +223,9 @@ pub trait Equations<const N: usize, const NM: usize> {
         let mut deflection = -forcing.error;
         let mut rate = -forcing.error_rate;
         for j in 0..n {
-            deflection += self.gap_map(i, j) * y[j];
-            rate += self.gap_map(i, j) * y[n + j];
+            let entry = Self::STRUCTURE.gap_map[i][j];
+            deflection = entry.add_product(deflection, || self.gap_map(i, j), y[j]);
+            rate = entry.add_product(rate, || self.gap_map(i, j), y[n + j]);
         }
         MeshState {
             deflection,
@@ -156,13 +248,15 @@ pub trait Equations<const N: usize, const NM: usize> {
         let n = N / 2;
         for j in 0..n {
             dy[j] = y[n + j];
-            let mut a = if load {
+            let structure = Self::STRUCTURE;
+            let mut a = if load && structure.load[j] != Entry::Zero {
                 self.load(j)
             } else {
                 Self::Real::splat(0.0)
-            } - self.support(j) * y[j];
+            };
+            a = structure.support[j].sub_product(a, || self.support(j), y[j]);
             for i in 0..NM {
-                a -= self.force_map(j, i) * forces[i];
+                a = structure.force_map[j][i].sub_product(a, || self.force_map(j, i), forces[i]);
             }
             dy[n + j] = a;
         }

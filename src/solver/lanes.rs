@@ -23,6 +23,10 @@ pub trait Real:
     fn backlash(self, b: Self) -> Self;
     /// |x|.
     fn abs(self) -> Self;
+    /// The smaller of the two ([`f64::min`]).
+    fn min(self, other: Self) -> Self;
+    /// The larger of the two ([`f64::max`]).
+    fn max(self, other: Self) -> Self;
 }
 
 impl Real for f64 {
@@ -39,6 +43,16 @@ impl Real for f64 {
     #[inline(always)]
     fn abs(self) -> Self {
         f64::abs(self)
+    }
+
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        f64::min(self, other)
+    }
+
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        f64::max(self, other)
     }
 }
 
@@ -142,7 +156,10 @@ impl<const L: usize> Real for Lanes<L> {
         self.map2(
             b,
             #[inline(always)]
-            |x, b| x - x.max(-b).min(b),
+            |x, b| {
+                let low = if x > -b { x } else { -b };
+                x - if low < b { low } else { b }
+            },
         )
     }
 
@@ -152,6 +169,16 @@ impl<const L: usize> Real for Lanes<L> {
             *v = v.abs();
         }
         self
+    }
+
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        self.map2(other, f64::min)
+    }
+
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        self.map2(other, f64::max)
     }
 }
 

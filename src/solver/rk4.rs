@@ -42,8 +42,8 @@ pub trait Rk4State: Copy {
     fn zero() -> Self;
     /// `out = self + c·k`.
     fn offset(&self, c: Self::Step, k: &Self, out: &mut Self);
-    /// `self += h·(k1 + 2 k2 + 2 k3 + k4)/6` (the classical weights).
-    fn combine(&mut self, h: Self::Step, k: [&Self; 4]);
+    /// `self += h/6·(k1 + 2 k2 + 2 k3 + k4)` (the classical weights), given h/6.
+    fn combine(&mut self, sixth: Self::Step, k: [&Self; 4]);
 }
 
 impl<S: Real, const N: usize> Rk4State for [S; N] {
@@ -61,12 +61,25 @@ impl<S: Real, const N: usize> Rk4State for [S; N] {
         }
     }
 
+    /// In loops of one or two operations, which LLVM unrolls whole: for lanes, one loop of the
+    /// whole expression was vectorised across the state's components instead of across the
+    /// lanes, with gathers and scatters, and took most of the ensemble's time. The operations
+    /// and their order are those of `self + h/6·((k1 + 2·(k2 + k3)) + k4)`.
     #[inline(always)]
-    fn combine(&mut self, h: S, k: [&Self; 4]) {
-        let h6 = h / S::splat(6.0);
+    fn combine(&mut self, sixth: S, k: [&Self; 4]) {
         let two = S::splat(2.0);
+        let mut sum = [S::splat(0.0); N];
         for i in 0..N {
-            self[i] += h6 * (k[0][i] + two * (k[1][i] + k[2][i]) + k[3][i]);
+            sum[i] = k[1][i] + k[2][i];
+        }
+        for i in 0..N {
+            sum[i] = k[0][i] + two * sum[i];
+        }
+        for i in 0..N {
+            sum[i] = sixth * (sum[i] + k[3][i]);
+        }
+        for i in 0..N {
+            self[i] += sum[i];
         }
     }
 }
@@ -99,9 +112,37 @@ impl<const N: usize> Rk4State for WithTangent<N> {
     }
 
     #[inline(always)]
-    fn combine(&mut self, h: f64, k: [&Self; 4]) {
-        self.y.combine(h, [&k[0].y, &k[1].y, &k[2].y, &k[3].y]);
-        self.v.combine(h, [&k[0].v, &k[1].v, &k[2].v, &k[3].v]);
+    fn combine(&mut self, sixth: f64, k: [&Self; 4]) {
+        self.y.combine(sixth, [&k[0].y, &k[1].y, &k[2].y, &k[3].y]);
+        self.v.combine(sixth, [&k[0].v, &k[1].v, &k[2].v, &k[3].v]);
+    }
+}
+
+/// A step size h with the h/2 and h/6 of an RK4 step, computed once for a run of steps
+/// (for lanes, a division a step in the loop turned into eight scalar ones, and LLVM then
+/// vectorised the step across the state's components, with gathers and scatters).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepSize<S> {
+    h: S,
+    half: S,
+    sixth: S,
+}
+
+impl<S: Real> StepSize<S> {
+    /// The fractions of `h`.
+    #[inline(always)]
+    pub fn new(h: S) -> Self {
+        Self {
+            h,
+            half: S::splat(0.5) * h,
+            sixth: h / S::splat(6.0),
+        }
+    }
+
+    /// h.
+    #[inline(always)]
+    pub fn h(&self) -> S {
+        self.h
     }
 }
 
@@ -109,18 +150,21 @@ impl<const N: usize> Rk4State for WithTangent<N> {
 /// derivative at `x` for the stage at `node` (the caller knows the time, or the tabulated
 /// excitation, of each node).
 #[inline(always)]
-pub fn step<S: Rk4State>(y: &mut S, h: S::Step, mut derivative: impl FnMut(Node, &S, &mut S)) {
+pub fn step<S: Rk4State>(
+    y: &mut S,
+    h: StepSize<S::Step>,
+    mut derivative: impl FnMut(Node, &S, &mut S),
+) {
     let (mut k1, mut k2, mut k3, mut k4) = (S::zero(), S::zero(), S::zero(), S::zero());
     let mut stage = S::zero();
-    let half = S::Step::splat(0.5) * h;
     derivative(Node::Start, y, &mut k1);
-    y.offset(half, &k1, &mut stage);
+    y.offset(h.half, &k1, &mut stage);
     derivative(Node::Middle, &stage, &mut k2);
-    y.offset(half, &k2, &mut stage);
+    y.offset(h.half, &k2, &mut stage);
     derivative(Node::Middle, &stage, &mut k3);
-    y.offset(h, &k3, &mut stage);
+    y.offset(h.h, &k3, &mut stage);
     derivative(Node::End, &stage, &mut k4);
-    y.combine(h, [&k1, &k2, &k3, &k4]);
+    y.combine(h.sixth, [&k1, &k2, &k3, &k4]);
 }
 
 /// One classical RK4 step of size `h` from `(t, y)` of any system, in place.
@@ -130,7 +174,9 @@ pub fn rk4_step<const N: usize, S: OdeSystem<N> + ?Sized>(
     y: &mut [f64; N],
     h: f64,
 ) {
-    step(y, h, |node, x, dx| sys.rhs(t + node.fraction() * h, x, dx));
+    step(y, StepSize::new(h), |node, x, dx| {
+        sys.rhs(t + node.fraction() * h, x, dx)
+    });
 }
 
 /// Integrates `n` fixed RK4 steps of size `h` from `(t0, y)`.
@@ -233,7 +279,7 @@ impl<const N: usize, S: PeriodicForcing<N>> Rk4Grid<N, S> {
     pub fn step(&self, n: u64, y: &mut [f64; N]) {
         let forcing = self.nodes(n);
         let sys = &self.system;
-        step(y, self.step, |node, x, dx| {
+        step(y, StepSize::new(self.step), |node, x, dx| {
             sys.rhs_forced(x, forcing(node), dx)
         });
     }
@@ -267,7 +313,7 @@ impl<const N: usize, S: LinearizedForcing<N>> Rk4Grid<N, S> {
     pub fn step_with_tangent(&self, n: u64, x: &mut WithTangent<N>) {
         let forcing = self.nodes(n);
         let sys = &self.system;
-        step(x, self.step, |node, s, ds| {
+        step(x, StepSize::new(self.step), |node, s, ds| {
             let forcing = forcing(node);
             sys.rhs_forced(&s.y, forcing, &mut ds.y);
             sys.tangent_forced(&s.y, &s.v, forcing, &mut ds.v);
