@@ -34,6 +34,21 @@ pub const LESSONS: &[(&str, &str)] = &[
     ("idle-rattle", include_str!("../lessons/idle-rattle.toml")),
 ];
 
+/// The shipped lessons' names and titles (or why one does not read), read once: the
+/// window's menu lists them every frame it is open.
+pub fn shipped_titles() -> &'static [(&'static str, String)] {
+    static TITLES: std::sync::OnceLock<Vec<(&'static str, String)>> = std::sync::OnceLock::new();
+    TITLES.get_or_init(|| {
+        LESSONS
+            .iter()
+            .map(|(name, _)| {
+                let title = Lesson::shipped(name).map_or_else(|e| e.to_string(), |l| l.title);
+                (*name, title)
+            })
+            .collect()
+    })
+}
+
 /// The panels a step can point at (the window's panel names).
 pub const PANELS: &[&str] = &[
     "history",

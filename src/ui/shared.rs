@@ -433,19 +433,27 @@ impl PhaseAxes {
         ))
     }
 
-    /// A plot on these axes of `points` of `runs` runs, its automatic range floored
-    /// ([`with_range_floor`]), linked with the other phase-plane panel.
+    /// A plot on these axes of `points` of `runs`, its automatic range floored
+    /// ([`with_range_floor`]) and its legend clear of the data ([`with_legend`]), linked
+    /// with the other phase-plane panel.
     #[must_use]
     pub fn plot<'a>(
         &self,
+        ui: &egui::Ui,
         id: &str,
-        runs: usize,
+        runs: &[RunHistory],
         points: impl IntoIterator<Item = PlotPoint>,
     ) -> egui_plot::Plot<'a> {
+        let plot_id = Self::plot_id(id);
+        let survey = Survey::of(ui, plot_id, &run_entries(runs), points);
         let plot = labelled_plot(id, self.labels[0].clone(), self.labels[1].clone())
-            .id(Self::plot_id(id))
+            .id(plot_id)
             .link_axis(egui::Id::unique("phase_poincare"), [true, true]);
-        with_range_floor(with_run_legend(plot, runs), points, self.factors.map(Some))
+        with_range_floor(
+            with_legend(plot, ui.ctx(), &survey),
+            &survey,
+            self.factors.map(Some),
+        )
     }
 
     /// The id of the plot `id` (for reading its bounds back).
@@ -460,18 +468,189 @@ impl PhaseAxes {
 /// motion worth a plot (a period-1 orbit far below resonance) is a few per cent.
 pub const RANGE_FLOOR: f64 = 1e-3;
 
+/// A frame's points as a plot sees them, in one pass: their extent (for the floor of the
+/// automatic range, [`with_range_floor`]) and how many lie in each corner of the plot's bounds
+/// last frame that its legend would cover (for a legend that covers the data least,
+/// [`with_legend`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Survey {
+    low: [f64; 2],
+    high: [f64; 2],
+    /// Points under the legend in each corner, in the order of [`CORNERS`].
+    corners: [usize; 4],
+    /// The plot's id (where its legend's corner is remembered).
+    id: egui::Id,
+    /// The legend's width and height as parts of the plot's; `None` without entries, or
+    /// where it would cover more than [`LEGEND_MAX`].
+    legend: Option<[f64; 2]>,
+}
+
+/// The legend's corners, in order of preference when they hold equally many points.
+const CORNERS: [egui_plot::Corner; 4] = [
+    egui_plot::Corner::RightTop,
+    egui_plot::Corner::LeftTop,
+    egui_plot::Corner::RightBottom,
+    egui_plot::Corner::LeftBottom,
+];
+
+/// The largest part of a plot's width and of its height a legend may cover: a plot too small
+/// for its legend (a narrow cell, presentation mode's larger text) shows none.
+pub const LEGEND_MAX: [f32; 2] = [0.55, 0.45];
+
+impl Survey {
+    /// The survey of `points` for the plot `id`, about to be drawn in the rest of `ui` with a
+    /// legend of `entries` (none when empty).
+    pub fn of(
+        ui: &egui::Ui,
+        id: egui::Id,
+        entries: &[String],
+        points: impl IntoIterator<Item = PlotPoint>,
+    ) -> Self {
+        let legend = legend_extent(ui, entries);
+        let bounds = egui_plot::PlotMemory::load(ui.ctx(), id).map(|m| *m.bounds());
+        // Each corner's inner edges: x beyond which a point is left or right of the legend's
+        // inner side, y above or below.
+        let edges = bounds
+            .filter(egui_plot::PlotBounds::is_valid)
+            .zip(legend)
+            .map(|(b, [w, h])| {
+                let (min, max) = (b.min(), b.max());
+                let x = [min[0] + w * b.width(), max[0] - w * b.width()];
+                let y = [min[1] + h * b.height(), max[1] - h * b.height()];
+                (x, y)
+            });
+        let mut survey = Self {
+            low: [f64::INFINITY; 2],
+            high: [f64::NEG_INFINITY; 2],
+            corners: [0; 4],
+            id,
+            legend,
+        };
+        for p in points {
+            for (k, v) in [p.x, p.y].into_iter().enumerate() {
+                if v.is_finite() {
+                    survey.low[k] = survey.low[k].min(v);
+                    survey.high[k] = survey.high[k].max(v);
+                }
+            }
+            if let Some((x, y)) = edges {
+                let (left, right, bottom, top) = (p.x < x[0], p.x > x[1], p.y < y[0], p.y > y[1]);
+                for (count, inside) in survey.corners.iter_mut().zip([
+                    right && top,
+                    left && top,
+                    right && bottom,
+                    left && bottom,
+                ]) {
+                    *count += usize::from(inside);
+                }
+            }
+        }
+        survey
+    }
+
+    /// The ranges [`with_range_floor`] includes along x and y (`None` where the data spans the
+    /// floor already, or the axis has no scale); `None` without finite points.
+    #[must_use]
+    pub fn floor(&self, scale: [Option<f64>; 2]) -> Option<[Option<(f64, f64)>; 2]> {
+        let (low, high) = (self.low, self.high);
+        if !(low[0] <= high[0] && low[1] <= high[1]) {
+            return None;
+        }
+        Some(std::array::from_fn(|k| {
+            let floor = (RANGE_FLOOR * scale[k]?.abs()).max(1e-3 * low[k].abs().max(high[k].abs()));
+            let centre = 0.5 * (low[k] + high[k]);
+            (high[k] - low[k] < floor).then_some((centre - 0.5 * floor, centre + 0.5 * floor))
+        }))
+    }
+
+    /// The plots' [`legend`] in [`Self::legend_corner`]; `None` without entries or where
+    /// the plot is too small for it.
+    pub fn legend(&self, ctx: &egui::Context) -> Option<egui_plot::Legend> {
+        self.legend?;
+        Some(legend().position(self.legend_corner(ctx)))
+    }
+
+    /// The corner for the legend: the one where it covers the fewest points, but the corner
+    /// it had last frame while that covers no more than twice as many (a live run's legend
+    /// does not jump about).
+    pub fn legend_corner(&self, ctx: &egui::Context) -> egui_plot::Corner {
+        let key = self.id.with("legend corner");
+        let last: usize = ctx.data(|d| d.get_temp(key)).unwrap_or(0);
+        let quietest = (0..CORNERS.len())
+            .min_by_key(|&k| self.corners[k])
+            .unwrap_or(0);
+        let corner = if self.corners[last] <= 2 * self.corners[quietest] {
+            last
+        } else {
+            quietest
+        };
+        ctx.data_mut(|d| d.insert_temp(key, corner));
+        CORNERS[corner]
+    }
+}
+
+/// The width and height of a legend of `entries` in the body font, as parts of the plot the
+/// rest of `ui` will hold (less its axes); `None` without entries or beyond [`LEGEND_MAX`].
+fn legend_extent(ui: &egui::Ui, entries: &[String]) -> Option<[f64; 2]> {
+    if entries.is_empty() {
+        return None;
+    }
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let row = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    let text = entries
+        .iter()
+        .map(|e| {
+            ui.painter()
+                .layout_no_wrap(e.clone(), font.clone(), egui::Color32::WHITE)
+                .size()
+                .x
+        })
+        .fold(0.0, f32::max);
+    // An entry is its text and a swatch; the frame adds margins.
+    let size = egui::vec2(text + row + 24.0, entries.len() as f32 * row + 16.0);
+    // The plot's frame: the space left less the axes (tick labels, axis labels).
+    let frame = ui.available_size() - egui::vec2(60.0, 50.0);
+    let extent = [size.x / frame.x.max(1.0), size.y / frame.y.max(1.0)];
+    (extent[0] <= LEGEND_MAX[0] && extent[1] <= LEGEND_MAX[1]).then_some(extent.map(f64::from))
+}
+
+/// `plot` with its legend where [`Survey::legend`] gives one.
+#[must_use]
+pub fn with_legend<'a>(
+    plot: egui_plot::Plot<'a>,
+    ctx: &egui::Context,
+    survey: &Survey,
+) -> egui_plot::Plot<'a> {
+    match survey.legend(ctx) {
+        Some(legend) => plot.legend(legend),
+        None => plot,
+    }
+}
+
+/// The legend entries of `runs`: their labels when there is more than one to tell apart (one
+/// run is named in the status strip, and its legend would cover a small plot's data).
+#[must_use]
+pub fn run_entries(runs: &[RunHistory]) -> Vec<String> {
+    if runs.len() > 1 {
+        runs.iter().map(|r| r.info.label.clone()).collect()
+    } else {
+        Vec::new()
+    }
+}
+
 /// `plot` with its automatic range along x and y (where `scale` gives one: the axis's unit,
 /// b_c or b_c per unit τ, in display units) at least [`RANGE_FLOOR`] × scale and 10⁻³ of the
-/// data's magnitude wide, centred on `points`. Without it a motion that repeats to round-off
-/// (a period-1 orbit's Poincaré point, a flat line) is zoomed into 10⁻¹¹ and every tick label
-/// reads the same: with it a period-n orbit shows n points and tick labels stay distinct.
+/// data's magnitude wide, centred on the surveyed points. Without it a motion that repeats to
+/// round-off (a period-1 orbit's Poincaré point, a flat line) is zoomed into 10⁻¹¹ and every
+/// tick label reads the same: with it a period-n orbit shows n points and tick labels stay
+/// distinct.
 #[must_use]
 pub fn with_range_floor<'a>(
     mut plot: egui_plot::Plot<'a>,
-    points: impl IntoIterator<Item = PlotPoint>,
+    survey: &Survey,
     scale: [Option<f64>; 2],
 ) -> egui_plot::Plot<'a> {
-    let Some([x, y]) = range_floor(points, scale) else {
+    let Some([x, y]) = survey.floor(scale) else {
         return plot;
     };
     if let Some((low, high)) = x {
@@ -481,33 +660,6 @@ pub fn with_range_floor<'a>(
         plot = plot.include_y(low).include_y(high);
     }
     plot
-}
-
-/// The ranges [`with_range_floor`] includes along x and y (`None` where the data spans the
-/// floor already, or the axis has no scale); `None` without finite points.
-#[must_use]
-pub fn range_floor(
-    points: impl IntoIterator<Item = PlotPoint>,
-    scale: [Option<f64>; 2],
-) -> Option<[Option<(f64, f64)>; 2]> {
-    let mut low = [f64::INFINITY; 2];
-    let mut high = [f64::NEG_INFINITY; 2];
-    for p in points {
-        for (k, v) in [p.x, p.y].into_iter().enumerate() {
-            if v.is_finite() {
-                low[k] = low[k].min(v);
-                high[k] = high[k].max(v);
-            }
-        }
-    }
-    if !(low[0] <= high[0] && low[1] <= high[1]) {
-        return None;
-    }
-    Some(std::array::from_fn(|k| {
-        let floor = (RANGE_FLOOR * scale[k]?.abs()).max(1e-3 * low[k].abs().max(high[k].abs()));
-        let centre = 0.5 * (low[k] + high[k]);
-        (high[k] - low[k] < floor).then_some((centre - 0.5 * floor, centre + 0.5 * floor))
-    }))
 }
 
 /// A row of buttons, each with its hover text and the command a click gives.
@@ -552,11 +704,15 @@ pub fn per_run<'a, T>(
     items: &'a [T],
     runs: &[RunHistory],
 ) -> impl Iterator<Item = (String, Color32, &'a T)> {
-    items
-        .iter()
-        .zip(runs)
-        .enumerate()
-        .map(|(k, (item, run))| (run.info.label.clone(), run_color(k), item))
+    items.iter().zip(runs).enumerate().map(|(k, (item, run))| {
+        // A lone run goes unnamed, so out of any legend (see [`run_entries`]).
+        let name = if runs.len() > 1 {
+            run.info.label.clone()
+        } else {
+            String::new()
+        };
+        (name, run_color(k), item)
+    })
 }
 
 /// A plot with geardyn's axes: nested 1–5 grids, tick labels with the decimals their step needs, a
@@ -580,22 +736,24 @@ pub fn labelled_plot<'a>(
         .y_axis_label(y_label)
 }
 
+/// `long` where it fits in `length` points in the body font, `short` otherwise: a rotated
+/// y-axis label longer than its plot is tall runs into the controls above the plot.
+#[must_use]
+pub fn fitting_label(ui: &egui::Ui, long: String, short: String, length: f32) -> String {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let width = ui
+        .painter()
+        .layout_no_wrap(long.clone(), font, egui::Color32::WHITE)
+        .size()
+        .x;
+    if width <= length { long } else { short }
+}
+
 /// The plots' legend: entries in the order the items are drawn (not alphabetical); a click on
 /// one hides or shows its series.
 #[must_use]
 pub fn legend() -> egui_plot::Legend {
     egui_plot::Legend::default().follow_insertion_order(true)
-}
-
-/// `plot` with a legend of its runs only when there is more than one to tell apart (one run is
-/// named in the status strip, and its legend would cover a small plot's data).
-#[must_use]
-pub fn with_run_legend(plot: egui_plot::Plot<'_>, runs: usize) -> egui_plot::Plot<'_> {
-    if runs > 1 {
-        plot.legend(legend())
-    } else {
-        plot
-    }
 }
 
 /// Grid marks on a nested 1–5 sequence: the finest step is the first of 1 or 5 × 10^k at or
@@ -721,6 +879,19 @@ mod tests {
                 "base {base}: {steps:?}"
             );
         }
+    }
+
+    #[test]
+    fn a_label_too_long_for_its_axis_gives_way_to_its_short_form() {
+        let ctx = egui::Context::default();
+        let mut checked = false;
+        let _ = ctx.run_ui(egui::RawInput::default(), |ui| {
+            let (long, short) = ("y1g [µm] at strobes".to_string(), "y1g [µm]".to_string());
+            assert_eq!(fitting_label(ui, long.clone(), short.clone(), 400.0), long);
+            assert_eq!(fitting_label(ui, long, short.clone(), 60.0), short);
+            checked = true;
+        });
+        assert!(checked);
     }
 
     #[test]

@@ -1345,3 +1345,71 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
         "{orange_left} orange pixels left of {orange}"
     );
 }
+
+/// A plot of a cluster of points in one corner (`state`: the cluster's centre), with a
+/// legend of two entries placed by [`geardyn::ui::shared::Survey`].
+fn clustered_plot(ui: &mut egui::Ui, centre: &mut [f64; 2]) {
+    let id = egui::Id::unique("legend test");
+    let cluster: Vec<egui_plot::PlotPoint> = (0..400)
+        .map(|k| {
+            let (a, r) = (k as f64 * 2.4, 0.15 * (k as f64 / 400.0).sqrt());
+            egui_plot::PlotPoint::new(centre[0] + r * a.cos(), centre[1] + r * a.sin())
+        })
+        .collect();
+    let entries = ["first".to_string(), "second".to_string()];
+    let survey = geardyn::ui::shared::Survey::of(ui, id, &entries, cluster.iter().copied());
+    let plot = egui_plot::Plot::new("legend test")
+        .id(id)
+        .include_x(0.0)
+        .include_x(1.0)
+        .include_y(0.0)
+        .include_y(1.0);
+    geardyn::ui::shared::with_legend(plot, ui.ctx(), &survey).show(ui, |plot_ui| {
+        for name in &entries {
+            plot_ui.points(egui_plot::Points::new(
+                name.as_str(),
+                egui_plot::PlotPoints::Borrowed(&cluster),
+            ));
+        }
+    });
+}
+
+#[test]
+fn a_legend_takes_the_corner_its_data_leaves_empty_and_a_small_plot_has_none() {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(600.0, 400.0))
+        .build_ui_state(clustered_plot, [0.8, 0.8]);
+    h.run_steps(4);
+    let centre = |h: &Harness<'_, [f64; 2]>| {
+        h.get_by_role_and_label(Role::CheckBox, "first")
+            .rect()
+            .center()
+    };
+    // The data in the top right: the legend goes top left (the first empty corner).
+    let at = centre(&h);
+    assert!(at.x < 300.0 && at.y < 200.0, "legend at {at:?}");
+    // The data moves to the top left: the legend leaves it for the top right.
+    *h.state_mut() = [0.2, 0.8];
+    h.run_steps(4);
+    let at = centre(&h);
+    assert!(at.x > 300.0 && at.y < 200.0, "legend at {at:?}");
+    // Then to the bottom half: the legend stays where it is (no data there).
+    *h.state_mut() = [0.5, 0.2];
+    h.run_steps(4);
+    assert!(
+        (centre(&h) - at).length() < 1.0,
+        "the legend kept its corner"
+    );
+
+    // A plot too small for its legend shows none.
+    let mut small = Harness::builder()
+        .with_size(egui::vec2(160.0, 110.0))
+        .build_ui_state(clustered_plot, [0.8, 0.8]);
+    small.run_steps(4);
+    assert!(
+        small
+            .query_by_role_and_label(Role::CheckBox, "first")
+            .is_none(),
+        "no legend in a 160 × 110 plot"
+    );
+}

@@ -136,9 +136,7 @@ pub fn toolbar(ui: &mut egui::Ui, settings: &Settings, scenario: &Scenario) -> C
         }
         ui.separator();
         ui.menu_button("Lessons", |ui| {
-            for (name, _) in crate::lessons::LESSONS {
-                let title = crate::lessons::Lesson::shipped(name)
-                    .map_or_else(|e| e.to_string(), |l| l.title);
+            for (name, title) in crate::lessons::shipped_titles() {
                 if ui.button(title).clicked() {
                     command = Command::OpenLesson((*name).to_string());
                 }

@@ -16,7 +16,7 @@ use crate::schema::{Choice, Value};
 use crate::sweep::{Direction, Start, SweepSpec};
 use crate::ui::raster::{RasterTextures, Style};
 use crate::ui::shared::{
-    Command, Snapshot, StudyState, axis_label, choice_combo, run_color, value_unit,
+    Command, Snapshot, StudyState, Survey, axis_label, choice_combo, run_color, value_unit,
 };
 use crate::worker::StudyKind;
 
@@ -283,6 +283,9 @@ fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> C
     command
 }
 
+/// The legend entry of the live run's speed line.
+const LIVE_SPEED: &str = "live Ω";
+
 /// The bifurcation diagram's plot id (one per window): its memory holds where it was drawn.
 #[must_use]
 pub fn plot_id() -> egui::Id {
@@ -394,37 +397,55 @@ impl Bifurcation {
         let speed = snap.runs.first().map(|r| r.info.coefficients.speed);
         let radius = 1.0 * snap.line_scale;
         let points = &*points;
-        let response = crate::ui::shared::labelled_plot(
-            "bifurcation",
-            "Ω = ω_h1 / ω_n",
-            format!("{} at strobes", axis_label(observable, unit)),
-        )
-        .legend(crate::ui::shared::legend())
-        .id(plot_id())
-        // Before the first sweep the axis shows the range it will cover.
-        .include_x(settings.from)
-        .include_x(settings.to)
-        .show(ui, |plot_ui| {
-            let series = points
+        // The sweeps are named only when both directions are there to tell apart.
+        let names = if points.iter().all(|p| !p.is_empty()) {
+            ["sweep up", "sweep down"]
+        } else {
+            ["", ""]
+        };
+        let mut entries = vec![LIVE_SPEED.to_string()];
+        entries.extend(
+            names
                 .iter()
-                .zip(["sweep up", "sweep down"])
-                .enumerate()
-                .filter(|(_, (series, _))| !series.is_empty())
-                .map(|(k, (series, name))| (name.to_string(), run_color(k), series.as_slice()));
-            textures.show(plot_ui, series, Style::Markers(radius));
-            if let Some(speed) = speed {
-                plot_ui.vline(
-                    VLine::new("live Ω", speed)
-                        .color(egui::Color32::RED)
-                        .width(1.0),
-                );
-            }
-            if plot_ui.response().clicked() {
-                plot_ui.pointer_coordinate()
-            } else {
-                None
-            }
-        });
+                .filter(|n| !n.is_empty())
+                .map(|n| n.to_string()),
+        );
+        let survey = Survey::of(ui, plot_id(), &entries, points.iter().flatten().copied());
+        // The plot's height less its x axis (tick labels and axis label).
+        let height = ui.available_height() - 3.0 * ui.text_style_height(&egui::TextStyle::Body);
+        let y_label = crate::ui::shared::fitting_label(
+            ui,
+            format!("{} at strobes", axis_label(observable, unit)),
+            axis_label(observable, unit),
+            height,
+        );
+        let plot = crate::ui::shared::labelled_plot("bifurcation", "Ω = ω_h1 / ω_n", y_label);
+        let response = crate::ui::shared::with_legend(plot, ui.ctx(), &survey)
+            .id(plot_id())
+            // Before the first sweep the axis shows the range it will cover.
+            .include_x(settings.from)
+            .include_x(settings.to)
+            .show(ui, |plot_ui| {
+                let series = points
+                    .iter()
+                    .zip(names)
+                    .enumerate()
+                    .filter(|(_, (series, _))| !series.is_empty())
+                    .map(|(k, (series, name))| (name.to_string(), run_color(k), series.as_slice()));
+                textures.show(plot_ui, series, Style::Markers(radius));
+                if let Some(speed) = speed {
+                    plot_ui.vline(
+                        VLine::new(LIVE_SPEED, speed)
+                            .color(egui::Color32::RED)
+                            .width(1.0),
+                    );
+                }
+                if plot_ui.response().clicked() {
+                    plot_ui.pointer_coordinate()
+                } else {
+                    None
+                }
+            });
         response
             .response
             .on_hover_text("Click to run the live view at that speed");

@@ -134,7 +134,7 @@ impl Panel for Phase {
         let width = 1.0 * snap.line_scale;
         let lines = &*lines;
         let points = lines.iter().flatten().copied();
-        axes.plot("phase", snap.runs.len(), points)
+        axes.plot(ui, "phase", snap.runs, points)
             .show(ui, |plot_ui| {
                 *cell = data_per_pixel(plot_ui.transform());
                 let series = per_run(lines, snap.runs)

@@ -113,7 +113,7 @@ impl Panel for Poincare {
         let points = clouds
             .iter()
             .flat_map(|c| c.points.as_slice().iter().copied());
-        axes.plot("poincare", snap.runs.len(), points)
+        axes.plot(ui, "poincare", snap.runs, points)
             .show(ui, |plot_ui| {
                 let series = per_run(clouds, snap.runs)
                     .map(|(name, color, cloud)| (name, color, cloud.points.as_slice()));

@@ -6,12 +6,13 @@ use egui_plot::{PlotPoint, VLine};
 use serde::{Deserialize, Serialize};
 
 use crate::export;
-use crate::ui::shared::{Command, Snapshot, axis_label, value_unit};
+use crate::ui::shared::{Command, Snapshot, Survey, axis_label, value_unit};
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
 
-/// Narrowest spectrum plot (points) that shows its legend.
-const MIN_LEGEND_WIDTH: f32 = 300.0;
+/// The legend entries of the mesh frequencies' lines.
+const MESH_1: &str = "Ω (mesh 1)";
+const MESH_2: &str = "ρΩ (mesh 2)";
 
 /// Samples the live spectrum uses (the newest, a power of two).
 pub const SPECTRUM_SAMPLES: usize = 1 << 14;
@@ -144,23 +145,26 @@ impl Panel for SpectrumPanel {
         let lines = &*lines;
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
-        let plot = crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label);
-        // Its legend names the mesh lines and the runs in wide text: in a narrow cell (the
-        // teaching panel open) it would cover the spectrum, so it shows only where it fits.
-        let plot = if ui.available_width() >= MIN_LEGEND_WIDTH {
-            plot.legend(crate::ui::shared::legend())
-        } else {
-            plot
-        };
+        let id = egui::Id::unique("spectrum");
+        let plot = crate::ui::shared::labelled_plot("spectrum", frequency_label, y_label).id(id);
+        // Its legend names the mesh lines (and the runs, if more than one), where it fits
+        // (not in a narrow cell), in the corner where it covers the least of the spectrum.
+        let mut entries = vec![MESH_1.to_string()];
+        if coupled || snap.overlay {
+            entries.push(MESH_2.to_string());
+        }
+        entries.extend(crate::ui::shared::run_entries(snap.runs));
+        let survey = Survey::of(ui, id, &entries, lines.iter().flatten().copied());
+        let plot = crate::ui::shared::with_legend(plot, ui.ctx(), &survey);
         plot.show(ui, |plot_ui| {
             plot_ui.vline(
-                VLine::new("Ω (mesh 1)", speed * frequency_factor)
+                VLine::new(MESH_1, speed * frequency_factor)
                     .color(egui::Color32::GRAY)
                     .width(0.8),
             );
             if coupled || snap.overlay {
                 plot_ui.vline(
-                    VLine::new("ρΩ (mesh 2)", rho * speed * frequency_factor)
+                    VLine::new(MESH_2, rho * speed * frequency_factor)
                         .color(egui::Color32::DARK_GRAY)
                         .width(0.8),
                 );

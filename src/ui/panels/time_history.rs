@@ -8,7 +8,7 @@ use crate::export;
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
 use crate::ui::shared::{
-    Command, Snapshot, Trace, axis_label, decimated_trace, time_axis, value_unit,
+    Command, Snapshot, Survey, Trace, axis_label, decimated_trace, time_axis, value_unit,
 };
 
 /// What the time-history panel shows (kept between launches).
@@ -154,20 +154,21 @@ impl Panel for TimeHistory {
             .info
             .observable_index(key)
             .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).0);
+        let id = egui::Id::unique("time_history");
+        let entries = crate::ui::shared::run_entries(snap.runs);
+        let survey = Survey::of(ui, id, &entries, traces.iter().flat_map(Trace::points));
         let plot =
             crate::ui::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
+                .id(id)
                 .auto_bounds([following, true]);
-        let plot = crate::ui::shared::with_run_legend(plot, snap.runs.len());
-        let points = traces.iter().flat_map(Trace::points);
-        let response = crate::ui::shared::with_range_floor(plot, points, [None, value_scale]).show(
-            ui,
-            |plot_ui| {
+        let plot = crate::ui::shared::with_legend(plot, ui.ctx(), &survey);
+        let response = crate::ui::shared::with_range_floor(plot, &survey, [None, value_scale])
+            .show(ui, |plot_ui| {
                 if following && newest.is_finite() {
                     plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
                 }
                 crate::ui::shared::run_traces(plot_ui, traces, snap.runs, width);
-            },
-        );
+            });
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));
         command
