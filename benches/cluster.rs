@@ -3,7 +3,9 @@
 //! the node's two CPUs, then the merge job after it), timed from submission until the merged
 //! file is there, against `geardyn map` on both cores. The difference is the scheduler's
 //! overhead (job starts, the dependency, the merge). paper-fig4 over paper_speed × backlash,
-//! `GEARDYN_BENCH_CLUSTER_SIDE` cells a side (default 80: about fifteen seconds a map).
+//! `GEARDYN_BENCH_CLUSTER_SIDE` cells a side (default 120: about fifteen seconds a map on this
+//! machine, a map worth a cluster; at 80, seven seconds since the lanes' RK4 got faster, the
+//! scheduler's fixed two seconds are a third of it).
 //!
 //! Needs a cluster (`sudo scripts/slurm-local.sh start`); without one it says so and measures
 //! nothing.
@@ -83,7 +85,7 @@ fn cluster(c: &mut Criterion) {
         );
         return;
     }
-    let side = std::env::var("GEARDYN_BENCH_CLUSTER_SIDE").unwrap_or_else(|_| "80".to_string());
+    let side = std::env::var("GEARDYN_BENCH_CLUSTER_SIDE").unwrap_or_else(|_| "120".to_string());
     let dir = tempfile::tempdir().expect("temp dir");
     let arguments = map_arguments(&side);
     let mut group = c.benchmark_group("cluster");

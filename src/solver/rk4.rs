@@ -61,26 +61,9 @@ impl<S: Real, const N: usize> Rk4State for [S; N] {
         }
     }
 
-    /// In loops of one or two operations, which LLVM unrolls whole: for lanes, one loop of the
-    /// whole expression was vectorised across the state's components instead of across the
-    /// lanes, with gathers and scatters, and took most of the ensemble's time. The operations
-    /// and their order are those of `self + h/6·((k1 + 2·(k2 + k3)) + k4)`.
     #[inline(always)]
     fn combine(&mut self, sixth: S, k: [&Self; 4]) {
-        let two = S::splat(2.0);
-        let mut sum = [S::splat(0.0); N];
-        for i in 0..N {
-            sum[i] = k[1][i] + k[2][i];
-        }
-        for i in 0..N {
-            sum[i] = k[0][i] + two * sum[i];
-        }
-        for i in 0..N {
-            sum[i] = sixth * (sum[i] + k[3][i]);
-        }
-        for i in 0..N {
-            self[i] += sum[i];
-        }
+        S::rk4_combine(self, sixth, k);
     }
 }
 
