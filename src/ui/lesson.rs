@@ -78,7 +78,8 @@ pub fn bar(ui: &mut Ui, state: &LessonState) -> Command {
 }
 
 /// Frames the rect of `panel` (among `rects`, the cells drawn this frame) so the class sees
-/// which panel the step is about.
+/// which panel the step is about: outside the cell, in the gap between cells (drawn inside,
+/// it covered the y-axis label and the first letters of the panel's text).
 pub fn highlight(ctx: &egui::Context, rects: &[(PanelId, egui::Rect)], panel: PanelId) {
     let Some((_, rect)) = rects.iter().find(|(id, _)| *id == panel) else {
         return;
@@ -89,9 +90,9 @@ pub fn highlight(ctx: &egui::Context, rects: &[(PanelId, egui::Rect)], panel: Pa
     ));
     let colour = ctx.global_style().visuals.selection.bg_fill;
     painter.rect_stroke(
-        rect.shrink(1.5),
+        rect.expand(1.0),
         4.0,
         egui::Stroke::new(3.0, colour),
-        egui::StrokeKind::Inside,
+        egui::StrokeKind::Outside,
     );
 }
