@@ -38,7 +38,7 @@ settings() {
 
 case "${1:-fill}" in
   fill)
-    echo "baseline (an empty window, examples/empty_window.rs):"
+    echo "baseline (an empty window, crates/geardyn-gui/examples/empty_window.rs):"
     GEARDYN_PERF=1 timeout 12 target/release/examples/empty_window 2>&1 | grep "geardyn perf" | tail -1 || true
     GEARDYN_PERF=1 "$bin" gui --preset paper-fig4 --settings "$(settings fill)" >"$work/perf.log" 2>&1 &
     app=$!

@@ -1,9 +1,13 @@
-//! `geardyn`: the window by default, or a headless subcommand.
+//! `geardyn`: the window by default, or a headless subcommand. The program is a thin client:
+//! the physics is the `geardyn` engine crate, the window the `geardyn-gui` crate (behind the
+//! default `gui` feature).
+
+mod cli;
 
 use std::io::Write;
 
 use clap::Parser;
-use geardyn::cli::{Cli, execute};
+use cli::{Cli, execute};
 
 fn main() {
     let cli = Cli::parse();

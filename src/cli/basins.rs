@@ -5,9 +5,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::maps::{self, Axis, BasinSpec, Grid, Label, Probe};
-use crate::scenario::Scenario;
-use crate::shard::{self, Merged, Part};
+use geardyn::maps::{self, Axis, BasinSpec, Grid, Label, Probe};
+use geardyn::scenario::Scenario;
+use geardyn::shard::{self, Merged, Part};
 
 use super::map::{CellLengths, Plane, write_csv_and_json, write_png, written};
 use super::{Failure, Progress, out};

@@ -5,12 +5,12 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use crate::export::{self, Columns};
-use crate::model::observables::Scales;
-use crate::model::{Coefficients, build};
-use crate::orbits::{Branch, ContinuationSpec, OrbitError, Special, continue_range};
-use crate::scenario::Scenario;
-use crate::schema::short_number;
+use geardyn::export::{self, Columns};
+use geardyn::model::observables::Scales;
+use geardyn::model::{Coefficients, build};
+use geardyn::orbits::{Branch, ContinuationSpec, OrbitError, Special, continue_range};
+use geardyn::scenario::Scenario;
+use geardyn::schema::short_number;
 
 use super::sweep::{StudyRange, study};
 use super::{Failure, Progress, out};

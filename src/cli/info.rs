@@ -1,8 +1,8 @@
 //! `geardyn info` and `geardyn presets`: what a scenario derives, every key, the presets.
 
-use crate::model::{Coefficients, build, coupling};
-use crate::scenario::{self, Key, Scenario};
-use crate::schema::Shape;
+use geardyn::model::{Coefficients, build, coupling};
+use geardyn::scenario::{self, Key, Scenario};
+use geardyn::schema::Shape;
 
 use super::{Failure, out};
 
@@ -19,7 +19,7 @@ pub fn info(scenario: &Scenario, json: bool) -> Result<(), Failure> {
         out::line(format_args!("{text}"))?;
         return Ok(());
     }
-    let g = crate::model::Geometry::new(p);
+    let g = geardyn::model::Geometry::new(p);
     out::line(format_args!("model: {}", c.model.describe()))?;
     out::line(format_args!(
         "transverse pressure angle α_t = {:.4}°",
@@ -70,7 +70,7 @@ pub fn info(scenario: &Scenario, json: bool) -> Result<(), Failure> {
     out::line(format_args!(
         "speed Ω = {:.6} (paper ω = {:.4}); mesh frequency {:.1} Hz; input {:.0} rpm, output {:.0} rpm",
         c.speed,
-        c.speed / crate::model::derived::speed_from_paper(1.0, p.teeth_1g, c.omega_n),
+        c.speed / geardyn::model::derived::speed_from_paper(1.0, p.teeth_1g, c.omega_n),
         c.speed * c.omega_n / std::f64::consts::TAU,
         input_rpm,
         input_rpm * f64::from(p.teeth_1p) / f64::from(p.teeth_1g)

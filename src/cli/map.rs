@@ -5,12 +5,12 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::files;
-use crate::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
-use crate::scenario::{Key, Scenario};
-use crate::schema::{Shape, Value};
-use crate::shard::{self, Merged, Part};
-use crate::sweep::Start;
+use geardyn::files;
+use geardyn::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
+use geardyn::scenario::{Key, Scenario};
+use geardyn::schema::{Shape, Value};
+use geardyn::shard::{self, Merged, Part};
+use geardyn::sweep::Start;
 
 use super::{Failure, Progress, out};
 

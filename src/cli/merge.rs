@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::shard;
+use geardyn::shard;
 
 use super::{Failure, basins, map, out, sweep};
 

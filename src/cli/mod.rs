@@ -14,16 +14,18 @@ mod out;
 mod run;
 mod slurm;
 pub mod sweep;
+mod window;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::scenario::{self, Scenario};
-use crate::simulation::{Monitor, Stage};
+use geardyn::scenario::{self, Scenario};
+use geardyn::simulation::{Monitor, Stage};
 
 pub use out::Failure;
+use window::GuiArgs;
 
 /// Nonlinear dynamics of an automated mechanical transmission's gears.
 #[derive(Debug, Parser)]
@@ -119,51 +121,6 @@ pub enum Command {
     Gui(GuiArgs),
 }
 
-/// Options of the window.
-#[derive(Debug, Args, Default, Clone)]
-pub struct GuiArgs {
-    /// Save a PNG of the window after `--frames` frames and exit.
-    #[arg(long)]
-    pub screenshot: Option<PathBuf>,
-    /// Preset to open with.
-    #[arg(long)]
-    pub preset: Option<String>,
-    /// Frames to run before the screenshot.
-    #[arg(long, default_value_t = 60)]
-    pub frames: u32,
-    /// A settings file to read and save instead of the user's (a classroom setup, a
-    /// measurement); the screenshot mode only reads one when given.
-    #[arg(long)]
-    pub settings: Option<PathBuf>,
-    /// With --screenshot: capture only this panel (history, phase, poincare, spectrum,
-    /// bifurcation).
-    #[arg(long, value_parser = out::choice::<crate::ui::PanelId>())]
-    pub panel: Option<crate::ui::PanelId>,
-    /// Window size in points, WIDTHxHEIGHT (default 1280x820; a projector: 1920x1080).
-    #[arg(long, value_parser = window_size)]
-    pub size: Option<[f32; 2]>,
-    /// Open in presentation mode (large fonts, thick lines, light theme).
-    #[arg(long)]
-    pub presentation: bool,
-    /// Open with a shipped lesson (coupling, route-to-chaos, idle-rattle).
-    #[arg(long)]
-    pub lesson: Option<String>,
-}
-
-/// `WIDTHxHEIGHT` in points, each 400 to 8192.
-fn window_size(text: &str) -> Result<[f32; 2], String> {
-    let bad =
-        || format!("--size {text}: expected WIDTHxHEIGHT with each in [400, 8192], e.g. 1920x1080");
-    let (w, h) = text.split_once('x').ok_or_else(bad)?;
-    let parse = |v: &str| {
-        v.trim()
-            .parse::<f32>()
-            .ok()
-            .filter(|v| (400.0..=8192.0).contains(v))
-    };
-    Ok([parse(w).ok_or_else(bad)?, parse(h).ok_or_else(bad)?])
-}
-
 /// Where the scenario comes from.
 #[derive(Debug, Args, Clone)]
 pub struct Input {
@@ -239,8 +196,8 @@ impl Drop for Progress {
 /// See [`Failure`].
 pub fn execute(command: Option<Command>) -> Result<(), Failure> {
     match command {
-        None => crate::ui::launch(&GuiArgs::default().into()).map_err(Failure::from),
-        Some(Command::Gui(args)) => crate::ui::launch(&args.into()).map_err(Failure::from),
+        None => window::open(&GuiArgs::default()),
+        Some(Command::Gui(args)) => window::open(&args),
         Some(Command::Run { input, out }) => run::run(&input.scenario()?, &out),
         Some(Command::Sweep {
             input,
@@ -272,20 +229,5 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             }
         }
         Some(Command::Presets) => info::presets(),
-    }
-}
-
-impl From<GuiArgs> for crate::ui::Launch {
-    fn from(args: GuiArgs) -> Self {
-        Self {
-            preset: args.preset,
-            screenshot: args.screenshot,
-            frames: args.frames,
-            settings: args.settings,
-            panel: args.panel,
-            size: args.size,
-            presentation: args.presentation,
-            lesson: args.lesson,
-        }
     }
 }

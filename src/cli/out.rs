@@ -3,8 +3,8 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::files;
-use crate::schema::Choice;
+use geardyn::files;
+use geardyn::schema::Choice;
 
 /// A failure with its exit code.
 #[derive(Debug, thiserror::Error)]
@@ -55,15 +55,6 @@ impl Failure {
             Self::ClosedPipe
         } else {
             Self::Other(anyhow::anyhow!("cannot write to standard output: {e}"))
-        }
-    }
-}
-
-impl From<crate::ui::LaunchError> for Failure {
-    fn from(e: crate::ui::LaunchError) -> Self {
-        match e {
-            crate::ui::LaunchError::Input(message) => Self::Input(message),
-            crate::ui::LaunchError::Failed(message) => Self::Other(anyhow::anyhow!(message)),
         }
     }
 }

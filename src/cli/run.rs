@@ -4,9 +4,9 @@ use std::path::Path;
 
 use anyhow::Context;
 
-use crate::export;
-use crate::scenario::Scenario;
-use crate::simulation;
+use geardyn::export;
+use geardyn::scenario::Scenario;
+use geardyn::simulation;
 
 use super::{Failure, Progress, out};
 

@@ -10,7 +10,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::shard::MAX_SHARDS;
+use geardyn::shard::MAX_SHARDS;
 
 use super::{Failure, Input, basins, map, out, sweep};
 

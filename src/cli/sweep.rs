@@ -2,14 +2,14 @@
 
 use std::path::Path;
 
-use crate::export;
-use crate::model::observables::{Dimension, Scales};
-use crate::model::{Coefficients, build};
-use crate::scenario::{Key, Scenario};
-use crate::schema::Shape;
-use crate::sweep::{self, Direction, Start, SweepSpec};
+use geardyn::export;
+use geardyn::model::observables::{Dimension, Scales};
+use geardyn::model::{Coefficients, build};
+use geardyn::scenario::{Key, Scenario};
+use geardyn::schema::Shape;
+use geardyn::sweep::{self, Direction, Start, SweepSpec};
 
-use crate::shard::{self, Merged, Part};
+use geardyn::shard::{self, Merged, Part};
 
 use super::{Failure, Progress, out};
 
@@ -240,7 +240,7 @@ fn shard_rows(
 
 /// What a sweep's shards belong to: the geardyn version, the scenario and the values.
 fn identity(scenario: &Scenario, spec: &SweepSpec) -> u64 {
-    crate::maps::fnv1a(
+    geardyn::maps::fnv1a(
         format!(
             "{}\n{}\n{} {} {} {} {} {}",
             env!("CARGO_PKG_VERSION"),

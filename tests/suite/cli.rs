@@ -267,15 +267,22 @@ fn presets_lists_every_preset_with_a_description() {
     }
 }
 
+/// The window without a display, or a build without the window (`--no-default-features`):
+/// one line naming the headless commands, exit 2.
 #[test]
 fn without_a_display_the_window_says_so_and_names_the_headless_commands() {
-    for args in [vec![], vec!["gui"]] {
+    let why = if cfg!(feature = "gui") {
+        "no display"
+    } else {
+        "built without the window"
+    };
+    for args in [vec![], vec!["gui"], vec!["gui", "--preset", "paper-fig4"]] {
         let o = geardyn(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         let message = stderr(&o);
         assert_eq!(message.trim_end().lines().count(), 1, "{message}");
         assert!(
-            message.contains("no display") && message.contains("geardyn run"),
+            message.contains(why) && message.contains("geardyn run"),
             "{message}"
         );
     }

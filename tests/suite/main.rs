@@ -1,5 +1,6 @@
 //! geardyn's integration tests, in one binary (one link instead of one per file): each module
-//! is one concern, named for it.
+//! is one concern, named for it. They drive the engine crate (`geardyn`), the `geardyn`
+//! binary and, with the default `gui` feature, the window (`geardyn-gui`).
 
 mod atomic;
 mod basins;
@@ -19,7 +20,10 @@ mod scenario;
 mod schema;
 mod shards;
 mod slurm;
+#[cfg(feature = "gui")]
 mod software_renderer;
 mod solver_accuracy;
+#[cfg(feature = "gui")]
 mod ui_app;
+#[cfg(feature = "gui")]
 mod ui_screenshot;

@@ -15,10 +15,10 @@ use geardyn::model::UnitSystem;
 use geardyn::scenario::{Key, Scenario, preset};
 use geardyn::schema::Widget;
 use geardyn::simulation::{Quiet, Session, Stage, run};
-use geardyn::ui::controls::format_value;
-use geardyn::ui::dialog::FixedDialog;
-use geardyn::ui::{App, AppOptions, Settings};
-use geardyn::worker::{Event, Progress, RunInfo, Status};
+use geardyn_gui::controls::format_value;
+use geardyn_gui::dialog::FixedDialog;
+use geardyn_gui::worker::{Event, Progress, RunInfo, Status};
+use geardyn_gui::{App, AppOptions, Settings};
 
 use super::software_renderer::SoftwareRenderer;
 
@@ -593,7 +593,7 @@ fn response_window() -> Window {
     };
     let bifurcation = &mut settings.views.bifurcation;
     (bifurcation.from, bifurcation.to) = (0.6, 1.3);
-    bifurcation.view = geardyn::ui::panels::bifurcation::View::ResponseRms;
+    bifurcation.view = geardyn_gui::panels::bifurcation::View::ResponseRms;
     Window::with(&settings)
 }
 
@@ -632,7 +632,7 @@ fn the_frequency_response_continues_the_orbits_and_exports_the_branches() {
         w.app().continuation().branches == branches,
         "the window's branches differ"
     );
-    let files = w.app().panel_csv(geardyn::ui::PanelId::Bifurcation);
+    let files = w.app().panel_csv(geardyn_gui::PanelId::Bifurcation);
     let info = &w.app().runs()[0].info;
     let expected = export::branch_csv("speed", &info.columns(UnitSystem::Physical), &branches);
     assert!(
@@ -668,7 +668,7 @@ fn a_stable_orbit_keeps_the_live_run_and_an_unstable_one_is_left() {
         let ctx = w.h.ctx.clone();
         w.h.state_mut().app_mut().apply(
             &ctx,
-            geardyn::ui::Command::StartFromOrbit {
+            geardyn_gui::Command::StartFromOrbit {
                 label: "Orbit",
                 changes: vec![(key("speed"), geardyn::schema::Value::Real(point.param))],
                 state: point.orbit.state.clone(),
@@ -711,7 +711,7 @@ fn clicking_a_branch_point_in_the_plot_runs_the_live_view_from_that_orbit() {
         .find(|p| !p.orbit.stable() && p.param < 0.7)
         .expect("an unstable orbit")
         .clone();
-    let transform = egui_plot::PlotMemory::load(&w.h.ctx, geardyn::ui::panels::response::plot_id())
+    let transform = egui_plot::PlotMemory::load(&w.h.ctx, geardyn_gui::panels::response::plot_id())
         .expect("the plot drawn")
         .transform();
     let (factor, _) = w.app().runs()[0].info.scales().unit(
@@ -756,11 +756,11 @@ fn a_panel_maximizes_to_fill_the_plot_area_and_esc_restores_the_others() {
     w.h.run_steps(2);
     assert_eq!(
         w.app().settings().maximized,
-        Some(geardyn::ui::PanelId::Bifurcation)
+        Some(geardyn_gui::PanelId::Bifurcation)
     );
     let rects = w.app().panel_rects();
     assert_eq!(rects.len(), 1);
-    assert_eq!(rects[0].0, geardyn::ui::PanelId::Bifurcation);
+    assert_eq!(rects[0].0, geardyn_gui::PanelId::Bifurcation);
     assert!(
         (rects[0].1.height() - full.height()).abs() < 2.0
             && (rects[0].1.width() - full.width()).abs() < 2.0,
@@ -801,7 +801,7 @@ fn the_map_panel_computes_the_cli_map_and_exports_it() {
     assert!(w.app().map().cells.iter().all(Option::is_some));
     // The same cells as the library's map (what `geardyn map` writes).
     let scenario = w.app().map().scenario.clone().expect("its scenario");
-    let Some(geardyn::worker::MapStudy::Regime(spec)) = w.app().map().study.clone() else {
+    let Some(geardyn_gui::worker::MapStudy::Regime(spec)) = w.app().map().study.clone() else {
         panic!("a regime map");
     };
     assert_eq!(
@@ -817,7 +817,7 @@ fn the_map_panel_computes_the_cli_map_and_exports_it() {
     })
     .expect("maps");
     assert!(cells == w.app().map().cells, "the window's cells differ");
-    let files = w.app().panel_csv(geardyn::ui::PanelId::Map);
+    let files = w.app().panel_csv(geardyn_gui::PanelId::Map);
     let text = String::from_utf8(files[0].1.clone()).expect("utf-8");
     assert!(
         text.starts_with("speed,input_torque,classification,period,"),
@@ -883,7 +883,7 @@ fn clicking_a_map_cell_runs_the_live_view_with_its_parameters() {
         .clone();
     let index = 3 * 6 + 4;
     let (speed, torque) = grid.values(index);
-    let transform = egui_plot::PlotMemory::load(&w.h.ctx, geardyn::ui::panels::map::plot_id())
+    let transform = egui_plot::PlotMemory::load(&w.h.ctx, geardyn_gui::panels::map::plot_id())
         .expect("the plot drawn")
         .transform();
     // A third of a cell off its centre still picks it.
@@ -907,7 +907,7 @@ fn before_its_first_sweep_the_bifurcation_axis_spans_the_configured_range() {
     w.h.run_steps(3);
     let settings = &w.app().settings().views.bifurcation;
     let (from, to) = (settings.from, settings.to);
-    let memory = egui_plot::PlotMemory::load(&w.h.ctx, geardyn::ui::panels::bifurcation::plot_id())
+    let memory = egui_plot::PlotMemory::load(&w.h.ctx, geardyn_gui::panels::bifurcation::plot_id())
         .expect("the plot drawn");
     let bounds = memory.bounds();
     let (min, max) = (bounds.min()[0], bounds.max()[0]);
@@ -959,7 +959,7 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
     );
     let memory = egui_plot::PlotMemory::load(
         &w.h.ctx,
-        geardyn::ui::shared::PhaseAxes::plot_id("poincare"),
+        geardyn_gui::shared::PhaseAxes::plot_id("poincare"),
     )
     .expect("the Poincaré plot drawn");
     let transform = memory.transform();
@@ -984,7 +984,7 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
     };
     for (axis, column) in [x, y].into_iter().enumerate() {
         let span = bounds.max()[axis] - bounds.min()[axis];
-        let floor = geardyn::ui::shared::RANGE_FLOOR * factor(column);
+        let floor = geardyn_gui::shared::RANGE_FLOOR * factor(column);
         assert!(
             span >= 0.9 * floor,
             "axis {axis} spans {span}, the floor is {floor}"
@@ -997,7 +997,7 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
                     value: bounds.min()[axis] + k as f64 * step,
                     step_size: step,
                 };
-                geardyn::ui::shared::tick_label(mark, &(0.0..=1.0))
+                geardyn_gui::shared::tick_label(mark, &(0.0..=1.0))
             })
             .collect();
         let mut distinct = labels.clone();
@@ -1166,7 +1166,7 @@ fn a_lesson_steps_through_all_its_scenarios() {
 #[test]
 fn lesson_panels_are_the_windows_panels() {
     assert_eq!(
-        <geardyn::ui::PanelId as geardyn::schema::Choice>::WORDS,
+        <geardyn_gui::PanelId as geardyn::schema::Choice>::WORDS,
         geardyn::lessons::PANELS
     );
 }
@@ -1191,7 +1191,7 @@ fn presentation_mode_keeps_every_text_legible() {
         .map(|f| f.size * zoom)
         .fold(f32::INFINITY, f32::min);
     assert!(
-        smallest >= geardyn::ui::MIN_PRESENTATION_TEXT_PX - 1e-3,
+        smallest >= geardyn_gui::MIN_PRESENTATION_TEXT_PX - 1e-3,
         "{smallest} px"
     );
     assert!(w.app().settings().presentation);
@@ -1207,7 +1207,7 @@ fn header_overlaps(h: &Harness<'static, Hosted>) -> Vec<String> {
         })
         .collect();
     let titles: Vec<(String, egui::Rect)> =
-        <geardyn::ui::PanelId as geardyn::schema::Choice>::VARIANTS
+        <geardyn_gui::PanelId as geardyn::schema::Choice>::VARIANTS
             .iter()
             .flat_map(|p| {
                 let title = geardyn::schema::Choice::label(*p);
@@ -1332,7 +1332,7 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
             .expect("the second model's legend entry in the Poincaré panel");
     entry.click();
     w.h.run_steps(3);
-    let id = geardyn::ui::shared::PhaseAxes::plot_id("poincare");
+    let id = geardyn_gui::shared::PhaseAxes::plot_id("poincare");
     let memory = egui_plot::PlotMemory::load(&w.h.ctx, id).expect("the plot");
     assert_eq!(memory.hidden_items.len(), 1, "one series hidden");
     let image = w.h.render().expect("a software rendering");
@@ -1347,7 +1347,7 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
 }
 
 /// A plot of a cluster of points in one corner (`state`: the cluster's centre), with a
-/// legend of two entries placed by [`geardyn::ui::shared::Survey`].
+/// legend of two entries placed by [`geardyn_gui::shared::Survey`].
 fn clustered_plot(ui: &mut egui::Ui, centre: &mut [f64; 2]) {
     let id = egui::Id::unique("legend test");
     let cluster: Vec<egui_plot::PlotPoint> = (0..400)
@@ -1357,14 +1357,14 @@ fn clustered_plot(ui: &mut egui::Ui, centre: &mut [f64; 2]) {
         })
         .collect();
     let entries = ["first".to_string(), "second".to_string()];
-    let survey = geardyn::ui::shared::Survey::of(ui, id, &entries, cluster.iter().copied());
+    let survey = geardyn_gui::shared::Survey::of(ui, id, &entries, cluster.iter().copied());
     let plot = egui_plot::Plot::new("legend test")
         .id(id)
         .include_x(0.0)
         .include_x(1.0)
         .include_y(0.0)
         .include_y(1.0);
-    geardyn::ui::shared::with_legend(plot, ui.ctx(), &survey).show(ui, |plot_ui| {
+    geardyn_gui::shared::with_legend(plot, ui.ctx(), &survey).show(ui, |plot_ui| {
         for name in &entries {
             plot_ui.points(egui_plot::Points::new(
                 name.as_str(),

@@ -1,0 +1,460 @@
+//! The bifurcation panel over Ω, in two views: the bifurcation diagram (the Poincaré points a
+//! sweep settles on at each Ω) and the frequency response (the DTE of each value of the sweep,
+//! with the continued branches of periodic orbits over it: stable solid, unstable dashed, the
+//! special points marked). Both are computed in the background with progress and cancel; a
+//! click on the diagram runs the live view at that speed, a click on a branch starts it from
+//! that orbit.
+
+use egui::Ui;
+use egui_plot::{PlotPoint, VLine};
+
+use crate::raster::{RasterTextures, Style};
+use crate::shared::{
+    Command, Snapshot, StudyState, Survey, axis_label, choice_combo, run_color, value_unit,
+};
+use crate::worker::StudyKind;
+use geardyn::export;
+use geardyn::model::observables::Dimension;
+use geardyn::orbits::ContinuationSpec;
+use geardyn::scenario::Key;
+use geardyn::schema::{Choice, Value};
+use geardyn::sweep::{Direction, Start, SweepSpec};
+
+use super::response::Response;
+use super::{CsvFile, Panel, PanelId};
+
+geardyn::choice! {
+    /// What the bifurcation panel shows.
+    pub enum View {
+        /// The Poincaré points of the sweep against Ω.
+        #[default]
+        Diagram = "diagram" / "bifurcation diagram",
+        /// The DTE's RMS against Ω, with the continued branches.
+        ResponseRms = "rms" / "frequency response: DTE RMS",
+        /// The DTE's peak-to-peak against Ω, with the continued branches.
+        ResponsePeakToPeak = "peak-to-peak" / "frequency response: DTE peak-to-peak",
+    }
+}
+
+/// What the next sweep and continuation compute, and what the panel shows.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct SweepSettings {
+    /// First Ω.
+    pub from: f64,
+    /// Last Ω.
+    pub to: f64,
+    /// Number of values.
+    pub steps: usize,
+    /// Transient mesh periods per value.
+    pub transient: u32,
+    /// Recorded mesh periods per value.
+    pub record: u32,
+    /// Direction.
+    pub direction: Direction,
+    /// Continuation or equilibrium start.
+    pub start: Start,
+    /// Period of the orbit a continuation starts from.
+    pub orbit_period: u32,
+    /// What the panel shows.
+    pub view: View,
+}
+
+impl SweepSettings {
+    /// The sweep of Ω these settings describe.
+    #[must_use]
+    pub fn spec(&self) -> Option<SweepSpec> {
+        Some(SweepSpec {
+            key: Key::named("speed").ok()?,
+            from: self.from,
+            to: self.to,
+            steps: self.steps,
+            direction: self.direction,
+            start: self.start,
+        })
+    }
+
+    /// The continuation of the orbits over Ω these settings describe, `samples` points per
+    /// excitation period.
+    #[must_use]
+    pub fn continuation(&self, samples: u32) -> Option<ContinuationSpec> {
+        Some(ContinuationSpec {
+            key: Key::named("speed").ok()?,
+            from: self.from,
+            to: self.to,
+            max_points: 300,
+            step: (self.to - self.from).abs() / 100.0,
+            samples,
+        })
+    }
+}
+
+impl Default for SweepSettings {
+    fn default() -> Self {
+        Self {
+            from: 0.2,
+            to: 1.6,
+            steps: 120,
+            transient: 200,
+            record: 64,
+            direction: Direction::Up,
+            start: Start::Continuation,
+            orbit_period: 1,
+            view: View::Diagram,
+        }
+    }
+}
+
+/// The bifurcation panel.
+pub struct Bifurcation {
+    /// What the next sweep computes.
+    pub settings: SweepSettings,
+    points: Vec<Vec<PlotPoint>>,
+    /// Number of points of the last drawing, to rebuild only on change.
+    built_from: (usize, usize),
+    textures: RasterTextures,
+    response: Response,
+}
+
+impl Bifurcation {
+    /// The panel, with `settings` for its next sweep.
+    #[must_use]
+    pub fn new(settings: SweepSettings) -> Self {
+        Self {
+            settings,
+            points: Vec::new(),
+            built_from: (0, 0),
+            textures: RasterTextures::default(),
+            response: Response::default(),
+        }
+    }
+}
+
+impl Panel for Bifurcation {
+    fn id(&self) -> PanelId {
+        PanelId::Bifurcation
+    }
+
+    fn title(&self) -> &'static str {
+        "Bifurcation diagram"
+    }
+
+    /// The view shown: the sweep, or the continued branches (`geardyn continue`'s CSV).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
+        let Some(first) = snap.runs.first() else {
+            return Vec::new();
+        };
+        let info = &first.info;
+        let scales = info.scales();
+        let branches = &snap.continuation.branches;
+        if self.settings.view != View::Diagram
+            && let Some(key) = snap.continuation.state.key.filter(|_| !branches.is_empty())
+        {
+            let columns = info.columns(snap.units);
+            return vec![(
+                String::new(),
+                export::branch_csv(key.name(), &columns, branches),
+            )];
+        }
+        let sweep = snap.sweep;
+        let (Some(key), Some(index)) = (
+            sweep.state.key.filter(|_| !sweep.points.is_empty()),
+            info.observable_index(&sweep.observable),
+        ) else {
+            return Vec::new();
+        };
+        let unit = value_unit(&scales, info.observables[index].quantity, snap.units);
+        let length = scales.unit(Dimension::Length, snap.units);
+        vec![(
+            String::new(),
+            export::sweep_csv(key.name(), &sweep.observable, &sweep.points, unit, length),
+        )]
+    }
+
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let mut command = Command::Nothing;
+        ui.horizontal_wrapped(|ui| command.keep(controls(ui, &mut self.settings, snap)));
+        for state in [&snap.sweep.state, &snap.continuation.state] {
+            study_status(ui, state);
+        }
+        command.keep(if self.settings.view == View::Diagram {
+            self.diagram(ui, snap)
+        } else {
+            let peak_to_peak = self.settings.view == View::ResponsePeakToPeak;
+            self.response.ui(ui, snap, &self.settings, peak_to_peak)
+        });
+        command
+    }
+}
+
+/// The row of settings, the view and the buttons.
+fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> Command {
+    let mut command = Command::Nothing;
+    choice_combo(
+        ui,
+        "bifurcation_view",
+        &mut settings.view,
+        "What the panel shows",
+    );
+    let label = ui.label("Ω from");
+    ui.add(
+        egui::DragValue::new(&mut settings.from)
+            .range(0.001..=50.0)
+            .speed(0.01),
+    )
+    .labelled_by(label.id);
+    let label = ui.label("to");
+    ui.add(
+        egui::DragValue::new(&mut settings.to)
+            .range(0.001..=50.0)
+            .speed(0.01),
+    )
+    .labelled_by(label.id);
+    let label = ui.label("values");
+    ui.add(egui::DragValue::new(&mut settings.steps).range(2..=2000))
+        .labelled_by(label.id);
+    let label = ui.label("transient");
+    ui.add(egui::DragValue::new(&mut settings.transient).range(0..=100_000))
+        .labelled_by(label.id)
+        .on_hover_text("Mesh periods discarded at each value");
+    let label = ui.label("record");
+    ui.add(egui::DragValue::new(&mut settings.record).range(1..=100_000))
+        .labelled_by(label.id)
+        .on_hover_text("Mesh periods recorded at each value");
+    egui::ComboBox::from_label("sweep")
+        .selected_text(settings.direction.label())
+        .show_ui(ui, |ui| {
+            for direction in Direction::VARIANTS {
+                ui.selectable_value(&mut settings.direction, *direction, direction.label());
+            }
+        });
+    let mut continuation = settings.start == Start::Continuation;
+    if ui
+        .checkbox(&mut continuation, "continuation")
+        .on_hover_text(
+            "Each value starts from the previous one's end state (shows jumps and hysteresis); off: each from the equilibrium, in parallel",
+        )
+        .changed()
+    {
+        settings.start = if continuation {
+            Start::Continuation
+        } else {
+            Start::Equilibrium
+        };
+    }
+    command.keep(study_button(
+        ui,
+        &snap.sweep.state,
+        StudyKind::Sweep,
+        (
+            "Compute",
+            "Compute the bifurcation diagram (a sweep) in the background",
+        ),
+        || settings.spec().map(Command::ComputeSweep),
+    ));
+    if settings.view != View::Diagram {
+        let label = ui.label("orbit period");
+        ui.add(egui::DragValue::new(&mut settings.orbit_period).range(1..=16))
+            .labelled_by(label.id)
+            .on_hover_text(
+                "Period of the orbit the continuation starts from, in excitation periods",
+            );
+        let samples = snap.runs.first().map_or(256, |r| {
+            r.info.scenario.run.steps_per_period * r.info.coefficients.common_period_meshes
+        });
+        command.keep(study_button(
+            ui,
+            &snap.continuation.state,
+            StudyKind::Continuation,
+            (
+                "Continue orbits",
+                "Follow the periodic orbits over the range: stable and unstable branches, folds, period doublings (docs/model.md §10)",
+            ),
+            || {
+                settings
+                    .continuation(samples)
+                    .map(|spec| Command::ComputeContinuation {
+                        spec,
+                        period: settings.orbit_period,
+                    })
+            },
+        ));
+    }
+    command
+}
+
+/// The legend entry of the live run's speed line.
+const LIVE_SPEED: &str = "live Ω";
+
+/// The bifurcation diagram's plot id (one per window): its memory holds where it was drawn.
+#[must_use]
+pub fn plot_id() -> egui::Id {
+    egui::Id::unique("bifurcation")
+}
+
+/// A study's button: start it, or cancel it while it runs.
+pub(super) fn study_button(
+    ui: &mut Ui,
+    state: &StudyState,
+    kind: StudyKind,
+    (label, hint): (&str, &str),
+    start: impl FnOnce() -> Option<Command>,
+) -> Command {
+    if state.running {
+        if ui
+            .button(format!("Cancel {}", kind.name()))
+            .on_hover_text(format!("Stop the running {}", kind.name()))
+            .clicked()
+        {
+            return Command::CancelStudy(kind);
+        }
+    } else if ui.button(label).on_hover_text(hint).clicked() {
+        return start().unwrap_or(Command::Nothing);
+    }
+    Command::Nothing
+}
+
+/// A study's progress bar while it runs, and its error.
+pub(super) fn study_status(ui: &mut Ui, state: &StudyState) {
+    if state.running {
+        ui.add(
+            egui::ProgressBar::new(state.fraction as f32)
+                .show_percentage()
+                .desired_height(12.0),
+        );
+    }
+    if let Some(error) = &state.error {
+        ui.colored_label(ui.visuals().error_fg_color, error);
+    }
+}
+
+impl Bifurcation {
+    /// The studies its view shows, as commands: the sweep, and for a frequency response the
+    /// continuation too.
+    #[must_use]
+    pub fn studies(&self, scenario: &geardyn::scenario::Scenario) -> Vec<Command> {
+        let settings = &self.settings;
+        let samples = scenario.run.steps_per_period
+            * geardyn::model::Coefficients::new(&scenario.params).common_period_meshes;
+        let mut commands: Vec<Command> = settings
+            .spec()
+            .map(Command::ComputeSweep)
+            .into_iter()
+            .collect();
+        if settings.view != View::Diagram {
+            commands.extend(settings.continuation(samples).map(|spec| {
+                Command::ComputeContinuation {
+                    spec,
+                    period: settings.orbit_period,
+                }
+            }));
+        }
+        commands
+    }
+
+    /// The bifurcation diagram: the sweep's Poincaré points against Ω.
+    fn diagram(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let Self {
+            settings,
+            points,
+            built_from,
+            textures,
+            ..
+        } = self;
+        let observable = if snap.sweep.observable.is_empty() {
+            &snap.scenario.run.observable
+        } else {
+            &snap.sweep.observable
+        };
+        let (factor, unit) = snap
+            .runs
+            .first()
+            .and_then(|r| {
+                r.info.observable_index(observable).map(|i| {
+                    value_unit(&r.info.scales(), r.info.observables[i].quantity, snap.units)
+                })
+            })
+            .unwrap_or((1.0, "b_c"));
+        let key = (snap.sweep.points.len(), snap.sweep.points.as_ptr() as usize);
+        if *built_from != key {
+            *built_from = key;
+            points.clear();
+            for downward in [false, true] {
+                points.push(
+                    snap.sweep
+                        .points
+                        .iter()
+                        .filter(|p| p.downward == downward)
+                        .flat_map(|p| {
+                            p.poincare
+                                .iter()
+                                .map(move |v| PlotPoint::new(p.value, v * factor))
+                        })
+                        .collect(),
+                );
+            }
+        }
+        let speed = snap.runs.first().map(|r| r.info.coefficients.speed);
+        let radius = 1.0 * snap.line_scale;
+        let points = &*points;
+        // The sweeps are named only when both directions are there to tell apart.
+        let names = if points.iter().all(|p| !p.is_empty()) {
+            ["sweep up", "sweep down"]
+        } else {
+            ["", ""]
+        };
+        let mut entries = vec![LIVE_SPEED.to_string()];
+        entries.extend(
+            names
+                .iter()
+                .filter(|n| !n.is_empty())
+                .map(|n| n.to_string()),
+        );
+        let survey = Survey::of(ui, plot_id(), &entries, points.iter().flatten().copied());
+        // The plot's height less its x axis (tick labels and axis label).
+        let height = ui.available_height() - 3.0 * ui.text_style_height(&egui::TextStyle::Body);
+        let y_label = crate::shared::fitting_label(
+            ui,
+            format!("{} at strobes", axis_label(observable, unit)),
+            axis_label(observable, unit),
+            height,
+        );
+        let plot = crate::shared::labelled_plot("bifurcation", "Ω = ω_h1 / ω_n", y_label);
+        let response = crate::shared::with_legend(plot, ui.ctx(), &survey)
+            .id(plot_id())
+            // Before the first sweep the axis shows the range it will cover.
+            .include_x(settings.from)
+            .include_x(settings.to)
+            .show(ui, |plot_ui| {
+                let series = points
+                    .iter()
+                    .zip(names)
+                    .enumerate()
+                    .filter(|(_, (series, _))| !series.is_empty())
+                    .map(|(k, (series, name))| (name.to_string(), run_color(k), series.as_slice()));
+                textures.show(plot_ui, series, Style::Markers(radius));
+                if let Some(speed) = speed {
+                    plot_ui.vline(
+                        VLine::new(LIVE_SPEED, speed)
+                            .color(egui::Color32::RED)
+                            .width(1.0),
+                    );
+                }
+                if plot_ui.response().clicked() {
+                    plot_ui.pointer_coordinate()
+                } else {
+                    None
+                }
+            });
+        response
+            .response
+            .on_hover_text("Click to run the live view at that speed");
+        match (response.inner, Key::named("speed")) {
+            (Some(point), Ok(speed)) if point.x > 0.0 => Command::Set {
+                label: "Speed Ω",
+                changes: vec![(speed, Value::Real(point.x))],
+            },
+            _ => Command::Nothing,
+        }
+    }
+}

@@ -1,0 +1,722 @@
+//! The map panel: a regime map (a plane of two scenario keys, each cell a run, coloured by
+//! period, λ, contact regime or DTE) or the basins of attraction (a plane of initial
+//! conditions, each cell coloured by the attractor it settles on), computed in the background
+//! coarse to fine: the picture fills in as it computes, a not-yet-computed cell shows its
+//! nearest coarser one. Hovering a cell shows its values; a click starts the live run there.
+
+use egui::{Color32, ColorImage, TextureHandle, TextureOptions, Ui};
+use egui_plot::{PlotImage, PlotPoint};
+use serde::{Deserialize, Serialize};
+
+use crate::shared::{Command, MapView, Snapshot, choice_combo};
+use crate::worker::{MapStudy, StudyKind};
+use geardyn::maps::{self, Axis, BasinSpec, Colouring, Grid, Label, Legend, MapSpec, Rgb, Table};
+use geardyn::model::{Coefficients, build};
+use geardyn::scenario::{Key, Scenario};
+use geardyn::schema::{Shape, Value, short_number};
+use geardyn::sweep::Start;
+
+use super::bifurcation::{study_button, study_status};
+use super::{CsvFile, Panel, PanelId};
+
+geardyn::choice! {
+    /// What the map panel computes.
+    pub enum MapKind {
+        /// A plane of two scenario keys.
+        #[default]
+        Regime = "regime" / "regime map",
+        /// A plane of initial conditions.
+        Basins = "basins" / "basins of attraction",
+    }
+}
+
+/// One axis of the next map: what varies (a key or a state coordinate), its range (in the
+/// key's SI unit, or b_c and b_c per unit τ) and its number of values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AxisSettings {
+    /// Key or state coordinate.
+    pub name: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values.
+    pub steps: usize,
+}
+
+impl AxisSettings {
+    fn new(name: &str, from: f64, to: f64, steps: usize) -> Self {
+        Self {
+            name: name.to_string(),
+            from,
+            to,
+            steps,
+        }
+    }
+
+    fn axis(&self) -> Axis {
+        Axis {
+            name: self.name.clone(),
+            from: self.from,
+            to: self.to,
+            steps: self.steps,
+        }
+    }
+}
+
+/// Most values per axis in the window (a 400 × 400 map is 160 000 runs).
+pub const MAX_STEPS: usize = 400;
+
+/// What the next map computes and how the panel colours it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct MapSettings {
+    /// Regime map or basins.
+    pub kind: MapKind,
+    /// The regime map's x and y.
+    pub regime: [AxisSettings; 2],
+    /// The basin picture's x and y.
+    pub basins: [AxisSettings; 2],
+    /// Transient mesh periods per cell.
+    pub transient: u32,
+    /// Recorded mesh periods per cell.
+    pub record: u32,
+    /// Mesh periods of the Lyapunov stretch per cell (0: none).
+    pub lyapunov: u32,
+    /// Regime map: cells from the equilibrium, or each row walked from its left neighbour.
+    pub start: Start,
+    /// Regime map: what the colours show.
+    pub colouring: Colouring,
+}
+
+impl Default for MapSettings {
+    fn default() -> Self {
+        Self {
+            kind: MapKind::Regime,
+            regime: [
+                AxisSettings::new("speed", 0.5, 0.75, 40),
+                AxisSettings::new("input_torque", 10.0, 80.0, 30),
+            ],
+            basins: [
+                AxisSettings::new("z1", -10.0, 10.0, 40),
+                AxisSettings::new("z1_dot", -10.0, 10.0, 40),
+            ],
+            transient: 300,
+            record: 64,
+            lyapunov: 0,
+            start: Start::Equilibrium,
+            colouring: Colouring::Period,
+        }
+    }
+}
+
+impl MapSettings {
+    fn axes(&mut self) -> &mut [AxisSettings; 2] {
+        match self.kind {
+            MapKind::Regime => &mut self.regime,
+            MapKind::Basins => &mut self.basins,
+        }
+    }
+
+    /// The study these settings describe over `scenario`, with the stage lengths per cell.
+    ///
+    /// # Errors
+    /// A bad plane (same axis twice, an empty range, a key out of its range, a name that is
+    /// not a state coordinate), in words.
+    pub fn study(&self, scenario: &Scenario) -> Result<(MapStudy, Vec<(Key, Value)>), String> {
+        let axes = match self.kind {
+            MapKind::Regime => &self.regime,
+            MapKind::Basins => &self.basins,
+        };
+        let grid = Grid::new(axes[0].axis(), axes[1].axis()).map_err(|e| e.to_string())?;
+        let lengths = [
+            ("transient_periods", self.transient),
+            ("record_periods", self.record),
+            ("lyapunov_periods", self.lyapunov),
+        ]
+        .into_iter()
+        .map(|(name, n)| Key::named(name).map(|k| (k, Value::Integer(n.into()))))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+        let study = match self.kind {
+            MapKind::Regime => {
+                let spec = MapSpec {
+                    x: Key::named(&grid.x.name).map_err(|e| e.to_string())?,
+                    y: Key::named(&grid.y.name).map_err(|e| e.to_string())?,
+                    grid,
+                    start: self.start,
+                };
+                spec.check(scenario).map_err(|e| e.to_string())?;
+                MapStudy::Regime(spec)
+            }
+            MapKind::Basins => MapStudy::Basins(BasinSpec::new(scenario, grid)?),
+        };
+        Ok((study, lengths))
+    }
+
+    /// Takes the plane a scenario carries (`plane_x`, …), if it has one: a regime map's when
+    /// its names are keys, the basins' when they are state coordinates.
+    pub fn adopt(&mut self, scenario: &Scenario) {
+        let run = &scenario.run;
+        let (Some(x_from), Some(x_to), Some(y_from), Some(y_to)) = (
+            run.plane_x_from,
+            run.plane_x_to,
+            run.plane_y_from,
+            run.plane_y_to,
+        ) else {
+            return;
+        };
+        let states = maps::state_names(scenario);
+        let kind = if states.contains(&run.plane_x) && states.contains(&run.plane_y) {
+            MapKind::Basins
+        } else if Key::named(&run.plane_x).is_ok() && Key::named(&run.plane_y).is_ok() {
+            MapKind::Regime
+        } else {
+            return;
+        };
+        self.kind = kind;
+        let axes = self.axes();
+        let steps = (axes[0].steps, axes[1].steps);
+        *axes = [
+            AxisSettings::new(&run.plane_x, x_from, x_to, steps.0),
+            AxisSettings::new(&run.plane_y, y_from, y_to, steps.1),
+        ];
+    }
+}
+
+/// The map plot's id (one per window): its memory holds where it was drawn.
+#[must_use]
+pub fn plot_id() -> egui::Id {
+    egui::Id::unique("map")
+}
+
+/// The picture as drawn: the texture and what it was made from.
+struct Picture {
+    texture: TextureHandle,
+    /// (map revision, colouring) it shows.
+    made_from: (u64, Colouring),
+    legend: Legend,
+}
+
+/// The map panel.
+pub struct MapPanel {
+    /// What the next map computes.
+    pub settings: MapSettings,
+    picture: Option<Picture>,
+    /// Why the last Compute was refused.
+    error: Option<String>,
+    /// The preset whose plane the settings last took.
+    adopted: Option<String>,
+}
+
+impl MapPanel {
+    /// The panel, with `settings` for its next map.
+    #[must_use]
+    pub fn new(settings: MapSettings) -> Self {
+        Self {
+            settings,
+            picture: None,
+            error: None,
+            adopted: None,
+        }
+    }
+}
+
+impl Panel for MapPanel {
+    fn id(&self) -> PanelId {
+        PanelId::Map
+    }
+
+    fn title(&self) -> &'static str {
+        "Regime map / basins"
+    }
+
+    /// The cells done so far: `geardyn map`'s or `geardyn basins`' CSV.
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
+        let map = snap.map;
+        let (Some(study), Some(scenario)) = (&map.study, &map.scenario) else {
+            return Vec::new();
+        };
+        let mut bytes = Vec::new();
+        let written = match study {
+            MapStudy::Regime(spec) => Table::of(scenario, &spec.grid).write(&map.cells, &mut bytes),
+            MapStudy::Basins(spec) => {
+                maps::basins_csv(&spec.grid, &map.labels, &map.attractors, &mut bytes)
+            }
+        };
+        if written.is_err() || bytes.is_empty() {
+            return Vec::new();
+        }
+        vec![(String::new(), bytes)]
+    }
+
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        if let Some(preset) = snap.preset.filter(|p| self.adopted.as_deref() != Some(*p)) {
+            self.adopted = Some(preset.to_string());
+            self.settings.adopt(snap.scenario);
+        }
+        let mut command = Command::Nothing;
+        ui.horizontal_wrapped(|ui| command.keep(self.controls(ui, snap)));
+        study_status(ui, &snap.map.state);
+        if let Some(error) = &self.error {
+            ui.colored_label(ui.visuals().error_fg_color, error);
+        }
+        command.keep(self.plot(ui, snap));
+        command
+    }
+}
+
+/// The real-valued keys a regime map can vary, in declaration order.
+fn real_keys() -> Vec<&'static str> {
+    Key::all()
+        .filter(|k| k.shape() == Shape::Real && k.control().is_some())
+        .map(Key::name)
+        .collect()
+}
+
+/// Shown value per stored value of an axis: a key's display factor (µm for metres, ζ for a
+/// damping), 1 for a state coordinate; and the shown unit.
+fn shown(name: &str, scenario: &Scenario) -> (f64, &'static str) {
+    Key::named(name)
+        .ok()
+        .filter(|k| k.shape() == Shape::Real)
+        .map_or((1.0, "b_c"), |k| (k.shown_factor(scenario), k.shown_unit()))
+}
+
+impl MapPanel {
+    fn controls(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let settings = &mut self.settings;
+        choice_combo(
+            ui,
+            "map_kind",
+            &mut settings.kind,
+            "A plane of two parameters, or of two initial conditions",
+        );
+        if settings.kind == MapKind::Regime {
+            choice_combo(
+                ui,
+                "map_colouring",
+                &mut settings.colouring,
+                "What the colours show",
+            );
+        }
+        let [x, y] = &settings.axes();
+        ui.menu_button(format!("plane: {} × {}", x.name, y.name), |ui| {
+            plane_controls(ui, settings, snap.scenario);
+        })
+        .response
+        .on_hover_text("The plane, its resolution and each cell's run");
+        let mut refused = None;
+        let command = study_button(
+            ui,
+            &snap.map.state,
+            StudyKind::Map,
+            (
+                "Compute map",
+                "Compute the picture in the background, coarse to fine",
+            ),
+            || match settings.study(snap.scenario) {
+                Ok((study, lengths)) => Some(Command::ComputeMap { study, lengths }),
+                Err(e) => {
+                    refused = Some(e);
+                    None
+                }
+            },
+        );
+        if command != Command::Nothing || refused.is_some() {
+            self.error = refused;
+        }
+        command
+    }
+
+    fn plot(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let map = snap.map;
+        let (Some(study), Some(scenario)) = (&map.study, &map.scenario) else {
+            ui.label("Press Compute map: each cell of the plane is a run; the picture fills in coarse to fine.");
+            return Command::Nothing;
+        };
+        let grid = study.grid().clone();
+        let colouring = self.settings.colouring;
+        let picture = self.picture(ui.ctx(), map, &grid, colouring, scenario);
+        let texture = picture.texture.id();
+        let legend = picture.legend.clone();
+        let (fx, ux) = shown(&grid.x.name, scenario);
+        let (fy, uy) = shown(&grid.y.name, scenario);
+        let legend_width = 170.0_f32.min(ui.available_width() * 0.3);
+        let mut command = Command::Nothing;
+        let height = ui.available_height();
+        ui.horizontal(|ui| {
+            let plot_width = ui.available_width() - legend_width - ui.spacing().item_spacing.x;
+            let (dx, dy) = (grid.x.spacing().abs(), grid.y.spacing().abs());
+            let x_range = (
+                grid.x.from.min(grid.x.to) - dx / 2.0,
+                grid.x.from.max(grid.x.to) + dx / 2.0,
+            );
+            let y_range = (
+                grid.y.from.min(grid.y.to) - dy / 2.0,
+                grid.y.from.max(grid.y.to) + dy / 2.0,
+            );
+            let uv = egui::Rect::from_min_max(
+                egui::pos2(
+                    if grid.x.to > grid.x.from { 0.0 } else { 1.0 },
+                    if grid.y.to > grid.y.from { 0.0 } else { 1.0 },
+                ),
+                egui::pos2(
+                    if grid.x.to > grid.x.from { 1.0 } else { 0.0 },
+                    if grid.y.to > grid.y.from { 1.0 } else { 0.0 },
+                ),
+            );
+            let label = |name: &str, unit: &str| {
+                if unit.is_empty() {
+                    name.to_string()
+                } else {
+                    format!("{name} [{unit}]")
+                }
+            };
+            let response = crate::shared::labelled_plot(
+                "map",
+                label(&grid.x.name, ux),
+                label(&grid.y.name, uy),
+            )
+            .legend(crate::shared::legend())
+            .id(plot_id())
+            .width(plot_width.max(50.0))
+            .height(height.max(50.0))
+            .include_x(x_range.0 * fx)
+            .include_x(x_range.1 * fx)
+            .include_y(y_range.0 * fy)
+            .include_y(y_range.1 * fy)
+            .show(ui, |plot_ui| {
+                plot_ui.image(
+                    PlotImage::new(
+                        "",
+                        texture,
+                        PlotPoint::new(
+                            (x_range.0 + x_range.1) / 2.0 * fx,
+                            (y_range.0 + y_range.1) / 2.0 * fy,
+                        ),
+                        egui::vec2(
+                            ((x_range.1 - x_range.0) * fx) as f32,
+                            ((y_range.1 - y_range.0) * fy) as f32,
+                        ),
+                    )
+                    .uv(uv),
+                );
+                let cell = plot_ui
+                    .pointer_coordinate()
+                    .and_then(|p| cell_at(&grid, p.x / fx, p.y / fy));
+                (cell, plot_ui.response().clicked())
+            });
+            let (hovered, clicked) = response.inner;
+            if let Some(index) = hovered {
+                let lines = describe(map, study, index, (fx, ux), (fy, uy));
+                response.response.clone().on_hover_ui_at_pointer(|ui| {
+                    for line in lines {
+                        ui.label(line);
+                    }
+                    ui.weak("Click to run the live view from this cell");
+                });
+                if clicked {
+                    command = start_from(study, scenario, index);
+                }
+            }
+            legend_ui(ui, &legend, legend_width);
+        });
+        command
+    }
+
+    /// The picture of `map`, repainted only when its cells or the colouring changed.
+    fn picture(
+        &mut self,
+        ctx: &egui::Context,
+        map: &MapView,
+        grid: &Grid,
+        colouring: Colouring,
+        scenario: &Scenario,
+    ) -> &Picture {
+        let made_from = (map.revision, colouring);
+        let paint = || {
+            let (colours, legend) = match map.study {
+                Some(MapStudy::Basins(_)) => maps::paint_basins(&map.labels, &map.attractors),
+                _ => maps::paint(&map.cells, colouring, Table::of(scenario, grid).length_unit),
+            };
+            (fill_coarse_to_fine(grid, &colours), legend)
+        };
+        let picture = match self.picture.take() {
+            Some(mut picture) => {
+                if picture.made_from != made_from {
+                    let (image, legend) = paint();
+                    picture.texture.set(image, TextureOptions::NEAREST);
+                    picture.made_from = made_from;
+                    picture.legend = legend;
+                }
+                picture
+            }
+            None => {
+                let (image, legend) = paint();
+                Picture {
+                    texture: ctx.load_texture("map", image, TextureOptions::NEAREST),
+                    made_from,
+                    legend,
+                }
+            }
+        };
+        self.picture.insert(picture)
+    }
+}
+
+/// The image of the grid (row 0 at the bottom): each computed cell paints the block of cells
+/// its level stands for until finer cells paint over it, so a partial map is already a
+/// picture of the whole plane. Cells not reached by any computed one are transparent.
+#[must_use]
+pub fn fill_coarse_to_fine(grid: &Grid, colours: &[Option<Rgb>]) -> ColorImage {
+    let (nx, ny) = (grid.x.steps, grid.y.steps);
+    let top = grid.top_level();
+    let mut by_level: Vec<Vec<usize>> = vec![Vec::new(); top as usize + 1];
+    for (index, colour) in colours.iter().enumerate() {
+        if colour.is_some() {
+            by_level[grid.level(index, top) as usize].push(index);
+        }
+    }
+    let mut pixels = vec![Color32::TRANSPARENT; nx * ny];
+    for (level, cells) in by_level.iter().enumerate().rev() {
+        let block = 1 << level;
+        for &index in cells {
+            let Some([r, g, b]) = colours[index] else {
+                continue;
+            };
+            let (i, j) = grid.position(index);
+            for jj in j..(j + block).min(ny) {
+                let row = (ny - 1 - jj) * nx;
+                for pixel in &mut pixels[row + i..row + (i + block).min(nx)] {
+                    *pixel = Color32::from_rgb(r, g, b);
+                }
+            }
+        }
+    }
+    ColorImage::new([nx, ny], pixels)
+}
+
+/// The cell under plot coordinates (in stored units), if inside the grid.
+fn cell_at(grid: &Grid, x: f64, y: f64) -> Option<usize> {
+    let index = |axis: &Axis, v: f64| {
+        let k = ((v - axis.from) / axis.spacing()).round();
+        (k >= 0.0 && k < axis.steps as f64).then_some(k as usize)
+    };
+    Some(index(&grid.y, y)? * grid.x.steps + index(&grid.x, x)?)
+}
+
+/// The tooltip of cell `index`.
+fn describe(
+    map: &MapView,
+    study: &MapStudy,
+    index: usize,
+    (fx, ux): (f64, &str),
+    (fy, uy): (f64, &str),
+) -> Vec<String> {
+    let grid = study.grid();
+    let (x, y) = grid.values(index);
+    let mut lines = vec![format!(
+        "{} = {} {ux}, {} = {} {uy}",
+        grid.x.name,
+        short_number(x * fx),
+        grid.y.name,
+        short_number(y * fy)
+    )];
+    match study {
+        MapStudy::Regime(_) => match map.cells.get(index).copied().flatten() {
+            None => lines.push("not computed yet".into()),
+            Some(cell) => {
+                lines.push(cell.classification.label());
+                if let Some((lambda, error)) = cell.lyapunov {
+                    // The same words as the status strip and `geardyn run`: which period.
+                    let unit = map.scenario.as_ref().map_or_else(
+                        || "per strobe period".to_string(),
+                        |s| {
+                            let coefficients = geardyn::model::Coefficients::new(&s.params);
+                            let steps = geardyn::simulation::strobe_steps(
+                                &coefficients,
+                                &s.run,
+                                s.run.strobe,
+                            );
+                            geardyn::export::lyapunov_unit(
+                                (steps / u64::from(s.run.steps_per_period)) as u32,
+                            )
+                        },
+                    );
+                    lines.push(format!("λ = {lambda:.3} ± {error:.3} {unit}"));
+                }
+                for (mesh, regime) in cell.contact.iter().enumerate() {
+                    if let Some(regime) = regime {
+                        lines.push(format!("mesh {}: {}", mesh + 1, regime.label()));
+                    }
+                }
+                lines.push(format!(
+                    "DTE RMS {:.4}, peak-to-peak {:.4}",
+                    cell.dte_rms, cell.dte_peak_to_peak
+                ));
+            }
+        },
+        MapStudy::Basins(_) => lines.push(match map.labels.get(index).copied().flatten() {
+            None => "not computed yet".into(),
+            Some(Label::Attractor(id)) => map.attractors.get(id - 1).map_or_else(
+                || format!("attractor {id}"),
+                |a| format!("attractor {id}: {}", a.classification.label()),
+            ),
+            Some(label) => label.word(),
+        }),
+    }
+    lines
+}
+
+/// The command a click on cell `index` gives: the live run from that cell (its parameters
+/// from the equilibrium, or its initial condition).
+fn start_from(study: &MapStudy, scenario: &Scenario, index: usize) -> Command {
+    match study {
+        MapStudy::Regime(spec) => {
+            let (x, y) = spec.grid.values(index);
+            let changes = vec![(spec.x, Value::Real(x)), (spec.y, Value::Real(y))];
+            match scenario.with(&changes) {
+                Ok(cell) => Command::StartFromOrbit {
+                    label: "Map cell",
+                    state: build(&Coefficients::new(&cell.params)).equilibrium(),
+                    changes,
+                },
+                Err(e) => Command::Refuse(format!("Map cell: {e}")),
+            }
+        }
+        MapStudy::Basins(spec) => {
+            let equilibrium = build(&Coefficients::new(&scenario.params)).equilibrium();
+            Command::StartFromOrbit {
+                label: "Basin cell",
+                changes: Vec::new(),
+                state: spec.initial_state(&equilibrium, index),
+            }
+        }
+    }
+}
+
+/// The plane's axes and each cell's stage lengths (in the settings menu).
+fn plane_controls(ui: &mut Ui, settings: &mut MapSettings, scenario: &Scenario) {
+    let names: Vec<String> = match settings.kind {
+        MapKind::Regime => real_keys().into_iter().map(String::from).collect(),
+        MapKind::Basins => maps::state_names(scenario),
+    };
+    for (axis, (salt, word)) in settings
+        .axes()
+        .iter_mut()
+        .zip([("map_x", "x"), ("map_y", "y")])
+    {
+        ui.horizontal(|ui| axis_controls(ui, axis, &names, (salt, word), scenario));
+    }
+    ui.horizontal(|ui| {
+        let label = ui.label("transient");
+        ui.add(egui::DragValue::new(&mut settings.transient).range(0..=100_000))
+            .labelled_by(label.id)
+            .on_hover_text("Most mesh periods discarded at each cell");
+        let label = ui.label("record");
+        ui.add(egui::DragValue::new(&mut settings.record).range(1..=100_000))
+            .labelled_by(label.id)
+            .on_hover_text("Mesh periods recorded at each cell");
+        let label = ui.label("λ periods");
+        ui.add(egui::DragValue::new(&mut settings.lyapunov).range(0..=100_000))
+            .labelled_by(label.id)
+            .on_hover_text(
+                "Mesh periods of the Lyapunov stretch per cell (0: none; then a cell that is not periodic cannot be told chaotic)",
+            );
+    });
+    if settings.kind == MapKind::Regime {
+        let mut walk = settings.start == Start::Continuation;
+        if ui
+            .checkbox(&mut walk, "walk rows")
+            .on_hover_text("Each cell of a row starts from its left neighbour's end state, as an up sweep (shows hysteresis); off: each from the equilibrium")
+            .changed()
+        {
+            settings.start = if walk { Start::Continuation } else { Start::Equilibrium };
+        }
+    }
+}
+
+/// The controls of one axis: what varies, from, to, values.
+fn axis_controls(
+    ui: &mut Ui,
+    axis: &mut AxisSettings,
+    names: &[String],
+    (salt, word): (&str, &str),
+    scenario: &Scenario,
+) {
+    egui::ComboBox::from_id_salt(salt)
+        .selected_text(format!("{word}: {}", axis.name))
+        .show_ui(ui, |ui| {
+            for name in names {
+                ui.selectable_value(&mut axis.name, name.clone(), name);
+            }
+        })
+        .response
+        .on_hover_text(format!("What varies along {word}"));
+    let (factor, unit) = shown(&axis.name, scenario);
+    let speed = ((axis.to - axis.from).abs() * factor).max(1e-9) / 100.0;
+    for (end, value) in [("from", &mut axis.from), ("to", &mut axis.to)] {
+        let mut shown_value = *value * factor;
+        let label = ui.label(end);
+        if ui
+            .add(
+                egui::DragValue::new(&mut shown_value)
+                    .speed(speed)
+                    .suffix(format!(" {unit}")),
+            )
+            .labelled_by(label.id)
+            .changed()
+        {
+            *value = shown_value / factor;
+        }
+    }
+    let label = ui.label("values");
+    ui.add(egui::DragValue::new(&mut axis.steps).range(2..=MAX_STEPS))
+        .labelled_by(label.id);
+}
+
+/// The legend beside the plot: swatches and names, or a colour bar with its ends.
+fn legend_ui(ui: &mut Ui, legend: &Legend, width: f32) {
+    ui.vertical(|ui| {
+        ui.set_width(width);
+        let swatch = egui::vec2(14.0, 14.0);
+        match legend {
+            Legend::Categories(entries) => {
+                for (name, [r, g, b]) in entries {
+                    ui.horizontal(|ui| {
+                        let (rect, _) = ui.allocate_exact_size(swatch, egui::Sense::hover());
+                        ui.painter()
+                            .rect_filled(rect, 2.0, Color32::from_rgb(*r, *g, *b));
+                        ui.label(name);
+                    });
+                }
+            }
+            Legend::Scale {
+                label,
+                min,
+                max,
+                gradient,
+            } => {
+                ui.label(label);
+                ui.label(short_number(*max));
+                let height = (ui.available_height() - 40.0).clamp(40.0, 240.0);
+                let (rect, _) = ui
+                    .allocate_exact_size(egui::vec2(swatch.x * 1.5, height), egui::Sense::hover());
+                let steps = 48;
+                for k in 0..steps {
+                    let t = 1.0 - (k as f64 + 0.5) / f64::from(steps);
+                    let [r, g, b] = gradient.eval_continuous(t).into_array();
+                    let top = rect.top() + rect.height() * k as f32 / steps as f32;
+                    let band = egui::Rect::from_min_max(
+                        egui::pos2(rect.left(), top),
+                        egui::pos2(rect.right(), top + rect.height() / steps as f32 + 0.5),
+                    );
+                    ui.painter()
+                        .rect_filled(band, 0.0, Color32::from_rgb(r, g, b));
+                }
+                ui.label(short_number(*min));
+            }
+        }
+    });
+}

@@ -1,0 +1,337 @@
+//! The plot panels behind one [`Panel`] trait (after egui's demo `Demo`/`View`): a panel has
+//! an id and a title, draws its body from the [`Snapshot`], and says what it exports as CSV.
+//! [`Panels`] owns them; the layout, the exports and the screenshots iterate it instead of
+//! matching on a panel id.
+
+pub mod bifurcation;
+pub mod map;
+pub mod phase;
+pub mod poincare;
+pub mod response;
+pub mod spectrum;
+pub mod time_history;
+
+use egui::Ui;
+use serde::{Deserialize, Serialize};
+
+use super::shared::{Command, Snapshot};
+
+pub use bifurcation::Bifurcation;
+pub use map::MapPanel;
+pub use phase::Phase;
+pub use poincare::Poincare;
+pub use spectrum::SpectrumPanel;
+pub use time_history::TimeHistory;
+
+geardyn::choice! {
+    /// The plot panels (the word is the file-name stem of their exports).
+    pub enum PanelId {
+        /// Time history.
+        #[default]
+        TimeHistory = "history" / "Time history",
+        /// Phase portrait.
+        Phase = "phase" / "Phase portrait",
+        /// Poincaré map.
+        Poincare = "poincare" / "Poincaré map",
+        /// Amplitude spectrum.
+        Spectrum = "spectrum" / "Spectrum (FFT)",
+        /// Bifurcation diagram.
+        Bifurcation = "bifurcation" / "Bifurcation diagram",
+        /// Regime map or basins of attraction.
+        Map = "map" / "Regime map / basins",
+    }
+}
+
+impl PanelId {
+    /// A file-name stem.
+    #[must_use]
+    pub fn stem(self) -> &'static str {
+        geardyn::schema::Choice::word(self)
+    }
+}
+
+/// One CSV file of what a panel shows: the file name's suffix (a run's label, or empty for
+/// the first file) and its bytes.
+pub type CsvFile = (String, Vec<u8>);
+
+/// A plot panel.
+pub trait Panel {
+    /// Which panel.
+    fn id(&self) -> PanelId;
+    /// The title in its header.
+    fn title(&self) -> &'static str;
+    /// Draws the body (below the header the layout draws).
+    fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command;
+    /// What it shows as CSV, one file per run (empty: nothing to export yet).
+    fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile>;
+}
+
+/// What the panels keep between launches.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Views {
+    /// Time history.
+    pub time_history: time_history::View,
+    /// Phase portrait.
+    pub phase: phase::View,
+    /// Spectrum.
+    pub spectrum: spectrum::View,
+    /// The next bifurcation sweep.
+    pub bifurcation: bifurcation::SweepSettings,
+    /// The next map.
+    pub map: map::MapSettings,
+}
+
+/// The plot panels, in layout order.
+pub struct Panels {
+    /// Time history.
+    pub time_history: TimeHistory,
+    /// Phase portrait.
+    pub phase: Phase,
+    /// Poincaré map.
+    pub poincare: Poincare,
+    /// Spectrum.
+    pub spectrum: SpectrumPanel,
+    /// Bifurcation diagram.
+    pub bifurcation: Bifurcation,
+    /// Regime map or basins.
+    pub map: MapPanel,
+}
+
+/// The rows of the central layout and the share of the height each takes (with and without
+/// the bifurcation diagram).
+const ROWS: [(&[PanelId], f32, f32); 3] = [
+    (&[PanelId::TimeHistory], 0.30, 0.42),
+    (
+        &[PanelId::Phase, PanelId::Poincare, PanelId::Spectrum],
+        0.38,
+        0.58,
+    ),
+    (&[PanelId::Bifurcation, PanelId::Map], 0.32, 0.0),
+];
+
+impl Panels {
+    /// The panels showing `views`.
+    #[must_use]
+    pub fn new(views: &Views) -> Self {
+        Self {
+            time_history: TimeHistory::new(views.time_history.clone()),
+            phase: Phase::new(views.phase.clone()),
+            poincare: Poincare::default(),
+            spectrum: SpectrumPanel::new(views.spectrum.clone()),
+            bifurcation: Bifurcation::new(views.bifurcation.clone()),
+            map: MapPanel::new(views.map.clone()),
+        }
+    }
+
+    /// What they keep between launches.
+    #[must_use]
+    pub fn views(&self) -> Views {
+        Views {
+            time_history: self.time_history.view.clone(),
+            phase: self.phase.view.clone(),
+            spectrum: self.spectrum.view.clone(),
+            bifurcation: self.bifurcation.settings.clone(),
+            map: self.map.settings.clone(),
+        }
+    }
+
+    /// Every panel.
+    pub fn iter(&self) -> impl Iterator<Item = &dyn Panel> {
+        [
+            &self.time_history as &dyn Panel,
+            &self.phase,
+            &self.poincare,
+            &self.spectrum,
+            &self.bifurcation,
+            &self.map,
+        ]
+        .into_iter()
+    }
+
+    /// The panel `id`.
+    #[must_use]
+    pub fn get(&self, id: PanelId) -> Option<&dyn Panel> {
+        self.iter().find(|p| p.id() == id)
+    }
+
+    fn get_mut(&mut self, id: PanelId) -> &mut dyn Panel {
+        match id {
+            PanelId::TimeHistory => &mut self.time_history,
+            PanelId::Phase => &mut self.phase,
+            PanelId::Poincare => &mut self.poincare,
+            PanelId::Spectrum => &mut self.spectrum,
+            PanelId::Bifurcation => &mut self.bifurcation,
+            PanelId::Map => &mut self.map,
+        }
+    }
+
+    /// Lays the panels out in the central area as `arrangement` says, each in a cell with
+    /// its header; records each cell's rectangle in `rects`.
+    pub fn layout(
+        &mut self,
+        ui: &mut Ui,
+        snap: &Snapshot<'_>,
+        arrangement: Arrangement,
+        rects: &mut Vec<(PanelId, egui::Rect)>,
+    ) -> Command {
+        rects.clear();
+        if let Some(id) = arrangement.maximized {
+            let size = ui.available_size();
+            return self.cell(ui, snap, id, size, true, rects);
+        }
+        let mut command = Command::Nothing;
+        let full = ui.available_size();
+        let gap = ui.spacing().item_spacing;
+        for (row, with, without) in ROWS {
+            let share = if arrangement.bifurcation {
+                with
+            } else {
+                without
+            };
+            if share == 0.0 {
+                continue;
+            }
+            let count = row.len() as f32;
+            let height = if row.contains(&PanelId::Bifurcation) {
+                ui.available_height()
+            } else {
+                full.y * share - gap.y
+            };
+            let size = egui::vec2((full.x - gap.x * (count - 1.0)) / count, height);
+            ui.horizontal(|ui| {
+                for id in row {
+                    command.keep(self.cell(ui, snap, *id, size, false, rects));
+                }
+            });
+        }
+        command
+    }
+
+    /// One panel in a cell of `size` with its header (`maximized`: it fills the area alone).
+    fn cell(
+        &mut self,
+        ui: &mut Ui,
+        snap: &Snapshot<'_>,
+        id: PanelId,
+        size: egui::Vec2,
+        maximized: bool,
+        rects: &mut Vec<(PanelId, egui::Rect)>,
+    ) -> Command {
+        let panel = self.get_mut(id);
+        let layout = egui::Layout::top_down(egui::Align::Min);
+        let cell = ui.allocate_ui_with_layout(size, layout, |ui| {
+            ui.set_min_size(size);
+            ui.set_max_size(size);
+            let header = header(ui, panel.title(), id, maximized);
+            let body = panel.ui(ui, snap);
+            if header == Command::Nothing {
+                body
+            } else {
+                header
+            }
+        });
+        rects.push((id, cell.response.rect));
+        cell.inner
+    }
+}
+
+/// Which panels the central area shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Arrangement {
+    /// The bifurcation row below the others.
+    pub bifurcation: bool,
+    /// One panel alone, filling the area.
+    pub maximized: Option<PanelId>,
+}
+
+/// A panel's header row: its title and the maximize/restore, CSV and PNG buttons; in a cell
+/// too narrow for both on one row (the teaching panel open, presentation mode), the buttons go
+/// on a row of their own below the title rather than over it.
+fn header(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command {
+    let mut command = Command::Nothing;
+    let width = |t: &str, style: egui::TextStyle| {
+        let font = style.resolve(ui.style());
+        ui.fonts_mut(|f| {
+            f.layout_no_wrap(t.to_string(), font, egui::Color32::WHITE)
+                .size()
+                .x
+        })
+    };
+    let padding = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
+    let buttons: f32 = ["Maximize", "PNG", "CSV"]
+        .iter()
+        .map(|b| width(b, egui::TextStyle::Button) + padding)
+        .sum();
+    let needed = width(title, egui::TextStyle::Body) + ui.spacing().item_spacing.x + buttons;
+    let available = ui.available_width();
+    let right = |ui: &mut Ui, align| {
+        ui.with_layout(egui::Layout::right_to_left(align), |ui| {
+            header_buttons(ui, title, panel, maximized)
+        })
+        .inner
+    };
+    ui.horizontal(|ui| {
+        ui.strong(title);
+        if available >= needed {
+            command = right(ui, egui::Align::Center);
+        } else if available < buttons {
+            // Not even the buttons fit: they go in a menu.
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                ui.menu_button("…", |ui| {
+                    command = header_buttons(ui, title, panel, maximized)
+                })
+                .response
+                .on_hover_text(format!("Maximize, PNG and CSV of the {title} panel"));
+            });
+        }
+    });
+    if (buttons..needed).contains(&available) {
+        command = right(ui, egui::Align::Min);
+    }
+    command
+}
+
+/// The header's buttons, right to left: maximize/restore, PNG, CSV.
+fn header_buttons(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command {
+    let mut command = Command::Nothing;
+    let (word, hint, next) = if maximized {
+        ("Restore", "Show every panel again (Esc)", None)
+    } else {
+        ("Maximize", "Let this panel fill the plot area", Some(panel))
+    };
+    if ui.small_button(word).on_hover_text(hint).clicked() {
+        command = Command::Maximize(next);
+    }
+    if ui
+        .small_button("PNG")
+        .on_hover_text(format!("Save a PNG of the {title} panel"))
+        .clicked()
+    {
+        command = Command::ScreenshotPanel(panel);
+    }
+    if ui
+        .small_button("CSV")
+        .on_hover_text(format!("Export what the {title} panel shows as CSV"))
+        .clicked()
+    {
+        command = Command::ExportCsv(panel);
+    }
+    command
+}
+
+/// One CSV per run: the first under the plain name, the others suffixed with the run's label.
+fn per_run_files(snap: &Snapshot<'_>, csv: impl Fn(usize) -> Option<Vec<u8>>) -> Vec<CsvFile> {
+    snap.runs
+        .iter()
+        .enumerate()
+        .filter_map(|(k, run)| {
+            let suffix = if k == 0 {
+                String::new()
+            } else {
+                run.info.label.replace(' ', "-")
+            };
+            csv(k).map(|bytes| (suffix, bytes))
+        })
+        .collect()
+}

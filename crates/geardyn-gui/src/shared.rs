@@ -1,0 +1,910 @@
+//! What the panels share: the [`Snapshot`] they draw from, the [`Command`] they return, colours,
+//! unit helpers, plot builders and per-pixel decimation into plot points.
+
+use egui::Color32;
+use egui_plot::PlotPoint;
+
+use crate::worker::RunHistory;
+use crate::worker::{MapStudy, MapUpdate, StudyKind};
+use geardyn::analysis::Spectrum;
+use geardyn::analysis::decimate::{Decimated, per_column};
+use geardyn::maps::{Attractor, Cell, Label};
+use geardyn::model::UnitSystem;
+use geardyn::model::observables::{Quantity, Scales};
+use geardyn::orbits::{Branch, ContinuationSpec};
+use geardyn::scenario::{Key, Scenario};
+use geardyn::schema::Value;
+use geardyn::sweep::{SweepPoint, SweepSpec};
+
+use super::panels::PanelId;
+
+/// What a panel asks the app to do; applied in one place ([`crate::App`]).
+#[must_use]
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// Nothing.
+    Nothing,
+    /// Set keys of the scenario to typed values, all or none (the app checks them; a refused
+    /// value becomes a message naming the control, the value and the allowed range).
+    Set {
+        /// The control's label, for the message.
+        label: &'static str,
+        /// The keys and their new values.
+        changes: Vec<(Key, Value)>,
+    },
+    /// A typed text that is no value: its message (naming the control and what it takes).
+    Refuse(String),
+    /// Run the coupled and uncoupled models side by side, or not.
+    Overlay(bool),
+    /// Continue from the current state on a change (instead of the equilibrium).
+    ContinueOnChange(bool),
+    /// Wall-clock pace, mesh periods per second (`None`: unlimited).
+    Pace(Option<f64>),
+    /// Load a shipped preset.
+    LoadPreset(String),
+    /// Open a scenario file through the dialog.
+    OpenPresetFile,
+    /// Save the scenario as a preset file through the dialog.
+    SavePresetFile,
+    /// Pause or resume.
+    TogglePause,
+    /// Restart from the equilibrium.
+    Reset,
+    /// Restart from the current state with the current parameters.
+    ContinueNow,
+    /// Export what a panel shows as CSV.
+    ExportCsv(PanelId),
+    /// Save a PNG of the window.
+    ScreenshotWindow,
+    /// Save a PNG of one panel.
+    ScreenshotPanel(PanelId),
+    /// Compute a bifurcation diagram.
+    ComputeSweep(SweepSpec),
+    /// Continue the periodic orbits of period `period` over a range.
+    ComputeContinuation {
+        /// The range.
+        spec: ContinuationSpec,
+        /// Period of the start orbit.
+        period: u32,
+    },
+    /// Compute a regime map or a basin picture, with these stage lengths per cell.
+    ComputeMap {
+        /// What to compute.
+        study: MapStudy,
+        /// `transient_periods`, `record_periods`, `lyapunov_periods` for each cell.
+        lengths: Vec<(Key, Value)>,
+    },
+    /// Cancel a running study.
+    CancelStudy(StudyKind),
+    /// Run the live view from an orbit: set the keys, start from its Poincaré point.
+    StartFromOrbit {
+        /// The control's label, for a message.
+        label: &'static str,
+        /// The keys and their values at the orbit.
+        changes: Vec<(Key, Value)>,
+        /// Its state at τ = 0.
+        state: Vec<f64>,
+    },
+    /// Display units.
+    Units(UnitSystem),
+    /// Presentation mode on or off.
+    Presentation(bool),
+    /// Show or hide the teaching panel.
+    ShowTeaching(bool),
+    /// Show or hide the help panel.
+    ShowHelp(bool),
+    /// Show or hide the bifurcation diagram.
+    ShowBifurcation(bool),
+    /// Let one plot panel fill the central area alone (`None`: all of them again).
+    Maximize(Option<PanelId>),
+    /// Start a shipped lesson (by name).
+    OpenLesson(String),
+    /// Start a lesson from a file the user picks.
+    OpenLessonFile,
+    /// Go to step `k` (from 0) of the lesson.
+    LessonStep(usize),
+    /// Close the lesson.
+    EndLesson,
+}
+
+impl Command {
+    /// Keeps the first command of a frame: takes `other` only while `self` is
+    /// [`Command::Nothing`].
+    pub fn keep(&mut self, other: Self) {
+        if *self == Self::Nothing {
+            *self = other;
+        }
+    }
+}
+
+/// How a background study stands.
+#[derive(Debug, Clone, Default)]
+pub struct StudyState {
+    /// Running now.
+    pub running: bool,
+    /// Progress of the running study.
+    pub fraction: f64,
+    /// The key it varies.
+    pub key: Option<Key>,
+    /// Why the last one failed.
+    pub error: Option<String>,
+}
+
+impl StudyState {
+    /// A study of `key` starts.
+    pub fn start(&mut self, key: Key) {
+        *self = Self {
+            running: true,
+            fraction: 0.0,
+            key: Some(key),
+            error: None,
+        };
+    }
+}
+
+/// The bifurcation sweep.
+#[derive(Debug, Clone, Default)]
+pub struct SweepView {
+    /// How it stands.
+    pub state: StudyState,
+    /// The last finished points.
+    pub points: Vec<SweepPoint>,
+    /// The observable of the points.
+    pub observable: String,
+}
+
+/// The continued branches of periodic orbits.
+#[derive(Debug, Clone, Default)]
+pub struct BranchesView {
+    /// How it stands.
+    pub state: StudyState,
+    /// The last finished branches.
+    pub branches: Vec<Branch>,
+}
+
+/// A regime map or a basin picture as it fills in, coarse to fine.
+#[derive(Debug, Clone, Default)]
+pub struct MapView {
+    /// How it stands.
+    pub state: StudyState,
+    /// What it computes (`None` before the first).
+    pub study: Option<MapStudy>,
+    /// The scenario its cells vary (a click starts the live run from it).
+    pub scenario: Option<Scenario>,
+    /// Regime-map cells (`None`: not done yet).
+    pub cells: Vec<Option<Cell>>,
+    /// Basin cells.
+    pub labels: Vec<Option<Label>>,
+    /// The attractors found so far.
+    pub attractors: Vec<Attractor>,
+    /// Bumped on every change, so the panel repaints its picture only then.
+    pub revision: u64,
+}
+
+impl MapView {
+    /// A new picture of `study` over `scenario` starts.
+    pub fn start(&mut self, study: MapStudy, scenario: Scenario) {
+        let cells = study.grid().len();
+        *self = Self {
+            state: StudyState {
+                running: true,
+                ..StudyState::default()
+            },
+            cells: vec![None; cells],
+            labels: vec![None; cells],
+            study: Some(study),
+            scenario: Some(scenario),
+            attractors: Vec::new(),
+            revision: self.revision + 1,
+        };
+    }
+
+    /// Takes in cells as they are done.
+    pub fn apply(&mut self, update: MapUpdate) {
+        match update {
+            MapUpdate::Regime(cells) => {
+                for (index, cell) in cells {
+                    if let Some(slot) = self.cells.get_mut(index) {
+                        *slot = Some(cell);
+                    }
+                }
+            }
+            MapUpdate::Basins(labels, attractors) => {
+                for (index, label) in labels {
+                    if let Some(slot) = self.labels.get_mut(index) {
+                        *slot = Some(label);
+                    }
+                }
+                self.attractors = attractors;
+            }
+        }
+        self.revision += 1;
+    }
+}
+
+/// Everything the panels draw from (read-only).
+pub struct Snapshot<'a> {
+    /// The scenario the controls show.
+    pub scenario: &'a Scenario,
+    /// The live runs (one, or coupled and uncoupled in overlay mode).
+    pub runs: &'a [RunHistory],
+    /// Their generation (a restart makes new runs with a new one).
+    pub generation: u64,
+    /// Their spectra of the analysed observable (aligned with `runs`).
+    pub spectra: &'a [Spectrum],
+    /// Display units.
+    pub units: UnitSystem,
+    /// Line-width factor (presentation mode).
+    pub line_scale: f32,
+    /// Overlay mode.
+    pub overlay: bool,
+    /// Paused.
+    pub paused: bool,
+    /// Continue from the current state on a change.
+    pub continue_on_change: bool,
+    /// Pace, mesh periods per second (`None`: unlimited).
+    pub pace: Option<f64>,
+    /// The bifurcation sweep.
+    pub sweep: &'a SweepView,
+    /// The continued branches.
+    pub continuation: &'a BranchesView,
+    /// The regime map or basin picture.
+    pub map: &'a MapView,
+    /// Messages (newest last).
+    pub messages: &'a [Message],
+    /// The preset last loaded.
+    pub preset: Option<&'a str>,
+    /// Presentation mode.
+    pub presentation: bool,
+}
+
+/// A message in the status strip.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Message {
+    /// The text.
+    pub text: String,
+    /// An error (red) rather than a note.
+    pub error: bool,
+}
+
+/// Colour of run `k` (coupled blue, uncoupled orange).
+#[must_use]
+pub fn run_color(k: usize) -> Color32 {
+    const COLORS: [Color32; 3] = [
+        Color32::from_rgb(31, 119, 200),
+        Color32::from_rgb(230, 110, 20),
+        Color32::from_rgb(40, 160, 60),
+    ];
+    COLORS[k % COLORS.len()]
+}
+
+/// Factor and label of an observable's values in `units`.
+#[must_use]
+pub fn value_unit(scales: &Scales, quantity: Quantity, units: UnitSystem) -> (f64, &'static str) {
+    scales.unit(quantity.dimension(), units)
+}
+
+/// Factor and axis label of time in `units` (τ, or t in ms).
+#[must_use]
+pub fn time_axis(scales: &Scales, units: UnitSystem) -> (f64, String) {
+    match units {
+        UnitSystem::Dimensionless => (1.0, "τ = ω_n t".to_string()),
+        UnitSystem::Physical => (1e3 / scales.omega_n, "t [ms]".to_string()),
+    }
+}
+
+/// An axis label such as `y1g [b_c]` or `δ1 [µm]`.
+#[must_use]
+pub fn axis_label(key: &str, unit: &str) -> String {
+    let unit = if unit == "um" { "µm" } else { unit };
+    format!("{key} [{unit}]")
+}
+
+/// One run's time history as drawn: a line through the samples, or, where a pixel column
+/// holds more than two samples, the band between each column's minimum and maximum
+/// ([`Decimated::Envelope`]), outlined so its edges are anti-aliased.
+pub enum Trace {
+    /// Sparse data: the samples themselves.
+    Line(Vec<PlotPoint>),
+    /// Dense data: per column, its position and the band's bottom and top.
+    Band {
+        /// Column positions.
+        x: Vec<f64>,
+        /// Bottom of each column's band.
+        low: Vec<f64>,
+        /// Top of each column's band.
+        high: Vec<f64>,
+    },
+}
+
+impl Trace {
+    /// Vertices this trace draws.
+    #[must_use]
+    pub fn vertices(&self) -> usize {
+        match self {
+            Self::Line(points) => points.len(),
+            Self::Band { x, .. } => 2 * x.len(),
+        }
+    }
+
+    /// The points it draws (a band's bottom and top at each column).
+    pub fn points(&self) -> Box<dyn Iterator<Item = PlotPoint> + '_> {
+        match self {
+            Self::Line(points) => Box::new(points.iter().copied()),
+            Self::Band { x, low, high } => Box::new(
+                x.iter()
+                    .zip(low.iter().zip(high))
+                    .flat_map(|(&x, (&l, &h))| [PlotPoint::new(x, l), PlotPoint::new(x, h)]),
+            ),
+        }
+    }
+}
+
+/// Per-pixel-column decimation of `(x, y)` visible in `[x_min, x_max]` (in the data's own
+/// units) into `columns` columns, scaled by `(x_factor, y_factor)` for display.
+#[must_use]
+pub fn decimated_trace(
+    x: &[f64],
+    y: &[f64],
+    (x_min, x_max): (f64, f64),
+    columns: usize,
+    (x_factor, y_factor): (f64, f64),
+) -> Trace {
+    let scaled = |values: Vec<f64>, factor: f64| values.into_iter().map(|v| v * factor).collect();
+    match per_column(x, y, x_min, x_max, columns) {
+        Decimated::Points(points) => Trace::Line(
+            points
+                .into_iter()
+                .map(|[a, b]| PlotPoint::new(a * x_factor, b * y_factor))
+                .collect(),
+        ),
+        Decimated::Envelope(band) => Trace::Band {
+            x: scaled(band.x, x_factor),
+            low: scaled(band.low, y_factor),
+            high: scaled(band.high, y_factor),
+        },
+    }
+}
+
+/// Draws one trace per run, in the run colours, with the run labels as legend entries.
+pub fn run_traces<'a>(
+    plot_ui: &mut egui_plot::PlotUi<'a>,
+    traces: &'a [Trace],
+    runs: &[RunHistory],
+    width: f32,
+) {
+    for (name, color, trace) in per_run(traces, runs) {
+        match trace {
+            Trace::Line(points) => plot_ui.line(
+                egui_plot::Line::new(name, egui_plot::PlotPoints::Borrowed(points))
+                    .color(color)
+                    .width(width),
+            ),
+            Trace::Band { x, low, high } => plot_ui.add(
+                egui_plot::FilledArea::new(name, x, low, high)
+                    .fill_color(color)
+                    .stroke(egui::Stroke::new(width, color)),
+            ),
+        }
+    }
+}
+
+/// The axes shared by the phase portrait and the Poincaré map: the observable and its rate,
+/// with their display factors and labels.
+pub struct PhaseAxes {
+    /// Keys of the x and y observables.
+    pub keys: [String; 2],
+    /// Display factors of x and y.
+    pub factors: [f64; 2],
+    /// Axis labels with units.
+    pub labels: [String; 2],
+}
+
+impl PhaseAxes {
+    /// The phase axes of the scenario's observable on the first run, if it has a phase pair.
+    #[must_use]
+    pub fn of(snap: &Snapshot<'_>) -> Option<Self> {
+        let first = snap.runs.first()?;
+        let (x, y) = first.info.phase_pair(&snap.scenario.run.observable)?;
+        let scales = first.info.scales();
+        let observables = &first.info.observables;
+        let axis = |i: usize| {
+            let (factor, unit) = value_unit(&scales, observables[i].quantity, snap.units);
+            (
+                observables[i].key.clone(),
+                factor,
+                axis_label(&observables[i].key, unit),
+            )
+        };
+        let ((x_key, x_factor, x_label), (y_key, y_factor, y_label)) = (axis(x), axis(y));
+        Some(Self {
+            keys: [x_key, y_key],
+            factors: [x_factor, y_factor],
+            labels: [x_label, y_label],
+        })
+    }
+
+    /// Column indices of the two observables in `run` (absent in a model without them).
+    #[must_use]
+    pub fn indices(&self, run: &RunHistory) -> Option<(usize, usize)> {
+        Some((
+            run.info.observable_index(&self.keys[0])?,
+            run.info.observable_index(&self.keys[1])?,
+        ))
+    }
+
+    /// A plot on these axes of `points` of `runs`, its automatic range floored
+    /// ([`with_range_floor`]) and its legend clear of the data ([`with_legend`]), linked
+    /// with the other phase-plane panel.
+    #[must_use]
+    pub fn plot<'a>(
+        &self,
+        ui: &egui::Ui,
+        id: &str,
+        runs: &[RunHistory],
+        points: impl IntoIterator<Item = PlotPoint>,
+    ) -> egui_plot::Plot<'a> {
+        let plot_id = Self::plot_id(id);
+        let survey = Survey::of(ui, plot_id, &run_entries(runs), points);
+        let plot = labelled_plot(id, self.labels[0].clone(), self.labels[1].clone())
+            .id(plot_id)
+            .link_axis(egui::Id::unique("phase_poincare"), [true, true]);
+        with_range_floor(
+            with_legend(plot, ui.ctx(), &survey),
+            &survey,
+            self.factors.map(Some),
+        )
+    }
+
+    /// The id of the plot `id` (for reading its bounds back).
+    #[must_use]
+    pub fn plot_id(id: &str) -> egui::Id {
+        egui::Id::unique(("phase_axes", id))
+    }
+}
+
+/// Least span of an automatic range, as a fraction of the physical scale: 0.1 % of the backlash
+/// (b_c) for a length, of b_c per unit τ for a rate. Round-off is 10⁻¹¹ of it; the smallest real
+/// motion worth a plot (a period-1 orbit far below resonance) is a few per cent.
+pub const RANGE_FLOOR: f64 = 1e-3;
+
+/// A frame's points as a plot sees them, in one pass: their extent (for the floor of the
+/// automatic range, [`with_range_floor`]) and how many lie in each corner of the plot's bounds
+/// last frame that its legend would cover (for a legend that covers the data least,
+/// [`with_legend`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Survey {
+    low: [f64; 2],
+    high: [f64; 2],
+    /// Points under the legend in each corner, in the order of [`CORNERS`].
+    corners: [usize; 4],
+    /// The plot's id (where its legend's corner is remembered).
+    id: egui::Id,
+    /// The legend's width and height as parts of the plot's; `None` without entries, or
+    /// where it would cover more than [`LEGEND_MAX`].
+    legend: Option<[f64; 2]>,
+}
+
+/// The legend's corners, in order of preference when they hold equally many points.
+const CORNERS: [egui_plot::Corner; 4] = [
+    egui_plot::Corner::RightTop,
+    egui_plot::Corner::LeftTop,
+    egui_plot::Corner::RightBottom,
+    egui_plot::Corner::LeftBottom,
+];
+
+/// The largest part of a plot's width and of its height a legend may cover: a plot too small
+/// for its legend (a narrow cell, presentation mode's larger text) shows none.
+pub const LEGEND_MAX: [f32; 2] = [0.55, 0.45];
+
+impl Survey {
+    /// The survey of `points` for the plot `id`, about to be drawn in the rest of `ui` with a
+    /// legend of `entries` (none when empty).
+    pub fn of(
+        ui: &egui::Ui,
+        id: egui::Id,
+        entries: &[String],
+        points: impl IntoIterator<Item = PlotPoint>,
+    ) -> Self {
+        let legend = legend_extent(ui, entries);
+        let bounds = egui_plot::PlotMemory::load(ui.ctx(), id).map(|m| *m.bounds());
+        // Each corner's inner edges: x beyond which a point is left or right of the legend's
+        // inner side, y above or below.
+        let edges = bounds
+            .filter(egui_plot::PlotBounds::is_valid)
+            .zip(legend)
+            .map(|(b, [w, h])| {
+                let (min, max) = (b.min(), b.max());
+                let x = [min[0] + w * b.width(), max[0] - w * b.width()];
+                let y = [min[1] + h * b.height(), max[1] - h * b.height()];
+                (x, y)
+            });
+        let mut survey = Self {
+            low: [f64::INFINITY; 2],
+            high: [f64::NEG_INFINITY; 2],
+            corners: [0; 4],
+            id,
+            legend,
+        };
+        for p in points {
+            for (k, v) in [p.x, p.y].into_iter().enumerate() {
+                if v.is_finite() {
+                    survey.low[k] = survey.low[k].min(v);
+                    survey.high[k] = survey.high[k].max(v);
+                }
+            }
+            if let Some((x, y)) = edges {
+                let (left, right, bottom, top) = (p.x < x[0], p.x > x[1], p.y < y[0], p.y > y[1]);
+                for (count, inside) in survey.corners.iter_mut().zip([
+                    right && top,
+                    left && top,
+                    right && bottom,
+                    left && bottom,
+                ]) {
+                    *count += usize::from(inside);
+                }
+            }
+        }
+        survey
+    }
+
+    /// The ranges [`with_range_floor`] includes along x and y (`None` where the data spans the
+    /// floor already, or the axis has no scale); `None` without finite points.
+    #[must_use]
+    pub fn floor(&self, scale: [Option<f64>; 2]) -> Option<[Option<(f64, f64)>; 2]> {
+        let (low, high) = (self.low, self.high);
+        if !(low[0] <= high[0] && low[1] <= high[1]) {
+            return None;
+        }
+        Some(std::array::from_fn(|k| {
+            let floor = (RANGE_FLOOR * scale[k]?.abs()).max(1e-3 * low[k].abs().max(high[k].abs()));
+            let centre = 0.5 * (low[k] + high[k]);
+            (high[k] - low[k] < floor).then_some((centre - 0.5 * floor, centre + 0.5 * floor))
+        }))
+    }
+
+    /// The plots' [`legend`] in [`Self::legend_corner`]; `None` without entries or where
+    /// the plot is too small for it.
+    pub fn legend(&self, ctx: &egui::Context) -> Option<egui_plot::Legend> {
+        self.legend?;
+        Some(legend().position(self.legend_corner(ctx)))
+    }
+
+    /// The corner for the legend: the one where it covers the fewest points, but the corner
+    /// it had last frame while that covers no more than twice as many (a live run's legend
+    /// does not jump about).
+    pub fn legend_corner(&self, ctx: &egui::Context) -> egui_plot::Corner {
+        let key = self.id.with("legend corner");
+        let last: usize = ctx.data(|d| d.get_temp(key)).unwrap_or(0);
+        let quietest = (0..CORNERS.len())
+            .min_by_key(|&k| self.corners[k])
+            .unwrap_or(0);
+        let corner = if self.corners[last] <= 2 * self.corners[quietest] {
+            last
+        } else {
+            quietest
+        };
+        ctx.data_mut(|d| d.insert_temp(key, corner));
+        CORNERS[corner]
+    }
+}
+
+/// The width and height of a legend of `entries` in the body font, as parts of the plot the
+/// rest of `ui` will hold (less its axes); `None` without entries or beyond [`LEGEND_MAX`].
+fn legend_extent(ui: &egui::Ui, entries: &[String]) -> Option<[f64; 2]> {
+    if entries.is_empty() {
+        return None;
+    }
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let row = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    let text = entries
+        .iter()
+        .map(|e| {
+            ui.painter()
+                .layout_no_wrap(e.clone(), font.clone(), egui::Color32::WHITE)
+                .size()
+                .x
+        })
+        .fold(0.0, f32::max);
+    // An entry is its text and a swatch; the frame adds margins.
+    let size = egui::vec2(text + row + 24.0, entries.len() as f32 * row + 16.0);
+    // The plot's frame: the space left less the axes (tick labels, axis labels).
+    let frame = ui.available_size() - egui::vec2(60.0, 50.0);
+    let extent = [size.x / frame.x.max(1.0), size.y / frame.y.max(1.0)];
+    (extent[0] <= LEGEND_MAX[0] && extent[1] <= LEGEND_MAX[1]).then_some(extent.map(f64::from))
+}
+
+/// `plot` with its legend where [`Survey::legend`] gives one.
+#[must_use]
+pub fn with_legend<'a>(
+    plot: egui_plot::Plot<'a>,
+    ctx: &egui::Context,
+    survey: &Survey,
+) -> egui_plot::Plot<'a> {
+    match survey.legend(ctx) {
+        Some(legend) => plot.legend(legend),
+        None => plot,
+    }
+}
+
+/// The legend entries of `runs`: their labels when there is more than one to tell apart (one
+/// run is named in the status strip, and its legend would cover a small plot's data).
+#[must_use]
+pub fn run_entries(runs: &[RunHistory]) -> Vec<String> {
+    if runs.len() > 1 {
+        runs.iter().map(|r| r.info.label.clone()).collect()
+    } else {
+        Vec::new()
+    }
+}
+
+/// `plot` with its automatic range along x and y (where `scale` gives one: the axis's unit,
+/// b_c or b_c per unit τ, in display units) at least [`RANGE_FLOOR`] × scale and 10⁻³ of the
+/// data's magnitude wide, centred on the surveyed points. Without it a motion that repeats to
+/// round-off (a period-1 orbit's Poincaré point, a flat line) is zoomed into 10⁻¹¹ and every
+/// tick label reads the same: with it a period-n orbit shows n points and tick labels stay
+/// distinct.
+#[must_use]
+pub fn with_range_floor<'a>(
+    mut plot: egui_plot::Plot<'a>,
+    survey: &Survey,
+    scale: [Option<f64>; 2],
+) -> egui_plot::Plot<'a> {
+    let Some([x, y]) = survey.floor(scale) else {
+        return plot;
+    };
+    if let Some((low, high)) = x {
+        plot = plot.include_x(low).include_x(high);
+    }
+    if let Some((low, high)) = y {
+        plot = plot.include_y(low).include_y(high);
+    }
+    plot
+}
+
+/// A row of buttons, each with its hover text and the command a click gives.
+pub fn buttons<const K: usize>(ui: &mut egui::Ui, row: [(&str, &str, Command); K]) -> Command {
+    let mut command = Command::Nothing;
+    for (label, hint, clicked) in row {
+        if ui.button(label).on_hover_text(hint).clicked() {
+            command = clicked;
+        }
+    }
+    command
+}
+
+/// Data units per screen pixel along x and y of a plot (the phase portrait simplifies in pixels).
+#[must_use]
+pub fn data_per_pixel(transform: &egui_plot::PlotTransform) -> [f64; 2] {
+    let (bounds, frame) = (transform.bounds(), transform.frame());
+    [
+        bounds.width() / f64::from(frame.width().max(1.0)),
+        bounds.height() / f64::from(frame.height().max(1.0)),
+    ]
+}
+
+/// Draws one line per run, in the run colours, with the run labels as legend entries.
+pub fn run_lines<'a>(
+    plot_ui: &mut egui_plot::PlotUi<'a>,
+    lines: &'a [Vec<PlotPoint>],
+    runs: &[RunHistory],
+    width: f32,
+) {
+    for (name, color, line) in per_run(lines, runs) {
+        plot_ui.line(
+            egui_plot::Line::new(name, egui_plot::PlotPoints::Borrowed(line))
+                .color(color)
+                .width(width),
+        );
+    }
+}
+
+/// Each run's item with the run's legend label and colour, in run order.
+pub fn per_run<'a, T>(
+    items: &'a [T],
+    runs: &[RunHistory],
+) -> impl Iterator<Item = (String, Color32, &'a T)> {
+    items.iter().zip(runs).enumerate().map(|(k, (item, run))| {
+        // A lone run goes unnamed, so out of any legend (see [`run_entries`]).
+        let name = if runs.len() > 1 {
+            run.info.label.clone()
+        } else {
+            String::new()
+        };
+        (name, run_color(k), item)
+    })
+}
+
+/// A plot with geardyn's axes: nested 1–5 grids, tick labels with the decimals their step needs, a
+/// legend, and axis labels (with units).
+#[must_use]
+pub fn labelled_plot<'a>(
+    id: &str,
+    x_label: impl Into<egui::WidgetText>,
+    y_label: impl Into<egui::WidgetText>,
+) -> egui_plot::Plot<'a> {
+    egui_plot::Plot::new(id)
+        // Grid lines at least 20 px apart (egui_plot's default is 8): the faintest lines barely
+        // show, and each costs a full-width feathered line on a software renderer.
+        .grid_spacing(20.0..=300.0)
+        .y_axis_min_width(44.0)
+        .x_grid_spacer(grid_1_5)
+        .y_grid_spacer(grid_1_5)
+        .x_axis_formatter(tick_label)
+        .y_axis_formatter(tick_label)
+        .x_axis_label(x_label)
+        .y_axis_label(y_label)
+}
+
+/// `long` where it fits in `length` points in the body font, `short` otherwise: a rotated
+/// y-axis label longer than its plot is tall runs into the controls above the plot.
+#[must_use]
+pub fn fitting_label(ui: &egui::Ui, long: String, short: String, length: f32) -> String {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let width = ui
+        .painter()
+        .layout_no_wrap(long.clone(), font, egui::Color32::WHITE)
+        .size()
+        .x;
+    if width <= length { long } else { short }
+}
+
+/// The plots' legend: entries in the order the items are drawn (not alphabetical); a click on
+/// one hides or shows its series.
+#[must_use]
+pub fn legend() -> egui_plot::Legend {
+    egui_plot::Legend::default().follow_insertion_order(true)
+}
+
+/// Grid marks on a nested 1–5 sequence: the finest step is the first of 1 or 5 × 10^k at or
+/// above egui_plot's base step, and each coarser level is 5 or 2 times the one below (1, 5, 10,
+/// 50 or 5, 10, 50, 100). Coarser lines and their labels land on finer ones and never crowd
+/// them (a 2-level would put 0.6 next to 0.5), and a range such as ±90 µm still gets labels
+/// every 50 (egui_plot's default, powers of ten only, leaves it a single labelled tick).
+#[must_use]
+pub fn grid_1_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+    let (low, high) = input.bounds;
+    let smallest = input.base_step_size.max(f64::MIN_POSITIVE);
+    if !(high > low) || !smallest.is_finite() {
+        return Vec::new();
+    }
+    let mut decade = 10f64.powf(smallest.log10().floor());
+    let mut mantissa = [1.0, 5.0]
+        .into_iter()
+        .find(|m| m * decade >= smallest * (1.0 - 1e-9))
+        .unwrap_or_else(|| {
+            decade *= 10.0;
+            1.0
+        });
+    let finest = mantissa * decade;
+    // Each level's step in units of the finest one.
+    let mut ratios = vec![1_i64];
+    let mut step = finest;
+    while ratios.len() < 4 {
+        let factor = if mantissa == 5.0 { 2.0 } else { 5.0 };
+        mantissa = if mantissa == 5.0 { 1.0 } else { 5.0 };
+        step *= factor;
+        ratios.push((step / finest).round() as i64);
+    }
+    let first = (low / finest).ceil() as i64;
+    let last = (high / finest).floor() as i64;
+    if last - first > 2000 {
+        return Vec::new();
+    }
+    (first..=last)
+        .map(|k| {
+            let ratio = ratios
+                .iter()
+                .rev()
+                .find(|r| k % **r == 0)
+                .copied()
+                .unwrap_or(1);
+            egui_plot::GridMark {
+                value: k as f64 * finest,
+                step_size: ratio as f64 * finest,
+            }
+        })
+        .collect()
+}
+
+/// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5).
+#[must_use]
+pub fn tick_label(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 12.0) as usize;
+    format!("{:.decimals$}", mark.value)
+}
+
+/// A combo box of the words of a [`geardyn::schema::Choice`], showing their labels.
+pub fn choice_combo<T: geardyn::schema::Choice + PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    salt: &str,
+    value: &mut T,
+    hint: &str,
+) {
+    egui::ComboBox::from_id_salt(salt)
+        .selected_text(value.label())
+        .show_ui(ui, |ui| {
+            for choice in T::VARIANTS {
+                ui.selectable_value(value, *choice, choice.label());
+            }
+        })
+        .response
+        .on_hover_text(hint);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn marks(low: f64, high: f64, base: f64) -> Vec<egui_plot::GridMark> {
+        grid_1_5(egui_plot::GridInput {
+            bounds: (low, high),
+            base_step_size: base,
+        })
+    }
+
+    #[test]
+    fn grid_levels_nest_so_labels_never_crowd() {
+        for base in [0.013, 0.02, 0.04, 0.07, 0.3, 3.0, 17.0] {
+            let all = marks(-0.85 * base * 40.0, 0.9 * base * 40.0, base);
+            assert!(!all.is_empty());
+            let finest = all
+                .iter()
+                .map(|m| m.step_size)
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                finest >= base * (1.0 - 1e-9),
+                "base {base}: finest {finest}"
+            );
+            for m in &all {
+                // On its own level and on every finer one.
+                let on =
+                    |step: f64| ((m.value / step).round() * step - m.value).abs() < 1e-9 * step;
+                assert!(
+                    on(m.step_size) && on(finest),
+                    "base {base}: {} / {}",
+                    m.value,
+                    m.step_size
+                );
+            }
+            let mut steps: Vec<f64> = all.iter().map(|m| m.step_size).collect();
+            steps.sort_by(f64::total_cmp);
+            steps.dedup();
+            // Every level is a whole multiple of the one below it.
+            assert!(
+                steps.windows(2).all(|w| {
+                    let ratio = w[1] / w[0];
+                    (ratio - ratio.round()).abs() < 1e-9
+                }),
+                "base {base}: {steps:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_label_too_long_for_its_axis_gives_way_to_its_short_form() {
+        let ctx = egui::Context::default();
+        let mut checked = false;
+        let _ = ctx.run_ui(egui::RawInput::default(), |ui| {
+            let (long, short) = ("y1g [µm] at strobes".to_string(), "y1g [µm]".to_string());
+            assert_eq!(fitting_label(ui, long.clone(), short.clone(), 400.0), long);
+            assert_eq!(fitting_label(ui, long, short.clone(), 60.0), short);
+            checked = true;
+        });
+        assert!(checked);
+    }
+
+    #[test]
+    fn a_1_5_step_is_chosen_at_or_above_the_base() {
+        let all = marks(0.0, 10.0, 0.15);
+        let finest = all
+            .iter()
+            .map(|m| m.step_size)
+            .fold(f64::INFINITY, f64::min);
+        assert!((finest - 0.5).abs() < 1e-12, "{finest}");
+        assert_eq!(all.len(), 21);
+        // ±90 with a base of 14 (the phase portrait's x axis): lines every 50, labels at ±50.
+        let phase: Vec<f64> = marks(-90.0, 90.0, 14.0).iter().map(|m| m.value).collect();
+        assert_eq!(phase, vec![-50.0, 0.0, 50.0]);
+    }
+}

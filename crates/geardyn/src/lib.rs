@@ -1,0 +1,26 @@
+//! geardyn: nonlinear dynamics of the gear transmission of an automated mechanical
+//! transmission (two gear pairs on two shafts), after the paper in `docs/model.md`.
+//!
+//! The engine, with no UI and no command-line parser: [`schema`] (how a parameter is
+//! declared), [`model`] (equations), [`solver`] (integrators), [`analysis`] (pure functions
+//! over trajectories and systems), [`simulation`] (a run: stages, cancel, progress, chunks),
+//! [`ensemble`] (members in SIMD lanes), [`sweep`], [`maps`] (regime maps and basins),
+//! [`orbits`] (periodic orbits, stability, continuation), [`scenario`] (keys, files,
+//! presets), [`shard`] (studies split across machines), [`lessons`] (the lesson format),
+//! [`export`] and [`files`]. The `geardyn` program (its command line, and the window of the
+//! `geardyn-gui` crate) is a thin client of it.
+
+pub mod analysis;
+pub mod ensemble;
+pub mod export;
+pub mod files;
+pub mod lessons;
+pub mod maps;
+pub mod model;
+pub mod orbits;
+pub mod scenario;
+pub mod schema;
+pub mod shard;
+pub mod simulation;
+pub mod solver;
+pub mod sweep;
