@@ -1,11 +1,16 @@
 //! The lane-batched ensemble against the scalar path: every member's trajectory equals its own
 //! scalar integration (1e-12 relative; in fact bit for bit), whatever the lane count, the
-//! members' parameters and starts, on every instruction set; a diverging member stops alone.
+//! members' parameters and starts, on every instruction set; a diverging member stops alone;
+//! and through the stages of a run, a map cell, a sweep value and a basin cell in a batch find
+//! what they find alone.
 
-use geardyn::ensemble::{Ensemble, LANES, Member};
+use geardyn::ensemble::{Batch, Ensemble, LANES, LaneBatch, Member, with_trains};
 use geardyn::model::{GearTrain, Model, build};
 use geardyn::scenario::{Scenario, preset};
-use geardyn::simulation::{Integration, grid_steps};
+use geardyn::simulation::{
+    Integration, Plan, Session, Settled, Staged, grid_steps, settle_watching,
+};
+use geardyn::solver::lanes::Real;
 use proptest::prelude::*;
 
 /// A member's variation: speed, half backlash (m), mesh damping (N s/m), start offset (b_c).
@@ -177,5 +182,191 @@ fn a_diverging_member_stops_alone_and_the_others_go_on() {
         let mut scalar = Integration::new(system.clone(), &scenario.run, batch[k].state, 0);
         scalar.advance(600, |_, _| {}).expect("bounded");
         assert_eq!(&ensemble.state(k), scalar.state());
+    }
+}
+
+/// What a study asks of a member: a map cell (every stage), a sweep value (no Lyapunov
+/// stretch) or a basin cell (the transient a strobe at a time, watched).
+#[derive(Debug, Clone, Copy)]
+enum Study {
+    MapCell,
+    SweepValue,
+    BasinCell,
+}
+
+impl Study {
+    fn plan(self) -> fn(Plan) -> Plan {
+        match self {
+            Self::MapCell => std::convert::identity,
+            Self::SweepValue => Plan::without_lyapunov,
+            Self::BasinCell => Plan::whole_strobe_transient,
+        }
+    }
+}
+
+/// A basin cell's watch, a function of the member and its strobes alone (as the basins' is of
+/// the attractors known): retires member `k` once its first coordinate has stayed above its
+/// start's for `2 + k % 3` strobes in a row.
+struct Streaks {
+    starts: Vec<f64>,
+    streaks: Vec<usize>,
+    /// The streak that retires each member.
+    lengths: Vec<usize>,
+}
+
+/// The streak that retires member `k` of a batch.
+fn streak_length(k: usize) -> usize {
+    2 + k % 3
+}
+
+impl Streaks {
+    /// The watch of members starting at `starts`, the first being member `first` of the batch.
+    fn new(starts: &[Vec<f64>], first: usize) -> Self {
+        Self {
+            starts: starts.iter().map(|s| s[0]).collect(),
+            streaks: vec![0; starts.len()],
+            lengths: (first..first + starts.len()).map(streak_length).collect(),
+        }
+    }
+
+    fn see(&mut self, k: usize, state: &[f64]) -> bool {
+        self.streaks[k] = if state[0] > self.starts[k] {
+            self.streaks[k] + 1
+        } else {
+            0
+        };
+        self.streaks[k] >= self.lengths[k]
+    }
+}
+
+/// The members of `scenarios` from `starts` through the stages of `study`, in lanes.
+struct InLanes<'a> {
+    scenarios: &'a [Scenario],
+    starts: &'a [Vec<f64>],
+    study: Study,
+}
+
+impl Batch for InLanes<'_> {
+    type Output = (Vec<Settled>, Vec<usize>);
+
+    fn run<const N: usize, const NM: usize>(self, systems: Vec<GearTrain<N, NM>>) -> Self::Output {
+        let states: Vec<[f64; N]> = self
+            .starts
+            .iter()
+            .map(|s| std::array::from_fn(|c| s[c]))
+            .collect();
+        let plan = (self.study.plan())(Plan::of_train(&systems[0], &self.scenarios[0].run));
+        let batch = LaneBatch::new(systems, self.scenarios, &states, 0)
+            .expect("an observable of the model")
+            .expect("one ensemble");
+        let mut streaks = Streaks::new(self.starts, 0);
+        let settled = match self.study {
+            Study::BasinCell => settle_watching(
+                Staged::with_plan(batch, plan),
+                Some(&mut |k, y: &[f64]| streaks.see(k, y)),
+            ),
+            _ => settle_watching(Staged::with_plan(batch, plan), None),
+        };
+        (settled, streaks.streaks)
+    }
+}
+
+/// Each member on the scalar path, through the same stages.
+fn alone(scenario: &Scenario, start: &[f64], k: usize, study: Study) -> (Settled, usize) {
+    let session = Session::resume(scenario, start, 0).expect("a start");
+    let plan = (study.plan())(Plan {
+        amplitudes: false,
+        ..Plan::of(session.coefficients(), session.settings())
+    });
+    let mut streaks = Streaks::new(&[start.to_vec()], k);
+    let staged = Staged::with_plan(session, plan);
+    let mut settled = match study {
+        Study::BasinCell => settle_watching(staged, Some(&mut |_, y: &[f64]| streaks.see(0, y))),
+        _ => settle_watching(staged, None),
+    };
+    (settled.swap_remove(0), streaks.streaks[0])
+}
+
+/// Checks that every member of a batch of `base` varied by `variations` settles in lanes as it
+/// does alone, bit for bit (the Debug form of every number), for `study`; with `tight`, under a
+/// divergence bound 2 b_c beyond the equilibrium's |y|₁, which the members started or swinging
+/// farther out leave.
+fn check_study(base: &str, variations: &[Variation], study: Study, tight: bool) {
+    let mut base = preset(base)
+        .and_then(|s| {
+            s.with_assignments(&[
+                "transient_periods=24",
+                "record_periods=16",
+                "lyapunov_periods=12",
+                "strobe=mesh",
+            ])
+        })
+        .expect("preset");
+    if tight {
+        let equilibrium = build(&geardyn::model::Coefficients::new(&base.params)).equilibrium();
+        let bound = equilibrium.iter().map(|v| v.abs()).sum::<f64>() + 2.0;
+        base = base
+            .with_assignments(&[format!("divergence_bound={bound}")])
+            .expect("a bound");
+    }
+    let (scenarios, starts): (Vec<Scenario>, Vec<Vec<f64>>) = variations
+        .iter()
+        .map(|v| {
+            let (model, scenario) = member_model(&base, *v);
+            let mut start = model.equilibrium();
+            start[0] += v.3;
+            (scenario, start)
+        })
+        .unzip();
+    let (together, streaks) = with_trains(
+        &scenarios,
+        InLanes {
+            scenarios: &scenarios,
+            starts: &starts,
+            study,
+        },
+    )
+    .expect("one shape");
+    for (k, (scenario, start)) in scenarios.iter().zip(&starts).enumerate() {
+        let (alone, streak) = alone(scenario, start, k, study);
+        let retired = streak >= streak_length(k);
+        assert_eq!(streaks[k], streak, "{study:?} member {k}: its watch");
+        if retired {
+            continue;
+        }
+        assert_eq!(
+            format!("{:?}", together[k].outcome),
+            format!("{:?}", alone.outcome),
+            "{study:?} member {k}"
+        );
+        assert_eq!(together[k].strobes, alone.strobes, "{study:?} member {k}");
+        assert_eq!(
+            format!("{:?}", together[k].poincare),
+            format!("{:?}", alone.poincare),
+            "{study:?} member {k}"
+        );
+        if alone.outcome.diverged.is_none() {
+            assert_eq!(together[k].end, alone.end, "{study:?} member {k}");
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// A map cell, a sweep value and a basin cell: in a batch in lanes each member finds,
+    /// keeps and ends where it does alone on the scalar path, through the one description of
+    /// the stages (`Staged`) and of the record window (`Tally`), members that diverge or are
+    /// retired by the watch beside members that go on.
+    #[test]
+    fn each_member_of_a_batch_settles_as_it_does_alone(
+        variations in prop::collection::vec(variation(), 1..=LANES),
+        shape in 0usize..4,
+        study in 0usize..3,
+        tight in any::<bool>(),
+    ) {
+        let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
+        let study = [Study::MapCell, Study::SweepValue, Study::BasinCell][study];
+        check_study(base, &variations, study, tight);
     }
 }

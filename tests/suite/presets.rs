@@ -15,7 +15,7 @@ fn amplitude(report: &RunReport, key: &str) -> f64 {
         .iter()
         .position(|o| o.key == key)
         .expect("observable");
-    report.outcome.stats[index].peak_to_peak()
+    report.amplitudes[index].peak_to_peak()
 }
 
 #[test]

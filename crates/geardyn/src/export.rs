@@ -280,7 +280,7 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
     let amplitude = report
         .observables
         .iter()
-        .zip(&outcome.stats)
+        .zip(&report.amplitudes)
         .map(|(o, s)| {
             let factor = scales.unit(o.quantity.dimension(), units).0;
             (o.key.clone(), serde_json::json!(s.peak_to_peak() * factor))
@@ -292,7 +292,7 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         .observables
         .iter()
         .position(|o| o.key == "delta1")
-        .and_then(|k| outcome.stats.get(k))
+        .and_then(|k| report.amplitudes.get(k))
         .map_or(f64::NAN, |s| {
             s.rms_fluctuation() * scales.unit(Dimension::Length, units).0
         });

@@ -11,11 +11,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-use crate::analysis::RunningStats;
-use crate::ensemble::{Batch, LANES, lock_step, with_trains};
-use crate::model::{Coefficients, GearTrain, build};
+use crate::ensemble::{LANES, Settle, settle_batch};
 use crate::scenario::{Key, Scenario};
-use crate::simulation::{Integration, Monitor, RunError, Stage, observable_index, strobe_steps};
+use crate::simulation::{Monitor, Plan, RunError, Session, Settled, Stage, Staged};
 use crate::solver::SolverError;
 
 crate::choice! {
@@ -101,43 +99,24 @@ impl SweepSpec {
     }
 }
 
-/// One value: transient, then record. Returns the point and the end state.
-fn sweep_value<const N: usize, const NM: usize>(
-    system: GearTrain<N, NM>,
-    scenario: &Scenario,
-    start: ([f64; N], u64),
-    observable: usize,
-    strobe_steps: u64,
-) -> (SweepPoint, ([f64; N], u64)) {
-    let run = &scenario.run;
-    let per_period = u64::from(run.steps_per_period);
-    let mut integration = Integration::new(system, run, start.0, start.1);
-    let mut poincare = Vec::new();
-    let mut dte = RunningStats::default();
-    let mut row = vec![0.0; N + 3 * NM + 1];
-    let transient = integration.advance(per_period * u64::from(run.transient_periods), |_, _| {});
-    let system = integration.system().clone();
-    let static_force = system.static_mesh_force();
-    let result = transient.and_then(|()| {
-        // The integrator hands over its tabulated excitation: δ1 costs no sin per step.
-        let steps = per_period * u64::from(run.record_periods);
-        integration.advance_forced(steps, |n, y, forcing| {
-            dte.push(system.mesh_state(0, y, &forcing[0]).deflection);
-            if n % strobe_steps == 0 {
-                system.observe_forced(y, forcing, static_force, &mut row);
-                poincare.push(row[observable]);
-            }
-        })
-    });
-    let point = SweepPoint {
-        value: f64::NAN,
-        downward: false,
-        poincare,
-        dte_rms: dte.rms_fluctuation(),
-        dte_peak_to_peak: dte.peak_to_peak(),
-        diverged: result.err(),
-    };
-    (point, (*integration.state(), integration.index()))
+impl SweepPoint {
+    /// The point of a value of `value` whose run kept `settled`.
+    fn of(settled: Settled, value: f64, downward: bool) -> Self {
+        let dte = &settled.outcome.dte;
+        Self {
+            value,
+            downward,
+            dte_rms: dte.rms_fluctuation(),
+            dte_peak_to_peak: dte.peak_to_peak(),
+            diverged: settled.outcome.diverged,
+            poincare: settled.poincare,
+        }
+    }
+}
+
+/// A sweep value's stages: the scenario's transient and record, no Lyapunov stretch.
+fn stages(plan: Plan) -> Plan {
+    plan.without_lyapunov()
 }
 
 /// Runs a sweep of `base`. The observable is `base.run.observable`, strobed per
@@ -164,17 +143,11 @@ pub fn sweep(
         if monitor.cancelled() {
             break;
         }
-        let (point, end) = point_from(&base.with_value(spec.key, value)?, state.as_ref())?;
-        state = if point.diverged.is_some() {
-            None
-        } else {
-            Some(end)
-        };
-        points.push(SweepPoint {
-            value,
-            downward,
-            ..point
-        });
+        let settled = value_from(&base.with_value(spec.key, value)?, state.as_ref())?;
+        let end = settled.end.clone();
+        let point = SweepPoint::of(settled, value, downward);
+        state = point.diverged.is_none().then_some(end);
+        points.push(point);
         monitor.progress(Stage::Record, (k + 1) as f64 / total as f64);
     }
     Ok(points)
@@ -204,7 +177,10 @@ pub fn from_equilibrium(
             let points = if monitor.cancelled() {
                 Vec::new()
             } else {
-                batch_points(batch)?
+                settle_batch(Settle {
+                    plan: stages,
+                    ..Settle::new(batch)
+                })?
             };
             let finished = done.fetch_add(batch.len(), Ordering::Relaxed) + batch.len();
             monitor.progress(Stage::Record, finished as f64 / values.len().max(1) as f64);
@@ -218,116 +194,28 @@ pub fn from_equilibrium(
             points
                 .into_iter()
                 .zip(values)
-                .map(|(p, &(value, downward))| SweepPoint {
-                    value,
-                    downward,
-                    ..p
-                })
+                .map(|(settled, &(value, downward))| SweepPoint::of(settled, value, downward))
         })
         .collect())
 }
 
-/// The points of a batch of values from the equilibrium: in one ensemble when they can share
-/// one ([`crate::ensemble::lock_step`]), one by one otherwise.
-fn batch_points(batch: &[Scenario]) -> Result<Vec<SweepPoint>, RunError> {
-    match with_trains(batch, EnsemblePoints(batch)).flatten() {
-        Some(points) => points,
-        None => batch
-            .iter()
-            .map(|s| point_from(s, None).map(|(p, _)| p))
-            .collect(),
-    }
-}
-
-/// The points of a batch run together as one ensemble: transient, then the record with the
-/// DTE and the Poincaré points per member, as [`sweep_value`] does for one. `None` when they
-/// cannot share an ensemble.
-struct EnsemblePoints<'a>(&'a [Scenario]);
-
-impl Batch for EnsemblePoints<'_> {
-    type Output = Option<Result<Vec<SweepPoint>, RunError>>;
-
-    fn run<const N: usize, const NM: usize>(self, systems: Vec<GearTrain<N, NM>>) -> Self::Output {
-        let batch = self.0;
-        let run = &batch[0].run;
-        let model = build(&Coefficients::new(&batch[0].params));
-        let observable = match observable_index(&model, &run.observable) {
-            Ok(observable) => observable,
-            Err(e) => return Some(Err(e)),
-        };
-        let equilibria: Vec<[f64; N]> = systems.iter().map(|s| s.equilibrium).collect();
-        let (mut ensemble, strobe) = lock_step(&systems, batch, &equilibria, 0)?;
-        let per_period = u64::from(run.steps_per_period);
-        ensemble.advance(per_period * u64::from(run.transient_periods), |_| {});
-        // A member that diverged in the transient records nothing, as on its own.
-        let recording: Vec<bool> = (0..systems.len()).map(|k| ensemble.alive(k)).collect();
-        let static_forces: Vec<f64> = systems.iter().map(GearTrain::static_mesh_force).collect();
-        let mut dte = vec![RunningStats::default(); systems.len()];
-        let mut poincare = vec![Vec::new(); systems.len()];
-        let mut row = vec![0.0; N + 3 * NM + 1];
-        ensemble.advance(per_period * u64::from(run.record_periods), |e| {
-            let delta = e.deflection(0);
-            let strobed = e.index() % strobe == 0;
-            for (k, system) in systems.iter().enumerate() {
-                if !(recording[k] && e.alive(k)) {
-                    continue;
-                }
-                dte[k].push(delta.lane(k));
-                if strobed {
-                    let y: [f64; N] = std::array::from_fn(|c| e.lanes()[c].lane(k));
-                    system.observe_forced(&y, &e.member_forcing(k), static_forces[k], &mut row);
-                    poincare[k].push(row[observable]);
-                }
+/// One value of a sweep from the equilibrium or from `start` (the previous value's end), on
+/// the scalar path.
+fn value_from(scenario: &Scenario, start: Option<&(Vec<f64>, u64)>) -> Result<Settled, RunError> {
+    let session = match start {
+        None => Session::new(scenario)?,
+        Some((state, index)) => Session::resume(scenario, state, *index).map_err(|e| match e {
+            RunError::BadState(_) => {
+                RunError::BadState("the swept key changed the model's shape mid-sweep".to_string())
             }
-        });
-        Some(Ok(poincare
-            .into_iter()
-            .zip(dte)
-            .enumerate()
-            .map(|(k, (poincare, dte))| SweepPoint {
-                value: f64::NAN,
-                downward: false,
-                poincare,
-                dte_rms: dte.rms_fluctuation(),
-                dte_peak_to_peak: dte.peak_to_peak(),
-                diverged: ensemble.diverged(k).cloned(),
-            })
-            .collect()))
-    }
-}
-
-/// One value of a sweep from the equilibrium or from `start`; also returns the end state.
-fn point_from(
-    scenario: &Scenario,
-    start: Option<&(Vec<f64>, u64)>,
-) -> Result<(SweepPoint, (Vec<f64>, u64)), RunError> {
-    let coefficients = Coefficients::new(&scenario.params);
-    let model = build(&coefficients);
-    let observable = observable_index(&model, &scenario.run.observable)?;
-    let strobe_steps = strobe_steps(&coefficients, &scenario.run, scenario.run.strobe);
-    fn go<const N: usize, const NM: usize>(
-        system: &GearTrain<N, NM>,
-        scenario: &Scenario,
-        start: Option<&(Vec<f64>, u64)>,
-        observable: usize,
-        strobe_steps: u64,
-    ) -> Result<(SweepPoint, (Vec<f64>, u64)), RunError> {
-        let initial = match start {
-            None => (system.equilibrium, 0),
-            Some((state, index)) => {
-                let state: [f64; N] = state.as_slice().try_into().map_err(|_| {
-                    RunError::BadState(
-                        "the swept key changed the model's shape mid-sweep".to_string(),
-                    )
-                })?;
-                (state, *index)
-            }
-        };
-        let (point, (state, index)) =
-            sweep_value(system.clone(), scenario, initial, observable, strobe_steps);
-        Ok((point, (state.to_vec(), index)))
-    }
-    crate::with_model!(&model, sys => go(sys, scenario, start, observable, strobe_steps))
+            other => other,
+        })?,
+    };
+    let plan = Plan {
+        amplitudes: false,
+        ..stages(Plan::of(session.coefficients(), session.settings()))
+    };
+    Ok(Staged::with_plan(session, plan).settle_session())
 }
 
 #[cfg(test)]
@@ -354,9 +242,9 @@ mod tests {
             let points = sweep(&base, &spec, &crate::simulation::Quiet).expect("sweeps");
             assert_eq!(points.len(), 11);
             for point in &points {
-                let alone = point_from(&base.with_value(key, point.value).expect("value"), None)
-                    .expect("runs")
-                    .0;
+                let alone = value_from(&base.with_value(key, point.value).expect("value"), None)
+                    .map(|settled| SweepPoint::of(settled, point.value, false))
+                    .expect("runs");
                 assert_eq!(point.poincare, alone.poincare, "{name} at {}", point.value);
                 assert_eq!(point.dte_rms.to_bits(), alone.dte_rms.to_bits());
                 assert_eq!(

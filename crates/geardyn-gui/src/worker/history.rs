@@ -17,7 +17,9 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
-use geardyn::analysis::{Classification, ContactRegime, Spectrum, amplitude_spectrum};
+use geardyn::analysis::{
+    Classification, ContactRegime, RunningStats, Spectrum, amplitude_spectrum,
+};
 use geardyn::export::StrobeSample;
 use geardyn::model::observables::{Quantity, Scales};
 use geardyn::model::{Coefficients, Observable};
@@ -313,13 +315,19 @@ pub struct Status {
 }
 
 impl Status {
-    /// The status of a finished analysis of a run of `info`.
+    /// The status of a finished analysis of a run of `info`, with the statistics of every
+    /// observable over its record window (`amplitudes`).
     #[must_use]
-    pub fn of(outcome: &Outcome, info: &RunInfo, elapsed: Duration) -> Self {
+    pub fn of(
+        outcome: &Outcome,
+        amplitudes: &[RunningStats],
+        info: &RunInfo,
+        elapsed: Duration,
+    ) -> Self {
         let observable = &info.scenario.run.observable;
         let amplitude = info
             .observable_index(observable)
-            .and_then(|i| outcome.stats.get(i))
+            .and_then(|i| amplitudes.get(i))
             .map_or(f64::NAN, |s| s.peak_to_peak());
         Self {
             classification: outcome.classification,

@@ -339,7 +339,7 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 
 /// One live run going through its stages.
 struct Stream {
-    staged: Staged,
+    staged: Staged<Session>,
     /// Its description, for the status.
     info: RunInfo,
     started: Instant,
@@ -632,7 +632,12 @@ impl Live {
                 self.outbox.send(Event::Status {
                     generation,
                     run,
-                    status: Status::of(outcome, &stream.info, stream.started.elapsed()),
+                    status: Status::of(
+                        outcome,
+                        stream.staged.session().amplitudes(),
+                        &stream.info,
+                        stream.started.elapsed(),
+                    ),
                 });
             }
         }

@@ -1,9 +1,9 @@
 //! Running statistics of a signal (peak-to-peak, mean, RMS), in one pass, no storage.
 
-use crate::solver::lanes::{Lanes, Real};
+use crate::solver::lanes::Real;
 
 /// Accumulates min, max, mean and RMS of a stream of values: of one signal (`f64`), or of
-/// one signal per SIMD lane ([`Lanes`]), each lane as the `f64` statistics would.
+/// one signal per SIMD lane ([`crate::solver::lanes::Lanes`]), each lane as the `f64` statistics would.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunningStats<S = f64> {
     count: u64,
@@ -43,8 +43,8 @@ impl<S: Real> RunningStats<S> {
     }
 }
 
-impl<const L: usize> RunningStats<Lanes<L>> {
-    /// Lane `k`'s statistics.
+impl<S: Real> RunningStats<S> {
+    /// Lane `k`'s statistics (an `f64`'s own for `k = 0`).
     #[must_use]
     pub fn lane(&self, k: usize) -> RunningStats {
         RunningStats {

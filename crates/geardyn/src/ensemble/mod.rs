@@ -15,8 +15,10 @@
 use pulp::Arch;
 
 mod batch;
+mod members;
 
-pub use batch::{Batch, lock_step, with_trains};
+pub use batch::{Batch, Settle, lock_step, settle_batch, with_trains};
+pub use members::LaneBatch;
 
 use crate::model::train::{Equations, MAX_COORDINATES};
 use crate::model::{GearTrain, MeshForcing, Structure, structure};

@@ -2,7 +2,7 @@
 //! coordinates varied, the others at the static equilibrium, τ = 0), each integrated until it
 //! settles, and the attractors found numbered.
 //!
-//! A cell runs the stages of a run from its initial condition ([`settle`]); periodic
+//! A cell runs the stages of a run from its initial condition ([`settle_batch`]); periodic
 //! attractors are told apart by their Poincaré points (within 10⁻³·max(1, |p|∞)), chaotic and
 //! quasi-periodic ones (λ computed) by the box their Poincaré points fill. A cell whose
 //! transient comes within that tolerance of a periodic attractor found at a coarser level,
@@ -13,16 +13,12 @@
 use serde::Serialize;
 
 use crate::analysis::Classification;
+use crate::ensemble::{LANES, Settle, settle_batch};
 use crate::model::{Coefficients, build};
-use crate::scenario::{Key, Scenario};
-use crate::schema::Value;
+use crate::scenario::Scenario;
 use crate::shard::Part;
-use crate::simulation::{Monitor, RunError, Session, strobe_steps};
+use crate::simulation::{Monitor, Plan, RunError, strobe_steps};
 
-use crate::ensemble::{Batch, Ensemble, LANES, lock_step, with_trains};
-use crate::model::GearTrain;
-
-use super::batch::settle_batch;
 use super::driver::{self, Tracker};
 use super::{Grid, MapError};
 
@@ -436,7 +432,7 @@ pub fn basins_from_probes(
             *slot = Some(probe);
         }
     }
-    let context = Context::new(base).map_err(|e| e.to_string())?;
+    let context = Context::new(base);
     let mut result = Basins::empty(grid.len());
     for level in grid.coarse_to_fine() {
         let batch = level
@@ -455,38 +451,29 @@ pub fn basins_from_probes(
 /// What every cell of one scenario's basins shares.
 struct Context {
     equilibrium: Vec<f64>,
-    per_strobe: u64,
-    transient_strobes: u64,
-    /// The scenario without its transient: the stages after the strobe-by-strobe transient.
-    rest: Scenario,
     stability: Stability,
 }
 
 impl Context {
-    fn new(base: &Scenario) -> Result<Self, MapError> {
+    fn new(base: &Scenario) -> Self {
         let coefficients = Coefficients::new(&base.params);
-        let per_strobe = strobe_steps(&coefficients, &base.run, base.run.strobe);
-        Ok(Self {
+        Self {
             equilibrium: build(&coefficients).equilibrium(),
-            per_strobe,
-            transient_strobes: u64::from(base.run.transient_periods)
-                * u64::from(base.run.steps_per_period)
-                / per_strobe,
-            rest: base.with(&[(Key::named("transient_periods")?, Value::Integer(0))])?,
             stability: Stability {
                 flow: crate::orbits::flow_of_scenario(base),
-                strobe_steps: per_strobe,
+                strobe_steps: strobe_steps(&coefficients, &base.run, base.run.strobe),
                 excitation_steps: strobe_steps(
                     &coefficients,
                     &base.run,
                     crate::analysis::Strobe::Common,
                 ),
             },
-        })
+        }
     }
 
-    /// Probes `cells` ([`LANES`] at most): the transient in one ensemble, the stages of those
-    /// that did not settle early on a `known` attractor in another.
+    /// Probes `cells` ([`LANES`] at most) through the stages of a run, the transient a strobe
+    /// at a time: a cell that stays near a `known` periodic attractor for [`STREAK`] strobes in
+    /// a row is done, the others run the record window (and λ) and are classified.
     fn probe(
         &self,
         base: &Scenario,
@@ -499,28 +486,35 @@ impl Context {
             .map(|&index| spec.initial_state(&self.equilibrium, index))
             .collect();
         let scenarios = vec![base.clone(); cells.len()];
-        let approach = Approach {
-            scenarios: &scenarios,
-            starts: &starts,
-            per_strobe: self.per_strobe,
-            strobes: self.transient_strobes,
-            known,
+        // Each cell's attractor nearby and for how many strobes in a row.
+        let mut streaks = vec![(0, 0); cells.len()];
+        let mut watch = |k: usize, state: &[f64]| {
+            let streak: &mut (usize, usize) = &mut streaks[k];
+            *streak = match known.iter().find(|a| a.near(state)) {
+                Some(a) if streak.0 == a.id => (a.id, streak.1 + 1),
+                Some(a) => (a.id, 1),
+                None => (0, 0),
+            };
+            streak.1 >= STREAK
         };
-        let (mut probes, ends, index) = match with_trains(&scenarios, approach).flatten() {
-            Some(walked) => walked,
-            None => approach.walk(&mut Sessions::new(base, &starts)?),
-        };
-        let open: Vec<usize> = (0..cells.len()).filter(|&k| probes[k].is_none()).collect();
-        let open_ends: Vec<Vec<f64>> = open.iter().map(|&k| ends[k].clone()).collect();
-        let rests = vec![self.rest.clone(); open.len()];
-        let settled = settle_batch(&rests, Some((&open_ends, index)))?;
-        for (k, s) in open.into_iter().zip(settled) {
-            probes[k] = Some(Probe::Settled(s.cell.classification, s.strobes));
-        }
+        let settled = settle_batch(Settle {
+            starts: Some((&starts, 0)),
+            plan: Plan::whole_strobe_transient,
+            watch: Some(&mut watch),
+            ..Settle::new(&scenarios)
+        })?;
         Ok(cells
             .iter()
-            .copied()
-            .zip(probes.into_iter().flatten())
+            .zip(settled)
+            .zip(&streaks)
+            .map(|((&cell, s), &(id, streak))| {
+                let probe = if streak >= STREAK {
+                    Probe::Known(id)
+                } else {
+                    Probe::Settled(s.outcome.classification, s.strobes)
+                };
+                (cell, probe)
+            })
             .collect())
     }
 }
@@ -547,7 +541,7 @@ fn walk(
     monitor: &dyn Monitor,
     sink: &mut WalkSink<'_>,
 ) -> Result<Basins, MapError> {
-    let context = Context::new(base)?;
+    let context = Context::new(base);
     let grid = &spec.grid;
     let mut result = Basins::empty(grid.len());
     let mut levels = grid.coarse_to_fine();
@@ -576,138 +570,6 @@ fn walk(
         }
     }
     Ok(result)
-}
-
-/// A batch of cells stepped a strobe at a time.
-trait Strobes {
-    /// Advances every running cell one strobe.
-    fn strobe(&mut self, steps: u64);
-    /// Whether cell `k` is still running (has not diverged).
-    fn alive(&self, k: usize) -> bool;
-    /// Cell `k`'s state.
-    fn state(&self, k: usize) -> Vec<f64>;
-    /// The grid index (the same for every cell).
-    fn index(&self) -> u64;
-}
-
-/// Cells one by one on the scalar path (an integrator the lanes do not have).
-struct Sessions {
-    sessions: Vec<Session>,
-    alive: Vec<bool>,
-}
-
-impl Sessions {
-    fn new(base: &Scenario, starts: &[Vec<f64>]) -> Result<Self, RunError> {
-        let sessions = starts
-            .iter()
-            .map(|s| Session::resume(base, s, 0))
-            .collect::<Result<Vec<_>, _>>()?;
-        let alive = vec![true; sessions.len()];
-        Ok(Self { sessions, alive })
-    }
-}
-
-impl Strobes for Sessions {
-    fn strobe(&mut self, steps: u64) {
-        for (session, alive) in self.sessions.iter_mut().zip(&mut self.alive) {
-            *alive = *alive && session.advance(steps).is_ok();
-        }
-    }
-
-    fn alive(&self, k: usize) -> bool {
-        self.alive[k]
-    }
-
-    fn state(&self, k: usize) -> Vec<f64> {
-        self.sessions[k].state()
-    }
-
-    fn index(&self) -> u64 {
-        self.sessions[0].index()
-    }
-}
-
-impl<const N: usize, const NM: usize> Strobes for Ensemble<N, NM> {
-    fn strobe(&mut self, steps: u64) {
-        self.advance(steps, |_| {});
-    }
-
-    fn alive(&self, k: usize) -> bool {
-        Ensemble::alive(self, k)
-    }
-
-    fn state(&self, k: usize) -> Vec<f64> {
-        Ensemble::state(self, k).to_vec()
-    }
-
-    fn index(&self) -> u64 {
-        Ensemble::index(self)
-    }
-}
-
-/// The transient of a batch of cells, strobe by strobe: a cell that diverges, or that stays
-/// near a known periodic attractor for [`STREAK`] strobes in a row, is done.
-#[derive(Clone, Copy)]
-struct Approach<'a> {
-    scenarios: &'a [Scenario],
-    starts: &'a [Vec<f64>],
-    per_strobe: u64,
-    strobes: u64,
-    known: &'a [Attractor],
-}
-
-/// Each cell's probe if it is done, each cell's state and the grid index at the end.
-type Walked = (Vec<Option<Probe>>, Vec<Vec<f64>>, u64);
-
-impl Approach<'_> {
-    fn walk(&self, cells: &mut dyn Strobes) -> Walked {
-        let count = self.starts.len();
-        let mut probes: Vec<Option<Probe>> = vec![None; count];
-        let mut streaks = vec![(0, 0); count];
-        for _ in 0..self.strobes {
-            if probes.iter().all(Option::is_some) {
-                break;
-            }
-            cells.strobe(self.per_strobe);
-            for (k, (probe, streak)) in probes.iter_mut().zip(&mut streaks).enumerate() {
-                if probe.is_some() {
-                    continue;
-                }
-                if !cells.alive(k) {
-                    *probe = Some(Probe::Settled(Classification::Diverged, vec![]));
-                    continue;
-                }
-                let state = cells.state(k);
-                *streak = match self.known.iter().find(|a| a.near(&state)) {
-                    Some(a) if streak.0 == a.id => (a.id, streak.1 + 1),
-                    Some(a) => (a.id, 1),
-                    None => (0, 0),
-                };
-                if streak.1 >= STREAK {
-                    *probe = Some(Probe::Known(streak.0));
-                }
-            }
-        }
-        let ends = (0..count).map(|k| cells.state(k)).collect();
-        (probes, ends, cells.index())
-    }
-}
-
-impl Batch for Approach<'_> {
-    type Output = Option<Walked>;
-
-    fn run<const N: usize, const NM: usize>(
-        self,
-        systems: Vec<GearTrain<N, NM>>,
-    ) -> Option<Walked> {
-        let states: Vec<[f64; N]> = self
-            .starts
-            .iter()
-            .map(|s| std::array::from_fn(|c| s[c]))
-            .collect();
-        let (mut ensemble, _) = lock_step(&systems, self.scenarios, &states, 0)?;
-        Some(self.walk(&mut ensemble))
-    }
 }
 
 /// A basin picture as CSV, streamed to `out`: the two initial coordinates, the attractor (its

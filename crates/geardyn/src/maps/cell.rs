@@ -1,10 +1,10 @@
-//! One cell of a map: a run of the scenario through its stages ([`Staged`], the path of
-//! `geardyn run`) that keeps a few numbers, never a time history.
+//! One cell of a map: a run of the scenario through its stages (the path of `geardyn run`,
+//! [`crate::simulation::Staged`]) that keeps a few numbers, never a time history.
 
 use crate::analysis::{Classification, ContactRegime};
-use crate::model::observables::{Dimension, Scales};
+use crate::model::observables::Scales;
 use crate::scenario::Scenario;
-use crate::simulation::{RunError, Samples, Session, Staged};
+use crate::simulation::{Outcome, Plan, RunError, Session, Settled, Staged};
 
 /// What a map keeps of one cell (about 64 bytes).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,6 +22,23 @@ pub struct Cell {
 }
 
 impl Cell {
+    /// The cell of a run of `scenario` that found `outcome`.
+    #[must_use]
+    pub fn of(outcome: &Outcome, scenario: &Scenario) -> Self {
+        let length = Scales::length(scenario.params.reference_length, scenario.run.units).0;
+        let mut contact = [None; 2];
+        for (slot, summary) in contact.iter_mut().zip(&outcome.contact) {
+            *slot = Some(summary.regime);
+        }
+        Self {
+            classification: outcome.classification,
+            lyapunov: outcome.lyapunov_per_period(),
+            contact,
+            dte_rms: outcome.dte.rms_fluctuation() * length,
+            dte_peak_to_peak: outcome.dte.peak_to_peak() * length,
+        }
+    }
+
     /// Whether the integration diverged.
     #[must_use]
     pub fn diverged(&self) -> bool {
@@ -29,19 +46,9 @@ impl Cell {
     }
 }
 
-/// A run settled through its stages.
-#[derive(Debug, Clone)]
-pub struct Settled {
-    /// The numbers a map keeps.
-    pub cell: Cell,
-    /// The state part (coordinates, velocities) of each strobe of the record window.
-    pub strobes: Vec<Vec<f64>>,
-    /// End state and grid index, to continue from.
-    pub end: (Vec<f64>, u64),
-}
-
 /// Runs `scenario` from its static equilibrium or from `start` (state, grid index) through
-/// transient, record and Lyapunov stretch, keeping only the strobes of the record window.
+/// transient, record and Lyapunov stretch on the scalar path, keeping only the strobes of the
+/// record window.
 ///
 /// # Errors
 /// An invalid scenario or start state.
@@ -50,40 +57,9 @@ pub fn settle(scenario: &Scenario, start: Option<(&[f64], u64)>) -> Result<Settl
         None => Session::new(scenario)?,
         Some((state, index)) => Session::resume(scenario, state, index)?,
     };
-    let delta = crate::simulation::observable_index(session.model(), "delta1")?;
-    let coordinates = 2 * session.model().coordinates().len();
-    let length = Scales::new(session.coefficients(), &scenario.params)
-        .unit(Dimension::Length, scenario.run.units)
-        .0;
-    let mut staged = Staged::new(session);
-    let mut strobes = Vec::new();
-    let outcome = loop {
-        if let Some(outcome) = staged.outcome() {
-            break outcome.clone();
-        }
-        let chunk = staged.step(u64::MAX, Samples::OnlyRecord(u64::MAX));
-        strobes.extend(
-            chunk
-                .strobes
-                .into_iter()
-                .map(|(_, _, row)| row[..coordinates].to_vec()),
-        );
+    let plan = Plan {
+        amplitudes: false,
+        ..Plan::of(session.coefficients(), session.settings())
     };
-    let session = staged.session();
-    let dte = &outcome.stats.get(delta);
-    let mut contact = [None; 2];
-    for (slot, summary) in contact.iter_mut().zip(&outcome.contact) {
-        *slot = Some(summary.regime);
-    }
-    Ok(Settled {
-        cell: Cell {
-            classification: outcome.classification,
-            lyapunov: outcome.lyapunov_per_period(),
-            contact,
-            dte_rms: dte.map_or(f64::NAN, |s| s.rms_fluctuation() * length),
-            dte_peak_to_peak: dte.map_or(f64::NAN, |s| s.peak_to_peak() * length),
-        },
-        strobes,
-        end: (session.state(), session.index()),
-    })
+    Ok(Staged::with_plan(session, plan).settle_session())
 }

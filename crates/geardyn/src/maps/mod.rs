@@ -7,7 +7,6 @@
 //! [`Journal`] of the finished cells lets an interrupted map resume where it stopped.
 
 mod basins;
-mod batch;
 mod cell;
 mod colour;
 mod driver;
@@ -21,8 +20,7 @@ pub use basins::{
     Attractor, BasinSink, BasinSpec, Basins, Label, Probe, basin_probes, basins, basins_csv,
     basins_from_probes, state_names,
 };
-pub use batch::settle_batch;
-pub use cell::{Cell, Settled, settle};
+pub use cell::{Cell, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
 pub use journal::Journal;

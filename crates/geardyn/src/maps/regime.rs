@@ -5,9 +5,8 @@ use crate::scenario::{Key, Scenario, ScenarioError};
 use crate::simulation::{Monitor, RunError};
 use crate::sweep::Start;
 
-use crate::ensemble::LANES;
+use crate::ensemble::{LANES, Settle, settle_batch};
 
-use super::batch::settle_batch;
 use super::cell::{Cell, settle};
 use super::driver::{self, Tracker};
 use super::{Grid, MapError};
@@ -77,11 +76,11 @@ pub fn map(
             .iter()
             .map(|&index| spec.scenario(base, index))
             .collect::<Result<Vec<_>, _>>()?;
-        let settled = settle_batch(&scenarios, None)?;
+        let settled = settle_batch(Settle::new(&scenarios))?;
         Ok(cells
             .iter()
-            .copied()
-            .zip(settled.into_iter().map(|s| s.cell))
+            .zip(settled.iter().zip(&scenarios))
+            .map(|(&index, (s, scenario))| (index, Cell::of(&s.outcome, scenario)))
             .collect())
     };
     let levels = match spec.start {
@@ -127,8 +126,9 @@ fn row(base: &Scenario, spec: &MapSpec, j: usize) -> Result<Vec<(usize, Cell)>, 
         let scenario = spec.scenario(base, index)?;
         let start = state.as_ref().map(|(s, n)| (s.as_slice(), *n));
         let settled = settle(&scenario, start)?;
-        state = (!settled.cell.diverged()).then_some(settled.end);
-        cells.push((index, settled.cell));
+        let cell = Cell::of(&settled.outcome, &scenario);
+        state = (!cell.diverged()).then_some(settled.end);
+        cells.push((index, cell));
     }
     Ok(cells)
 }

@@ -159,6 +159,7 @@ pub fn build(c: &Coefficients) -> Model {
                 load: [0.0, 0.0, c.fm, 0.0],
                 meshes: [mesh1],
                 excitation_period,
+                excitation_meshes: c.common_period_meshes,
                 equilibrium: [y1p, y1g, z1, 0.0, 0.0, 0.0],
             })
         } else {
@@ -170,6 +171,7 @@ pub fn build(c: &Coefficients) -> Model {
                 load: [c.fm, 0.0, 0.0, 0.0],
                 meshes: [mesh1],
                 excitation_period,
+                excitation_meshes: c.common_period_meshes,
                 equilibrium: [z1, 0.0],
             })
         };
@@ -195,6 +197,7 @@ pub fn build(c: &Coefficients) -> Model {
             load: [0.0, 0.0, torsion.load[0], torsion.load[1]],
             meshes: [mesh1, mesh2],
             excitation_period,
+            excitation_meshes: c.common_period_meshes,
             equilibrium: [y1p, y1g, z1, z2, 0.0, 0.0, 0.0, 0.0],
         })
     } else {
@@ -206,6 +209,7 @@ pub fn build(c: &Coefficients) -> Model {
             load: [torsion.load[0], torsion.load[1], 0.0, 0.0],
             meshes: [mesh1, mesh2],
             excitation_period,
+            excitation_meshes: c.common_period_meshes,
             equilibrium: [z1, z2, 0.0, 0.0],
         })
     }

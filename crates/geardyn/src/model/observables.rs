@@ -103,14 +103,24 @@ impl Scales {
     #[must_use]
     pub fn unit(&self, dimension: Dimension, units: UnitSystem) -> (f64, &'static str) {
         match (units, dimension) {
-            (UnitSystem::Dimensionless, Dimension::Length | Dimension::Velocity) => (1.0, "b_c"),
+            (_, Dimension::Length) => Self::length(self.reference_length, units),
+            (UnitSystem::Dimensionless, Dimension::Velocity) => (1.0, "b_c"),
             (UnitSystem::Dimensionless, Dimension::Force) => (1.0, "k_m b_c"),
             (_, Dimension::Ratio) => (1.0, "-"),
-            (UnitSystem::Physical, Dimension::Length) => (self.reference_length * 1e6, "um"),
             (UnitSystem::Physical, Dimension::Velocity) => {
                 (self.reference_length * self.omega_n, "m/s")
             }
             (UnitSystem::Physical, Dimension::Force) => (self.force, "N"),
+        }
+    }
+
+    /// Factor and unit label of lengths, given b_c (`reference_length`, m): lengths need no
+    /// other scale.
+    #[must_use]
+    pub fn length(reference_length: f64, units: UnitSystem) -> (f64, &'static str) {
+        match units {
+            UnitSystem::Dimensionless => (1.0, "b_c"),
+            UnitSystem::Physical => (reference_length * 1e6, "um"),
         }
     }
 
@@ -145,27 +155,32 @@ impl Observable {
     }
 }
 
+/// Every observable of a model of `coordinates` and `meshes` meshes, in a fixed order:
+/// coordinates, velocities, then per mesh δ, δ', F, then the dynamic factor.
+fn observables_of(coordinates: &[&str], meshes: usize) -> Vec<Observable> {
+    let mut list: Vec<Observable> = Vec::new();
+    let mut push = |quantity, key: String| list.push(Observable { quantity, key });
+    for (j, name) in coordinates.iter().enumerate() {
+        push(Quantity::Coordinate(j), (*name).to_string());
+    }
+    for (j, name) in coordinates.iter().enumerate() {
+        push(Quantity::Velocity(j), format!("{name}_dot"));
+    }
+    for i in 0..meshes {
+        push(Quantity::Deflection(i), format!("delta{}", i + 1));
+        push(Quantity::DeflectionRate(i), format!("delta{}_dot", i + 1));
+        push(Quantity::MeshForce(i), format!("F{}", i + 1));
+    }
+    push(Quantity::DynamicFactor, "dynamic_factor".to_string());
+    list
+}
+
 impl Model {
     /// Every observable of this model, in a fixed order: coordinates, velocities, then per
     /// mesh δ, δ', F, then the dynamic factor.
     #[must_use]
     pub fn observables(&self) -> Vec<Observable> {
-        let names = self.coordinates();
-        let mut list: Vec<Observable> = Vec::new();
-        let mut push = |quantity, key: String| list.push(Observable { quantity, key });
-        for (j, name) in names.iter().enumerate() {
-            push(Quantity::Coordinate(j), (*name).to_string());
-        }
-        for (j, name) in names.iter().enumerate() {
-            push(Quantity::Velocity(j), format!("{name}_dot"));
-        }
-        for i in 0..self.mesh_count() {
-            push(Quantity::Deflection(i), format!("delta{}", i + 1));
-            push(Quantity::DeflectionRate(i), format!("delta{}_dot", i + 1));
-            push(Quantity::MeshForce(i), format!("F{}", i + 1));
-        }
-        push(Quantity::DynamicFactor, "dynamic_factor".to_string());
-        list
+        observables_of(self.coordinates(), self.mesh_count())
     }
 
     /// The observable called `key`, if this model has it.
@@ -182,6 +197,12 @@ impl Model {
 }
 
 impl<const N: usize, const NM: usize> GearTrain<N, NM> {
+    /// Every observable of this train, in [`Model::observables`] order.
+    #[must_use]
+    pub fn observables(&self) -> Vec<Observable> {
+        observables_of(self.coordinates, NM)
+    }
+
     /// Writes every observable (dimensionless, in [`Model::observables`] order) at time `tau`
     /// and state `y` into `out`, which must hold `N + 3·NM + 1` values.
     pub fn observe(&self, tau: f64, y: &[f64; N], out: &mut [f64]) {

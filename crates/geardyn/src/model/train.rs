@@ -19,17 +19,14 @@ use crate::solver::{Linearized, LinearizedForcing, OdeSystem, PeriodicForcing};
 /// Largest number of coordinates of any model (y1p, y1g, z1, z2).
 pub const MAX_COORDINATES: usize = 4;
 
-/// Backlash function f_b(x) = x − b for x > b, 0 for |x| ≤ b, x + b for x < −b (paper eq. 4).
+/// Backlash function f_b(x) = x − b for x > b, 0 for |x| ≤ b, x + b for x < −b (paper eq. 4),
+/// over any number type: x − clamp(x, −b, b), two comparisons and a subtraction with no
+/// branch, for one train (`f64`) or one train per SIMD lane alike. Exact: the same value as
+/// the piecewise form for every finite x (an exact zero may carry the sign of x).
 #[inline(always)]
 #[must_use]
-pub fn backlash(x: f64, b: f64) -> f64 {
-    if x > b {
-        x - b
-    } else if x < -b {
-        x + b
-    } else {
-        0.0
-    }
+pub fn backlash<R: Real>(x: R, b: R) -> R {
+    x - x.clamp_to(-b, b)
 }
 
 /// Slope of [`backlash`]: 1 in contact, 0 inside the gap (1 everywhere when b = 0, where
@@ -230,7 +227,7 @@ pub trait Equations<const N: usize, const NM: usize> {
         MeshState {
             deflection,
             rate,
-            force: forcing.stiffness * deflection.backlash(self.backlash(i))
+            force: forcing.stiffness * backlash(deflection, self.backlash(i))
                 + self.damping(i) * rate,
         }
     }
@@ -295,8 +292,11 @@ pub struct GearTrain<const N: usize, const NM: usize> {
     pub load: [f64; MAX_COORDINATES],
     /// The meshes.
     pub meshes: [Mesh; NM],
-    /// Period of the whole excitation, τ (pair 1's mesh period times the common multiple).
+    /// Period of the whole excitation, τ (pair 1's mesh period times [`Self::excitation_meshes`]).
     pub excitation_period: f64,
+    /// Mesh periods of pair 1 in one excitation period (the common period of both meshes,
+    /// [`crate::model::Coefficients::common_period_meshes`]; 1 for one mesh).
+    pub excitation_meshes: u32,
     /// Static-equilibrium state (docs/model.md §3, "Initial state").
     pub equilibrium: [f64; N],
 }

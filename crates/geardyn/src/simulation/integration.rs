@@ -32,9 +32,18 @@ pub fn grid_steps<const N: usize, const NM: usize>(
     system: &GearTrain<N, NM>,
     settings: &RunSettings,
 ) -> usize {
+    settings.steps_per_period as usize * system.excitation_meshes.max(1) as usize
+}
+
+/// The grid's step h = T_mesh / `steps_per_period` (τ; T_mesh = 2π/Ω, pair 1's mesh period):
+/// the unit of a run's τ, of its strobe period and of its tangent's renormalisation.
+#[must_use]
+pub fn grid_step<const N: usize, const NM: usize>(
+    system: &GearTrain<N, NM>,
+    settings: &RunSettings,
+) -> f64 {
     let mesh_period = std::f64::consts::TAU / system.meshes[0].frequency;
-    let periods = (system.excitation_period / mesh_period).round().max(1.0) as usize;
-    settings.steps_per_period as usize * periods
+    mesh_period / f64::from(settings.steps_per_period)
 }
 
 /// Integration of one gear train along the step grid.
@@ -58,7 +67,7 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
         state: [f64; N],
         index: u64,
     ) -> Self {
-        let mesh_period = std::f64::consts::TAU / system.meshes[0].frequency;
+        let step = grid_step(&system, settings);
         let steps = grid_steps(&system, settings);
         let grid = Rk4Grid::new(system, steps);
         let tolerances = Tolerances {
@@ -66,7 +75,7 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
             atol: settings.atol,
         };
         let mut integration = Self {
-            step: mesh_period / f64::from(settings.steps_per_period),
+            step,
             grid,
             adaptive: None,
             tolerances,

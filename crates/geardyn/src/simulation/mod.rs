@@ -4,26 +4,29 @@
 //! The grid is `τ_n = n·h` with `h = T_mesh / steps_per_period` (T_mesh = 2π/Ω, pair 1's mesh
 //! period), so every strobe falls on a step. [`Session`] is the streaming interface:
 //! [`Session::record`] advances a number of steps and returns a [`Chunk`] of samples;
-//! [`Staged`] drives a session through the stages of a run (transient, record, Lyapunov), the
-//! one analysis path of both `geardyn run` and the live window.
+//! [`Staged`] drives [`Members`] (a session, or a batch of members in SIMD lanes) through the
+//! stages of a run (transient, record, Lyapunov): the one analysis path of `geardyn run`, the
+//! live window, and every member of a sweep, a map and a basin picture.
 
 mod integration;
 mod session;
-mod staged;
+mod stages;
+pub mod window;
 
 use std::time::{Duration, Instant};
 
 use crate::analysis::{Classification, ContactSummary};
-use crate::analysis::{
-    ContactCounter, LyapunovEstimate, Peak, RunningStats, Spectrum, amplitude_spectrum,
-};
+use crate::analysis::{LyapunovEstimate, Peak, RunningStats, Spectrum, amplitude_spectrum};
 use crate::model::{Coefficients, Observable};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::solver::SolverError;
 
-pub use integration::{Integration, grid_steps};
-pub use session::{Session, observable_index, strobe_steps};
-pub use staged::{Outcome, Samples, Stage, Staged, classify_window};
+pub use integration::{Integration, grid_step, grid_steps};
+pub use session::{Session, observable_index, strobe_steps, train_strobe_steps};
+pub use stages::{
+    Members, Outcome, Plan, Samples, Settled, Stage, Staged, Tallying, Watch, classify_window,
+    conclude, settle, settle_watching,
+};
 
 /// Samples of a stretch of a run.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -50,27 +53,6 @@ impl Chunk {
             }
         }
         self.strobes.extend(next.strobes);
-    }
-}
-
-/// What every step of a stretch adds up to (counted step by step, so it does not depend on
-/// how the stretch is cut into chunks).
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct Tally {
-    /// Contact states of each mesh.
-    pub contact: Vec<ContactCounter>,
-    /// Statistics of each observable (dimensionless).
-    pub stats: Vec<RunningStats>,
-}
-
-impl Tally {
-    /// An empty tally of `observables` observables and `meshes` meshes.
-    #[must_use]
-    pub fn new(observables: usize, meshes: usize) -> Self {
-        Self {
-            contact: vec![ContactCounter::default(); meshes],
-            stats: vec![RunningStats::default(); observables],
-        }
     }
 }
 
@@ -122,6 +104,9 @@ pub struct RunReport {
     pub peaks: Vec<Peak>,
     /// What the analysis found.
     pub outcome: Outcome,
+    /// Statistics of every observable (the columns of `history`) over the record window,
+    /// dimensionless: the amplitudes.
+    pub amplitudes: Vec<RunningStats>,
     /// Whether the monitor cancelled the run.
     pub cancelled: bool,
     /// Wall time.
@@ -220,7 +205,7 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         lyapunov: None,
         strobe_period: session.strobe_steps(settings.strobe) as f64 * session.step_size(),
         contact: Vec::new(),
-        stats: Vec::new(),
+        dte: RunningStats::default(),
         diverged: None,
     });
     let signal = history
@@ -243,6 +228,7 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         spectrum,
         history,
         outcome,
+        amplitudes: session.amplitudes().to_vec(),
         cancelled,
         elapsed: started.elapsed(),
         warnings,
@@ -311,6 +297,7 @@ mod tests {
             let _ = staged.step(37, Samples::Every(1));
         }
         assert_eq!(staged.outcome(), Some(&whole.outcome));
+        assert_eq!(staged.session().amplitudes(), whole.amplitudes.as_slice());
         assert!(whole.outcome.lyapunov.is_some());
     }
 }

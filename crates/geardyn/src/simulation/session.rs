@@ -1,104 +1,178 @@
 //! A streaming simulation of one scenario, whatever the model's shape: [`Session::record`]
 //! advances a number of grid steps and returns a [`Chunk`] of samples; a tangent can ride
-//! along for the Lyapunov exponent; the state can be read and continued.
+//! along for the Lyapunov exponent; the state can be read and continued. A session is the one
+//! member of [`Members`] that [`super::Staged`] drives through the stages of `geardyn run` and
+//! of the live window; it keeps its record window ([`Tally`], strobes, amplitudes) itself.
 
 use crate::analysis::lyapunov::Renormaliser;
-use crate::analysis::{ContactState, LyapunovEstimate, Strobe};
-use crate::model::{Coefficients, GearTrain, Model, build};
+use crate::analysis::{LyapunovEstimate, RunningStats, Strobe};
+use crate::model::{Coefficients, GearTrain, Model, Observable, build};
 use crate::scenario::{RunSettings, Scenario};
 use crate::solver::SolverError;
 use crate::with_model;
 
 use super::integration::Integration;
-use super::{Chunk, RunError, Tally};
+use super::stages::{Members, Tallying};
+use super::window::{Record, Tally};
+use super::{Chunk, RunError};
 
-/// The object-safe face of an [`Integration`] of any model shape.
+/// What a session's record window has seen.
+struct Window<const N: usize, const NM: usize> {
+    tally: Tally<f64, N, NM>,
+    /// Statistics of every observable (kept with [`Tallying::WithAmplitudes`]).
+    amplitudes: Vec<RunningStats>,
+    /// The state part of each strobe.
+    strobes: Vec<Vec<f64>>,
+    /// The observable at each strobe.
+    poincare: Vec<f64>,
+}
+
+impl<const N: usize, const NM: usize> Default for Window<N, NM> {
+    fn default() -> Self {
+        Self {
+            tally: Tally::default(),
+            amplitudes: Vec::new(),
+            strobes: Vec::new(),
+            poincare: Vec::new(),
+        }
+    }
+}
+
+/// An [`Integration`] of one shape with its record window.
+struct Stepping<const N: usize, const NM: usize> {
+    integration: Integration<N, NM>,
+    window: Window<N, NM>,
+    observable: usize,
+}
+
+/// The object-safe face of a [`Stepping`] of any model shape.
 trait Stepper: Send {
-    fn record(
+    fn advance(
         &mut self,
         steps: u64,
-        stride: u64,
+        stride: Option<u64>,
         strobe_steps: u64,
-        tally: Option<&mut Tally>,
+        tallying: Tallying,
     ) -> Chunk;
-    fn advance(&mut self, steps: u64) -> Result<(), SolverError>;
     fn state(&self) -> Vec<f64>;
     fn index(&self) -> u64;
     fn step_size(&self) -> f64;
     fn begin_tangent(&mut self, every: u64);
     fn tangent_estimate(&self) -> Option<LyapunovEstimate>;
     fn end_tangent(&mut self) -> Option<LyapunovEstimate>;
+    fn record(&self) -> Record;
+    fn strobes(&self) -> &[Vec<f64>];
+    fn poincare(&self) -> &[f64];
+    fn amplitudes(&self) -> &[RunningStats];
 }
 
-impl<const N: usize, const NM: usize> Stepper for Integration<N, NM> {
-    fn record(
+impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
+    fn advance(
         &mut self,
         steps: u64,
-        stride: u64,
+        stride: Option<u64>,
         strobe_steps: u64,
-        mut tally: Option<&mut Tally>,
+        tallying: Tallying,
     ) -> Chunk {
+        if stride.is_none() && tallying == Tallying::Off {
+            return Chunk {
+                diverged: self.integration.advance(steps, |_, _| {}).err(),
+                ..Chunk::default()
+            };
+        }
         let observables = N + 3 * NM + 1;
-        let stride = stride.max(1);
+        let stride = stride.map(|s| s.max(1));
         let mut chunk = Chunk {
-            values: vec![Vec::with_capacity((steps / stride) as usize + 1); observables],
+            values: match stride {
+                Some(s) => vec![Vec::with_capacity((steps / s) as usize + 1); observables],
+                None => Vec::new(),
+            },
             ..Chunk::default()
         };
-        let step = self.step_size();
-        let system: GearTrain<N, NM> = self.system().clone();
+        let window = &mut self.window;
+        if tallying == Tallying::WithAmplitudes && window.amplitudes.is_empty() {
+            window.amplitudes = vec![RunningStats::default(); observables];
+        }
+        let step = self.integration.step_size();
+        let system: GearTrain<N, NM> = self.integration.system().clone();
+        let backlash: [f64; NM] = std::array::from_fn(|i| system.meshes[i].backlash);
         let static_force = system.static_mesh_force();
+        let observable = self.observable;
+        let strobe_steps = strobe_steps.max(1);
         let mut row = vec![0.0; observables];
-        let result = self.advance_forced(steps, |n, y, forcing| {
-            let tau = n as f64 * step;
-            system.observe_forced(y, forcing, static_force, &mut row);
-            if let Some(tally) = tally.as_deref_mut() {
-                for (s, v) in tally.stats.iter_mut().zip(&row) {
-                    s.push(*v);
+        let result = self.integration.advance_forced(steps, |n, y, forcing| {
+            let sampled = stride.is_some_and(|s| n % s == 0);
+            let strobed = n % strobe_steps == 0;
+            let amplitudes = tallying == Tallying::WithAmplitudes;
+            if sampled || strobed || amplitudes {
+                system.observe_forced(y, forcing, static_force, &mut row);
+            }
+            if tallying != Tallying::Off {
+                let deflections: [f64; NM] =
+                    std::array::from_fn(|i| system.mesh_state(i, y, &forcing[i]).deflection);
+                window.tally.push(y, &deflections, &backlash);
+                if amplitudes {
+                    for (s, v) in window.amplitudes.iter_mut().zip(&row) {
+                        s.push(*v);
+                    }
                 }
-                for (i, counter) in tally.contact.iter_mut().enumerate() {
-                    counter.push(ContactState::of(row[N + 3 * i], system.meshes[i].backlash));
+                if strobed {
+                    window.strobes.push(y.to_vec());
+                    window.poincare.push(row[observable]);
                 }
             }
-            if n % stride == 0 {
-                chunk.tau.push(tau);
+            if sampled {
+                chunk.tau.push(n as f64 * step);
                 for (column, v) in chunk.values.iter_mut().zip(&row) {
                     column.push(*v);
                 }
             }
-            if n % strobe_steps.max(1) == 0 {
-                chunk.strobes.push((n, tau, row.clone()));
+            if strobed && stride.is_some() {
+                chunk.strobes.push((n, n as f64 * step, row.clone()));
             }
         });
         chunk.diverged = result.err();
         chunk
     }
 
-    fn advance(&mut self, steps: u64) -> Result<(), SolverError> {
-        Integration::advance(self, steps, |_, _| {})
-    }
-
     fn state(&self) -> Vec<f64> {
-        self.state().to_vec()
+        self.integration.state().to_vec()
     }
 
     fn index(&self) -> u64 {
-        self.index()
+        self.integration.index()
     }
 
     fn step_size(&self) -> f64 {
-        self.step_size()
+        self.integration.step_size()
     }
 
     fn begin_tangent(&mut self, every: u64) {
-        Integration::begin_tangent(self, every);
+        self.integration.begin_tangent(every);
     }
 
     fn tangent_estimate(&self) -> Option<LyapunovEstimate> {
-        self.tangent().map(Renormaliser::estimate)
+        self.integration.tangent().map(Renormaliser::estimate)
     }
 
     fn end_tangent(&mut self) -> Option<LyapunovEstimate> {
-        Integration::end_tangent(self).map(|r| r.estimate())
+        self.integration.end_tangent().map(|r| r.estimate())
+    }
+
+    fn record(&self) -> Record {
+        self.window.tally.member(0)
+    }
+
+    fn strobes(&self) -> &[Vec<f64>] {
+        &self.window.strobes
+    }
+
+    fn poincare(&self) -> &[f64] {
+        &self.window.poincare
+    }
+
+    fn amplitudes(&self) -> &[RunningStats] {
+        &self.window.amplitudes
     }
 }
 
@@ -109,14 +183,17 @@ pub struct Session {
     coefficients: Coefficients,
     settings: RunSettings,
     observable: usize,
+    /// Why the last stretch stopped early, if it diverged.
+    diverged: Option<SolverError>,
+    /// Taken out of a run by its caller.
+    retired: bool,
 }
 
-/// Index of the observable `key` of `model`.
+/// Index of the observable `key` among `observables` (a model's).
 ///
 /// # Errors
 /// [`RunError::UnknownObservable`] listing the model's observables.
-pub fn observable_index(model: &Model, key: &str) -> Result<usize, RunError> {
-    let observables = model.observables();
+pub fn observable_index(observables: &[Observable], key: &str) -> Result<usize, RunError> {
     observables
         .iter()
         .position(|o| o.key == key)
@@ -134,9 +211,23 @@ pub fn observable_index(model: &Model, key: &str) -> Result<usize, RunError> {
 /// period of both meshes' excitation).
 #[must_use]
 pub fn strobe_steps(coefficients: &Coefficients, run: &RunSettings, strobe: Strobe) -> u64 {
+    strobe_grid_steps(coefficients.common_period_meshes, run, strobe)
+}
+
+/// [`strobe_steps`] of a train's scenario.
+#[must_use]
+pub fn train_strobe_steps<const N: usize, const NM: usize>(
+    system: &GearTrain<N, NM>,
+    run: &RunSettings,
+    strobe: Strobe,
+) -> u64 {
+    strobe_grid_steps(system.excitation_meshes, run, strobe)
+}
+
+fn strobe_grid_steps(excitation_meshes: u32, run: &RunSettings, strobe: Strobe) -> u64 {
     let periods = match strobe {
         Strobe::Mesh => 1,
-        Strobe::Common => coefficients.common_period_meshes,
+        Strobe::Common => excitation_meshes,
     };
     u64::from(run.steps_per_period) * u64::from(periods)
 }
@@ -145,6 +236,7 @@ fn stepper<const N: usize, const NM: usize>(
     system: &GearTrain<N, NM>,
     settings: &RunSettings,
     start: Option<(&[f64], u64)>,
+    observable: usize,
 ) -> Result<Box<dyn Stepper>, RunError> {
     let (state, index) = match start {
         None => (system.equilibrium, 0),
@@ -159,12 +251,11 @@ fn stepper<const N: usize, const NM: usize>(
             (state, at)
         }
     };
-    Ok(Box::new(Integration::new(
-        system.clone(),
-        settings,
-        state,
-        index,
-    )))
+    Ok(Box::new(Stepping {
+        integration: Integration::new(system.clone(), settings, state, index),
+        window: Window::default(),
+        observable,
+    }))
 }
 
 impl Session {
@@ -188,14 +279,16 @@ impl Session {
     fn start(scenario: &Scenario, start: Option<(&[f64], u64)>) -> Result<Self, RunError> {
         let coefficients = Coefficients::new(&scenario.params);
         let model = build(&coefficients);
-        let observable = observable_index(&model, &scenario.run.observable)?;
-        let stepper = with_model!(&model, sys => stepper(sys, &scenario.run, start)?);
+        let observable = observable_index(&model.observables(), &scenario.run.observable)?;
+        let stepper = with_model!(&model, sys => stepper(sys, &scenario.run, start, observable)?);
         Ok(Self {
             stepper,
             model,
             coefficients,
             settings: scenario.run.clone(),
             observable,
+            diverged: None,
+            retired: false,
         })
     }
 
@@ -258,27 +351,30 @@ impl Session {
     /// # Errors
     /// Divergence.
     pub fn advance(&mut self, steps: u64) -> Result<(), SolverError> {
-        self.stepper.advance(steps)
+        let strobe_steps = self.strobe_steps(self.settings.strobe);
+        match self
+            .stepper
+            .advance(steps, None, strobe_steps, Tallying::Off)
+            .diverged
+        {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
     }
 
     /// Advances `steps`, keeping every `stride`-th sample and the strobes of the configured
     /// strobe.
     pub fn record(&mut self, steps: u64, stride: u64) -> Chunk {
         let strobe_steps = self.strobe_steps(self.settings.strobe);
-        self.stepper.record(steps, stride, strobe_steps, None)
-    }
-
-    /// [`Self::record`], also adding every step's contact states and observables to `tally`.
-    pub fn record_into(&mut self, steps: u64, stride: u64, tally: &mut Tally) -> Chunk {
-        let strobe_steps = self.strobe_steps(self.settings.strobe);
         self.stepper
-            .record(steps, stride, strobe_steps, Some(tally))
+            .advance(steps, Some(stride), strobe_steps, Tallying::Off)
     }
 
-    /// An empty tally of this model's observables and meshes.
+    /// Statistics of every observable over the record window so far (dimensionless; empty
+    /// unless the window kept them: [`super::Plan::amplitudes`]).
     #[must_use]
-    pub fn tally(&self) -> Tally {
-        Tally::new(self.model.observables().len(), self.model.mesh_count())
+    pub fn amplitudes(&self) -> &[RunningStats] {
+        self.stepper.amplitudes()
     }
 
     /// From now on a tangent rides along, renormalised every mesh period (the variational
@@ -297,5 +393,70 @@ impl Session {
     /// Stops the tangent and returns the estimate.
     pub fn end_lyapunov(&mut self) -> Option<LyapunovEstimate> {
         self.stepper.end_tangent()
+    }
+}
+
+impl Members for Session {
+    type Samples = Chunk;
+
+    fn len(&self) -> usize {
+        1
+    }
+
+    fn advance(&mut self, steps: u64, stride: Option<u64>, tallying: Tallying) -> Chunk {
+        if !self.is_running(0) {
+            return Chunk {
+                diverged: self.diverged.clone(),
+                ..Chunk::default()
+            };
+        }
+        let strobe_steps = self.strobe_steps(self.settings.strobe);
+        let chunk = self.stepper.advance(steps, stride, strobe_steps, tallying);
+        self.diverged.clone_from(&chunk.diverged);
+        chunk
+    }
+
+    fn is_running(&self, _k: usize) -> bool {
+        self.diverged.is_none() && !self.retired
+    }
+
+    fn retire(&mut self, _k: usize) {
+        self.retired = true;
+    }
+
+    fn begin_lyapunov(&mut self) {
+        Session::begin_lyapunov(self);
+    }
+
+    fn end_lyapunov(&mut self) -> Vec<Option<LyapunovEstimate>> {
+        vec![Session::end_lyapunov(self)]
+    }
+
+    fn diverged(&self, _k: usize) -> Option<SolverError> {
+        self.diverged.clone()
+    }
+
+    fn tallied(&self, _k: usize) -> Record {
+        self.stepper.record()
+    }
+
+    fn strobes(&self, _k: usize) -> &[Vec<f64>] {
+        self.stepper.strobes()
+    }
+
+    fn poincare(&self, _k: usize) -> &[f64] {
+        self.stepper.poincare()
+    }
+
+    fn strobe_period(&self, _k: usize) -> f64 {
+        self.strobe_steps(self.settings.strobe) as f64 * self.step_size()
+    }
+
+    fn state(&self, _k: usize) -> Vec<f64> {
+        Session::state(self)
+    }
+
+    fn index(&self) -> u64 {
+        Session::index(self)
     }
 }

@@ -18,9 +18,13 @@ pub trait Real:
 {
     /// The value `v` (in every lane).
     fn splat(v: f64) -> Self;
-    /// The backlash function f_b(x) = x − clamp(x, −b, b) (paper eq. 4): x − b beyond b, 0
-    /// inside the gap, x + b below −b.
-    fn backlash(self, b: Self) -> Self;
+    /// Lane `k`'s value (an `f64` is its only lane).
+    fn lane(self, k: usize) -> f64;
+    /// `self` held to `[low, high]`, by two comparisons (no branch): `low` where `self` is not
+    /// above it, then `high` where that is not below it.
+    fn clamp_to(self, low: Self, high: Self) -> Self;
+    /// 1 where `self > other`, 0 elsewhere (a count's increment).
+    fn one_if_greater(self, other: Self) -> Self;
     /// |x|.
     fn abs(self) -> Self;
     /// The smaller of the two ([`f64::min`]).
@@ -40,8 +44,19 @@ impl Real for f64 {
     }
 
     #[inline(always)]
-    fn backlash(self, b: Self) -> Self {
-        crate::model::backlash(self, b)
+    fn lane(self, _k: usize) -> f64 {
+        self
+    }
+
+    #[inline(always)]
+    fn clamp_to(self, low: Self, high: Self) -> Self {
+        let above = if self > low { self } else { low };
+        if above < high { above } else { high }
+    }
+
+    #[inline(always)]
+    fn one_if_greater(self, other: Self) -> Self {
+        if self > other { 1.0 } else { 0.0 }
     }
 
     #[inline(always)]
@@ -74,13 +89,6 @@ impl Real for f64 {
 pub struct Lanes<const L: usize>(pub [f64; L]);
 
 impl<const L: usize> Lanes<L> {
-    /// Lane `k`.
-    #[inline(always)]
-    #[must_use]
-    pub fn lane(&self, k: usize) -> f64 {
-        self.0[k]
-    }
-
     /// The lanes of `f(k)`.
     #[inline(always)]
     #[must_use]
@@ -161,18 +169,23 @@ impl<const L: usize> Real for Lanes<L> {
         Self([v; L])
     }
 
-    /// Branch-free: x − min(max(x, −b), b), which is f64's [`crate::model::backlash`] for
-    /// every finite x.
     #[inline(always)]
-    fn backlash(self, b: Self) -> Self {
-        self.map2(
-            b,
-            #[inline(always)]
-            |x, b| {
-                let low = if x > -b { x } else { -b };
-                x - if low < b { low } else { b }
-            },
-        )
+    fn lane(self, k: usize) -> f64 {
+        self.0[k]
+    }
+
+    /// Lane by lane as `f64` does it: comparisons and selects, which vectorise.
+    #[inline(always)]
+    fn clamp_to(mut self, low: Self, high: Self) -> Self {
+        for k in 0..L {
+            self.0[k] = self.0[k].clamp_to(low.0[k], high.0[k]);
+        }
+        self
+    }
+
+    #[inline(always)]
+    fn one_if_greater(self, other: Self) -> Self {
+        self.map2(other, f64::one_if_greater)
     }
 
     #[inline(always)]
@@ -219,21 +232,40 @@ impl<const L: usize> Real for Lanes<L> {
 mod tests {
     use super::*;
 
+    /// f_b as the paper states it (eq. 4), piece by piece.
+    fn piecewise(x: f64, b: f64) -> f64 {
+        if x > b {
+            x - b
+        } else if x < -b {
+            x + b
+        } else {
+            0.0
+        }
+    }
+
     #[test]
-    fn the_branch_free_backlash_is_the_scalar_one_bit_for_bit() {
+    fn the_backlash_law_in_lanes_and_in_f64_is_the_papers_piecewise_law() {
         let xs = [
             -7.5, -5.0, -4.999, -0.0, 0.0, 1e-300, 2.5, 5.0, 5.000_001, 1e6,
         ];
         for b in [0.0, 1e-9, 5.0] {
-            let lanes = Lanes::<10>(xs).backlash(Lanes::splat(b));
+            let lanes = crate::model::backlash(Lanes::<10>(xs), Lanes::splat(b));
             for (x, got) in xs.iter().zip(lanes.0) {
-                let want = crate::model::backlash(*x, b);
+                let want = piecewise(*x, b);
                 assert_eq!(got, want, "x = {x}, b = {b}");
+                assert_eq!(got.to_bits(), crate::model::backlash(*x, b).to_bits());
                 assert_eq!(
                     got.is_sign_negative() && got != 0.0,
                     want.is_sign_negative() && want != 0.0
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_count_goes_up_by_one_where_the_value_is_greater() {
+        let x = Lanes([1.0, 2.0, 3.0, f64::NAN]);
+        assert_eq!(x.one_if_greater(Lanes::splat(2.0)).0, [0.0, 0.0, 1.0, 0.0]);
+        assert_eq!(2.5_f64.one_if_greater(2.0), 1.0);
     }
 }

@@ -1,0 +1,269 @@
+//! A batch of members in SIMD lanes driven through the stages of a run: [`LaneBatch`], the
+//! [`Members`] that map cells, sweep values and basin cells share. The transient and the
+//! record window run in lanes, the record's [`Tally`] in lanes too (a member that diverges
+//! keeps the tally it had); the Lyapunov stretch, when the plan has one, runs member by member
+//! on the scalar path ([`Integration`]) from the member's state, with the same tangent as a
+//! session's. Each member finds what it finds alone, number for number.
+
+use crate::analysis::LyapunovEstimate;
+use crate::model::GearTrain;
+use crate::scenario::{RunSettings, Scenario};
+use crate::simulation::window::{Record, Tally};
+use crate::simulation::{Integration, Members, RunError, Tallying, grid_step, observable_index};
+use crate::solver::SolverError;
+use crate::solver::lanes::Real;
+
+use super::{Ensemble, LANES, Lane, lock_step};
+
+/// Up to [`LANES`] members of one shape in one [`Ensemble`], with their record windows.
+pub struct LaneBatch<const N: usize, const NM: usize> {
+    ensemble: Ensemble<N, NM>,
+    systems: Vec<GearTrain<N, NM>>,
+    runs: Vec<RunSettings>,
+    /// Each lane's half backlash b_i.
+    backlash: [Lane; NM],
+    /// Each member's F̃ (for the observable at a strobe).
+    static_forces: Vec<f64>,
+    /// Index of the scenarios' observable.
+    observable: usize,
+    /// Grid steps per strobe.
+    strobe: u64,
+    window: Window<N, NM>,
+    retired: Vec<bool>,
+    /// The Lyapunov stretch: each running member on its own, with its tangent.
+    tangents: Vec<Option<Integration<N, NM>>>,
+    /// Divergences of the Lyapunov stretch.
+    late: Vec<Option<SolverError>>,
+}
+
+/// The record windows of a batch's members.
+struct Window<const N: usize, const NM: usize> {
+    /// Every lane's tally.
+    tally: Tally<Lane, N, NM>,
+    /// The tally each stopped member had when it stopped.
+    stopped: [Option<Tally<Lane, N, NM>>; LANES],
+    /// [`Ensemble::stopped`] when the stops were last noted.
+    seen: usize,
+    strobes: Vec<Vec<Vec<f64>>>,
+    poincare: Vec<Vec<f64>>,
+}
+
+impl<const N: usize, const NM: usize> Window<N, NM> {
+    /// Keeps the tally of the members that stopped since the last call (a member that
+    /// diverged keeps the record it had, as on its own).
+    #[inline(always)]
+    fn note_stops(&mut self, ensemble: &Ensemble<N, NM>) {
+        if ensemble.stopped() == self.seen {
+            return;
+        }
+        self.seen = ensemble.stopped();
+        for (k, slot) in self.stopped.iter_mut().enumerate() {
+            if slot.is_none() && !ensemble.alive(k) {
+                *slot = Some(self.tally);
+            }
+        }
+    }
+
+    /// Keeps every recording member's strobe: its state and the observable.
+    #[cold]
+    fn strobe(
+        &mut self,
+        ensemble: &Ensemble<N, NM>,
+        systems: &[GearTrain<N, NM>],
+        static_forces: &[f64],
+        observable: usize,
+        row: &mut [f64],
+    ) {
+        for (k, system) in systems.iter().enumerate() {
+            if self.stopped[k].is_some() {
+                continue;
+            }
+            let y: [f64; N] = std::array::from_fn(|c| ensemble.lanes()[c].lane(k));
+            system.observe_forced(&y, &ensemble.member_forcing(k), static_forces[k], row);
+            self.strobes[k].push(y.to_vec());
+            self.poincare[k].push(row[observable]);
+        }
+    }
+}
+
+impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
+    /// The batch of `systems` (the trains of `scenarios`) from `states` at grid index `index`;
+    /// `None` when they cannot share an ensemble ([`lock_step`]).
+    ///
+    /// # Errors
+    /// An observable the model does not have.
+    pub fn new(
+        systems: Vec<GearTrain<N, NM>>,
+        scenarios: &[Scenario],
+        states: &[[f64; N]],
+        index: u64,
+    ) -> Result<Option<Self>, RunError> {
+        let Some(first) = systems.first() else {
+            return Ok(None);
+        };
+        let observable = observable_index(&first.observables(), &scenarios[0].run.observable)?;
+        let Some((ensemble, strobe)) = lock_step(&systems, scenarios, states, index) else {
+            return Ok(None);
+        };
+        let members = systems.len();
+        let backlash = std::array::from_fn(|i| {
+            Lane::from_fn(|k| systems[k.min(members - 1)].meshes[i].backlash)
+        });
+        Ok(Some(Self {
+            ensemble,
+            static_forces: systems.iter().map(GearTrain::static_mesh_force).collect(),
+            runs: scenarios.iter().map(|s| s.run.clone()).collect(),
+            systems,
+            backlash,
+            observable,
+            strobe,
+            window: Window {
+                tally: Tally::default(),
+                stopped: [None; LANES],
+                seen: usize::MAX,
+                strobes: vec![Vec::new(); members],
+                poincare: vec![Vec::new(); members],
+            },
+            retired: vec![false; members],
+            tangents: (0..members).map(|_| None).collect(),
+            late: vec![None; members],
+        }))
+    }
+
+    /// The record window in lanes: every step tallied, the strobes kept.
+    fn record_window(&mut self, steps: u64) {
+        let Self {
+            ensemble,
+            systems,
+            backlash,
+            static_forces,
+            observable,
+            strobe,
+            window,
+            ..
+        } = self;
+        window.note_stops(ensemble);
+        let strobe = *strobe;
+        // Grid points to the next strobe (a countdown: no division a step).
+        let mut to_strobe = strobe - ensemble.index() % strobe;
+        let mut row = vec![0.0; N + 3 * NM + 1];
+        ensemble.advance(
+            steps,
+            #[inline(always)]
+            |e| {
+                window.note_stops(e);
+                let deflections: [Lane; NM] = std::array::from_fn(|i| e.deflection(i));
+                window.tally.push(e.lanes(), &deflections, backlash);
+                to_strobe -= 1;
+                if to_strobe == 0 {
+                    to_strobe = strobe;
+                    window.strobe(e, systems, static_forces, *observable, &mut row);
+                }
+            },
+        );
+    }
+
+    fn alive(&self, k: usize) -> bool {
+        self.ensemble.alive(k) && self.late[k].is_none()
+    }
+}
+
+impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
+    /// A batch keeps no samples.
+    type Samples = ();
+
+    fn len(&self) -> usize {
+        self.systems.len()
+    }
+
+    /// `stride` is not read (a batch keeps no samples), and [`Tallying::WithAmplitudes`] is
+    /// taken as [`Tallying::Window`]: a batch keeps δ1's statistics only.
+    fn advance(&mut self, steps: u64, _stride: Option<u64>, tallying: Tallying) {
+        if self.tangents.iter().any(Option::is_some) {
+            for (k, tangent) in self.tangents.iter_mut().enumerate() {
+                if let Some(integration) = tangent.as_mut().filter(|_| self.late[k].is_none()) {
+                    self.late[k] = integration.advance(steps, |_, _| {}).err();
+                }
+            }
+        } else if tallying == Tallying::Off {
+            self.ensemble.advance(steps, |_| {});
+        } else {
+            self.record_window(steps);
+        }
+    }
+
+    fn is_running(&self, k: usize) -> bool {
+        self.alive(k) && !self.retired[k]
+    }
+
+    fn retire(&mut self, k: usize) {
+        self.retired[k] = true;
+    }
+
+    fn begin_lyapunov(&mut self) {
+        let index = self.ensemble.index();
+        for k in 0..self.len() {
+            if self.is_running(k) {
+                let run = &self.runs[k];
+                let mut integration =
+                    Integration::new(self.systems[k].clone(), run, self.ensemble.state(k), index);
+                integration.begin_tangent(u64::from(run.steps_per_period));
+                self.tangents[k] = Some(integration);
+            }
+        }
+    }
+
+    fn end_lyapunov(&mut self) -> Vec<Option<LyapunovEstimate>> {
+        self.tangents
+            .iter_mut()
+            .map(|t| {
+                t.as_mut()
+                    .and_then(Integration::end_tangent)
+                    .map(|r| r.estimate())
+            })
+            .collect()
+    }
+
+    fn diverged(&self, k: usize) -> Option<SolverError> {
+        self.ensemble
+            .diverged(k)
+            .cloned()
+            .or_else(|| self.late[k].clone())
+    }
+
+    fn tallied(&self, k: usize) -> Record {
+        let window = &self.window;
+        window.stopped[k]
+            .as_ref()
+            .unwrap_or(&window.tally)
+            .member(k)
+    }
+
+    fn strobes(&self, k: usize) -> &[Vec<f64>] {
+        &self.window.strobes[k]
+    }
+
+    fn poincare(&self, k: usize) -> &[f64] {
+        &self.window.poincare[k]
+    }
+
+    fn strobe_period(&self, k: usize) -> f64 {
+        self.strobe as f64 * grid_step(&self.systems[k], &self.runs[k])
+    }
+
+    fn state(&self, k: usize) -> Vec<f64> {
+        match &self.tangents[k] {
+            Some(integration) => integration.state().to_vec(),
+            None => self.ensemble.state(k).to_vec(),
+        }
+    }
+
+    fn index(&self) -> u64 {
+        self.tangents
+            .iter()
+            .flatten()
+            .map(Integration::index)
+            .max()
+            .unwrap_or_else(|| self.ensemble.index())
+    }
+}
