@@ -92,7 +92,7 @@ pub(super) fn prepare(
 ) -> Result<(Scenario, BasinSpec), Failure> {
     let grid = request.plane.grid(scenario)?;
     let base = request.lengths.apply(scenario)?;
-    let spec = BasinSpec::new(&base, grid).map_err(Failure::Input)?;
+    let spec = BasinSpec::new(&base, grid).map_err(Failure::input)?;
     Ok((base, spec))
 }
 
@@ -148,19 +148,21 @@ fn write_basins(
 /// # Errors
 /// Shards this geardyn cannot read back, an unwritable path.
 pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
-    let bad = |what: String| Failure::Input(format!("merge: {what}"));
-    let base = merged.scenario().map_err(bad)?;
-    let request: ShardRequest = merged.request().map_err(bad)?;
+    let bad = |what: &dyn std::fmt::Display| Failure::Input(format!("merge: {what}"));
+    let base = merged.scenario().map_err(|e| bad(&e))?;
+    let request: ShardRequest = merged.request().map_err(|e| bad(&e))?;
     let grid = Grid::new(request.x, request.y).map_err(Failure::input)?;
-    let spec = BasinSpec::new(&base, grid).map_err(Failure::Input)?;
-    merged.check_hash(identity(&base, &spec)).map_err(bad)?;
+    let spec = BasinSpec::new(&base, grid).map_err(Failure::input)?;
+    merged
+        .check_hash(identity(&base, &spec))
+        .map_err(|e| bad(&e))?;
     let probes = merged
         .rows
         .iter()
         .map(|(c, row)| Probe::parse(row).map(|p| (*c, p)))
-        .collect::<Result<Vec<_>, String>>()
-        .map_err(bad)?;
-    let basins = maps::basins_from_probes(&base, &spec, &probes).map_err(bad)?;
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| bad(&e))?;
+    let basins = maps::basins_from_probes(&base, &spec, &probes).map_err(|e| bad(&e))?;
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }

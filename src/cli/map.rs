@@ -221,7 +221,7 @@ pub fn run(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), Fa
     let mut cells: Vec<Option<Cell>> = vec![None; spec.grid.len()];
     let (mut journal, resumed) = if request.resume {
         Journal::resume(&journal_path, journal_identity, &table, &mut cells)
-            .map_err(Failure::Input)?
+            .map_err(Failure::input)?
     } else {
         let journal = Journal::create(&journal_path, journal_identity)
             .map_err(|e| Failure::Input(format!("cannot write {}: {e}", journal_path.display())))?;
@@ -374,9 +374,9 @@ fn write_map(
 /// # Errors
 /// Shards this geardyn cannot read back (another version's columns), an unwritable path.
 pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
-    let bad = |what: String| Failure::Input(format!("merge: {what}"));
-    let base = merged.scenario().map_err(bad)?;
-    let request: ShardRequest = merged.request().map_err(bad)?;
+    let bad = |what: &dyn std::fmt::Display| Failure::Input(format!("merge: {what}"));
+    let base = merged.scenario().map_err(|e| bad(&e))?;
+    let request: ShardRequest = merged.request().map_err(|e| bad(&e))?;
     let spec = MapSpec {
         x: plane_key("x", &request.x.name)?,
         y: plane_key("y", &request.y.name)?,
@@ -386,7 +386,7 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
     let table = Table::of(&base, &spec.grid);
     merged
         .check_hash(identity(&base, &spec, &table))
-        .map_err(bad)?;
+        .map_err(|e| bad(&e))?;
     // A unit is a cell, or with continuation a row whose cells follow in order.
     let nx = spec.grid.x.steps;
     let mut cells: Vec<Option<Cell>> = vec![None; spec.grid.len()];
@@ -400,14 +400,14 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
         previous = Some((*unit, index));
         let cell = table
             .parse(row)
-            .map_err(|e| bad(format!("cell {index}: {e}")))?;
+            .map_err(|e| bad(&format!("cell {index}: {e}")))?;
         let slot = cells
             .get_mut(index)
-            .ok_or_else(|| bad(format!("unit {unit} has more cells than a row")))?;
+            .ok_or_else(|| bad(&format!("unit {unit} has more cells than a row")))?;
         *slot = Some(cell);
     }
     if let Some(missing) = cells.iter().position(Option::is_none) {
-        return Err(bad(format!("cell {missing} is in no shard")));
+        return Err(bad(&format!("cell {missing} is in no shard")));
     }
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;

@@ -54,13 +54,154 @@ impl fmt::Display for Part {
     }
 }
 
+/// A `--shard` that is not `I/N`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("--shard {text}: expected I/N with 1 ≤ I ≤ N ≤ {MAX_SHARDS}, e.g. 2/4")]
+pub struct PartError {
+    /// What was given.
+    pub text: String,
+}
+
+/// Why shard files do not make the whole of one study. Every message is one line naming the
+/// file.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ShardError {
+    /// A header's `I/N` that is not one.
+    #[error("{}: {source}", path.display())]
+    HeaderPart {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with its `I/N`.
+        source: PartError,
+    },
+    /// A file that cannot be read.
+    #[error("cannot read {}: {message}", path.display())]
+    Unreadable {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        message: String,
+    },
+    /// A file without a shard header.
+    #[error("{}: not a geardyn shard file (its first line is not a `{FORMAT}` header)", path.display())]
+    NotAShard {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A line that is not `unit,row`.
+    #[error("{} line {line}: expected `unit,row`", path.display())]
+    NotARow {
+        /// The file.
+        path: PathBuf,
+        /// Its line number.
+        line: usize,
+    },
+    /// Units out of order.
+    #[error("{} line {line}: unit {unit} after unit {last}: units ascend in a shard", path.display())]
+    Descending {
+        /// The file.
+        path: PathBuf,
+        /// Its line number.
+        line: usize,
+        /// The unit of that line.
+        unit: usize,
+        /// The unit before it.
+        last: usize,
+    },
+    /// Shards of two studies (another kind, version, hash or shard count).
+    #[error("{}: {what} {this}, but {} has {that}: not shards of one study", path.display(), first.display())]
+    Differs {
+        /// The file.
+        path: PathBuf,
+        /// What differs.
+        what: &'static str,
+        /// Its value there.
+        this: String,
+        /// The first file.
+        first: PathBuf,
+        /// Its value in the first file.
+        that: String,
+    },
+    /// A shard given twice.
+    #[error("{}: shard {part} is also {}: each shard once", path.display(), other.display())]
+    Twice {
+        /// The file.
+        path: PathBuf,
+        /// Its shard.
+        part: Part,
+        /// The other file of that shard.
+        other: PathBuf,
+    },
+    /// A unit that is not the shard's.
+    #[error("{}: unit {unit} is not shard {part}'s (of {units} units)", path.display())]
+    Foreign {
+        /// The file.
+        path: PathBuf,
+        /// The unit.
+        unit: usize,
+        /// The file's shard.
+        part: Part,
+        /// Units of the study.
+        units: usize,
+    },
+    /// A shard without all its units.
+    #[error("{}: shard {part} is incomplete: {found} of its {expected} units (did its job end early?)", path.display())]
+    Incomplete {
+        /// The file.
+        path: PathBuf,
+        /// Its shard.
+        part: Part,
+        /// Units found.
+        found: usize,
+        /// Units it has.
+        expected: usize,
+    },
+    /// No files.
+    #[error("merge: no shard files given")]
+    NoFiles,
+    /// Shards not given.
+    #[error("shard {missing} missing: {given} of {count} shards given")]
+    Missing {
+        /// The missing shards, `I/N, …`.
+        missing: String,
+        /// How many were given.
+        given: usize,
+        /// How many there are.
+        count: usize,
+    },
+    /// The shards' scenario does not read.
+    #[error(transparent)]
+    Scenario(#[from] crate::scenario::ScenarioError),
+    /// The shards' request does not read back.
+    #[error("the shards' {kind} request does not read back: {message}")]
+    Request {
+        /// The study.
+        kind: String,
+        /// Why.
+        message: String,
+    },
+    /// The shards were hashed otherwise than this geardyn hashes their study.
+    #[error(
+        "the shards' hash {hash} is not this geardyn's for their {kind} (made by geardyn {version})"
+    )]
+    Hash {
+        /// Their hash.
+        hash: String,
+        /// The study.
+        kind: String,
+        /// The geardyn that made them.
+        version: String,
+    },
+}
+
 impl std::str::FromStr for Part {
-    type Err = String;
+    type Err = PartError;
 
     /// `I/N` with 1 ≤ I ≤ N ≤ [`MAX_SHARDS`].
-    fn from_str(text: &str) -> Result<Self, String> {
-        let bad =
-            || format!("--shard {text}: expected I/N with 1 ≤ I ≤ N ≤ {MAX_SHARDS}, e.g. 2/4");
+    fn from_str(text: &str) -> Result<Self, PartError> {
+        let bad = || PartError {
+            text: text.to_string(),
+        };
         let (i, n) = text.split_once('/').ok_or_else(bad)?;
         let (index, count): (usize, usize) = (
             i.trim().parse().map_err(|_| bad())?,
@@ -121,7 +262,7 @@ impl Header {
         }
     }
 
-    fn part(&self) -> Result<Part, String> {
+    fn part(&self) -> Result<Part, PartError> {
         self.shard.parse()
     }
 }
@@ -159,21 +300,21 @@ impl Merged {
     ///
     /// # Errors
     /// A scenario this geardyn does not read.
-    pub fn scenario(&self) -> Result<crate::scenario::Scenario, String> {
-        crate::scenario::Scenario::from_toml(&self.header.scenario, "the shards' scenario")
-            .map_err(|e| e.to_string())
+    pub fn scenario(&self) -> Result<crate::scenario::Scenario, ShardError> {
+        Ok(crate::scenario::Scenario::from_toml(
+            &self.header.scenario,
+            "the shards' scenario",
+        )?)
     }
 
     /// The shards' request, as the study wrote it.
     ///
     /// # Errors
     /// A request of another shape (another version's).
-    pub fn request<T: serde::de::DeserializeOwned>(&self) -> Result<T, String> {
-        serde_json::from_value(self.header.request.clone()).map_err(|e| {
-            format!(
-                "the shards' {} request does not read back: {e}",
-                self.header.kind
-            )
+    pub fn request<T: serde::de::DeserializeOwned>(&self) -> Result<T, ShardError> {
+        serde_json::from_value(self.header.request.clone()).map_err(|e| ShardError::Request {
+            kind: self.header.kind.clone(),
+            message: e.to_string(),
         })
     }
 
@@ -181,15 +322,16 @@ impl Merged {
     ///
     /// # Errors
     /// Another hash: the shards were made by a geardyn that hashes (writes) them otherwise.
-    pub fn check_hash(&self, hash: u64) -> Result<(), String> {
+    pub fn check_hash(&self, hash: u64) -> Result<(), ShardError> {
         let h = &self.header;
         if format!("{hash:016x}") == h.hash {
             Ok(())
         } else {
-            Err(format!(
-                "the shards' hash {} is not this geardyn's for their {} (made by geardyn {})",
-                h.hash, h.kind, h.version
-            ))
+            Err(ShardError::Hash {
+                hash: h.hash.clone(),
+                kind: h.kind.clone(),
+                version: h.version.clone(),
+            })
         }
     }
 }
@@ -199,22 +341,23 @@ impl Merged {
 /// # Errors
 /// One line naming the file: unreadable, not a shard, of another study or version, a shard
 /// given twice, a shard missing, a shard incomplete, a unit outside its shard.
-pub fn read(paths: &[PathBuf]) -> Result<Merged, String> {
+pub fn read(paths: &[PathBuf]) -> Result<Merged, ShardError> {
     let mut first: Option<(Header, &Path)> = None;
     let mut given: BTreeMap<usize, &Path> = BTreeMap::new();
     let mut rows: Vec<(usize, String)> = Vec::new();
     for path in paths {
         let (header, units) = read_one(path)?;
-        let part = header
-            .part()
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let part = header.part().map_err(|source| ShardError::HeaderPart {
+            path: path.clone(),
+            source,
+        })?;
         if let Some((ref h, from)) = first {
-            let differs = |what: &str, this: &str, that: &str| {
-                format!(
-                    "{}: {what} {this}, but {} has {that}: not shards of one study",
-                    path.display(),
-                    from.display()
-                )
+            let differs = |what: &'static str, this: &str, that: &str| ShardError::Differs {
+                path: path.clone(),
+                what,
+                this: this.to_string(),
+                first: from.to_path_buf(),
+                that: that.to_string(),
             };
             if header.kind != h.kind {
                 return Err(differs("a shard of a", &header.kind, &h.kind));
@@ -237,14 +380,14 @@ pub fn read(paths: &[PathBuf]) -> Result<Merged, String> {
             first = Some((header.clone(), path));
         }
         if let Some(other) = given.insert(part.index, path) {
-            return Err(format!(
-                "{}: shard {part} is also {}: each shard once",
-                path.display(),
-                other.display()
-            ));
+            return Err(ShardError::Twice {
+                path: path.clone(),
+                part,
+                other: other.to_path_buf(),
+            });
         }
         let expected = part.share(header.units);
-        let distinct = {
+        let found = {
             let mut seen: Vec<usize> = units.iter().map(|(u, _)| *u).collect();
             seen.dedup();
             seen.len()
@@ -253,34 +396,43 @@ pub fn read(paths: &[PathBuf]) -> Result<Merged, String> {
             .iter()
             .find(|(u, _)| !part.owns(*u) || *u >= header.units)
         {
-            return Err(format!(
-                "{}: unit {unit} is not shard {part}'s (of {} units)",
-                path.display(),
-                header.units
-            ));
+            return Err(ShardError::Foreign {
+                path: path.clone(),
+                unit: *unit,
+                part,
+                units: header.units,
+            });
         }
-        if distinct != expected {
-            return Err(format!(
-                "{}: shard {part} is incomplete: {distinct} of its {expected} units (did its job end early?)",
-                path.display()
-            ));
+        if found != expected {
+            return Err(ShardError::Incomplete {
+                path: path.clone(),
+                part,
+                found,
+                expected,
+            });
         }
         rows.extend(units);
     }
-    let Some((header, _)) = first else {
-        return Err("merge: no shard files given".to_string());
+    let Some((header, first)) = first else {
+        return Err(ShardError::NoFiles);
     };
-    let count = header.part()?.count;
+    let count = header
+        .part()
+        .map_err(|source| ShardError::HeaderPart {
+            path: first.to_path_buf(),
+            source,
+        })?
+        .count;
     let missing: Vec<String> = (1..=count)
         .filter(|i| !given.contains_key(i))
         .map(|i| format!("{i}/{count}"))
         .collect();
     if !missing.is_empty() {
-        return Err(format!(
-            "shard {} missing: {} of {count} shards given",
-            missing.join(", "),
-            given.len()
-        ));
+        return Err(ShardError::Missing {
+            missing: missing.join(", "),
+            given: given.len(),
+            count,
+        });
     }
     // Units are distinct across shards (each is one shard's); a stable sort keeps a unit's
     // rows in their order.
@@ -290,19 +442,19 @@ pub fn read(paths: &[PathBuf]) -> Result<Merged, String> {
 
 /// One shard file: its header and its `unit,row` lines (units ascending, a unit's lines
 /// together).
-fn read_one(path: &Path) -> Result<(Header, Vec<(usize, String)>), String> {
-    let text = crate::files::read_text(path, MAX_SHARD_BYTES)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+fn read_one(path: &Path) -> Result<(Header, Vec<(usize, String)>), ShardError> {
+    let text =
+        crate::files::read_text(path, MAX_SHARD_BYTES).map_err(|e| ShardError::Unreadable {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
     let mut lines = text.lines();
     let header: Header = lines
         .next()
         .and_then(|l| serde_json::from_str(l).ok())
         .filter(|h: &Header| h.format == FORMAT)
-        .ok_or_else(|| {
-            format!(
-                "{}: not a geardyn shard file (its first line is not a `{FORMAT}` header)",
-                path.display()
-            )
+        .ok_or_else(|| ShardError::NotAShard {
+            path: path.to_path_buf(),
         })?;
     let mut units: Vec<(usize, String)> = Vec::new();
     for (number, line) in lines.enumerate() {
@@ -310,19 +462,18 @@ fn read_one(path: &Path) -> Result<(Header, Vec<(usize, String)>), String> {
             .split_once(',')
             .and_then(|(u, row)| Some((u.parse::<usize>().ok()?, row.to_string())));
         let Some((unit, row)) = parsed else {
-            return Err(format!(
-                "{} line {}: expected `unit,row`",
-                path.display(),
-                number + 2
-            ));
+            return Err(ShardError::NotARow {
+                path: path.to_path_buf(),
+                line: number + 2,
+            });
         };
-        if units.last().is_some_and(|(last, _)| *last > unit) {
-            return Err(format!(
-                "{} line {}: unit {unit} after unit {}: units ascend in a shard",
-                path.display(),
-                number + 2,
-                units.last().map_or(0, |(u, _)| *u)
-            ));
+        if let Some(&(last, _)) = units.last().filter(|(last, _)| *last > unit) {
+            return Err(ShardError::Descending {
+                path: path.to_path_buf(),
+                line: number + 2,
+                unit,
+                last,
+            });
         }
         units.push((unit, row));
     }
@@ -345,7 +496,7 @@ mod tests {
         }
         assert_eq!("2/4".parse::<Part>(), Ok(Part { index: 2, count: 4 }));
         for bad in ["0/4", "5/4", "4", "a/b", "1/0", "1/10001"] {
-            let error = bad.parse::<Part>().expect_err(bad);
+            let error = bad.parse::<Part>().expect_err(bad).to_string();
             assert!(error.contains(bad) && error.contains("I/N"), "{error}");
         }
     }

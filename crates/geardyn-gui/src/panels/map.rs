@@ -149,7 +149,9 @@ impl MapSettings {
                 spec.check(scenario).map_err(|e| e.to_string())?;
                 MapStudy::Regime(spec)
             }
-            MapKind::Basins => MapStudy::Basins(BasinSpec::new(scenario, grid)?),
+            MapKind::Basins => {
+                MapStudy::Basins(BasinSpec::new(scenario, grid).map_err(|e| e.to_string())?)
+            }
         };
         Ok((study, lengths))
     }

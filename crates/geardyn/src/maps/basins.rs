@@ -45,15 +45,17 @@ impl BasinSpec {
     ///
     /// # Errors
     /// A name that is not a state coordinate of the scenario's model (with the names there are).
-    pub fn new(base: &Scenario, grid: Grid) -> Result<Self, String> {
+    pub fn new(base: &Scenario, grid: Grid) -> Result<Self, StateError> {
         let names = state_names(base);
-        let find = |flag: &str, name: &str| {
-            names.iter().position(|n| n == name).ok_or_else(|| {
-                format!(
-                    "--{flag} {name}: not a state coordinate of this model (available: {})",
-                    names.join(", ")
-                )
-            })
+        let find = |axis: &'static str, name: &str| {
+            names
+                .iter()
+                .position(|n| n == name)
+                .ok_or_else(|| StateError {
+                    axis,
+                    name: name.to_string(),
+                    available: names.join(", "),
+                })
         };
         Ok(Self {
             x: find("x", &grid.x.name)?,
@@ -72,6 +74,23 @@ impl BasinSpec {
         state
     }
 }
+
+/// An axis of a basin picture that is not a state coordinate of the model.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("--{axis} {name}: not a state coordinate of this model (available: {available})")]
+pub struct StateError {
+    /// `x` or `y`.
+    pub axis: &'static str,
+    /// The name given.
+    pub name: String,
+    /// The model's state coordinates.
+    pub available: String,
+}
+
+/// A line of a shard of a basin picture that is not a probe.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("`{0}` is not a basin probe")]
+pub struct ProbeError(pub String);
 
 /// The state coordinates of `base`'s model: the coordinates, then their rates (`_dot`).
 #[must_use]
@@ -172,9 +191,9 @@ impl Probe {
     ///
     /// # Errors
     /// A row that is not one, said.
-    pub fn parse(row: &str) -> Result<Self, String> {
+    pub fn parse(row: &str) -> Result<Self, ProbeError> {
         let mut fields = row.split(',');
-        let bad = || format!("`{row}` is not a basin probe");
+        let bad = || ProbeError(row.to_string());
         match fields.next() {
             Some("known") => fields
                 .next()
@@ -424,7 +443,7 @@ pub fn basins_from_probes(
     base: &Scenario,
     spec: &BasinSpec,
     probes: &[(usize, Probe)],
-) -> Result<Basins, String> {
+) -> Result<Basins, MapError> {
     let grid = &spec.grid;
     let mut by_cell: Vec<Option<&Probe>> = vec![None; grid.len()];
     for (cell, probe) in probes {
@@ -440,9 +459,9 @@ pub fn basins_from_probes(
             .map(|c| {
                 by_cell[c]
                     .map(|p| (c, p.clone()))
-                    .ok_or_else(|| format!("cell {c} has no probe"))
+                    .ok_or(MapError::MissingProbe(c))
             })
-            .collect::<Result<Vec<_>, String>>()?;
+            .collect::<Result<Vec<_>, MapError>>()?;
         result.resolve(&batch, &context.stability);
     }
     Ok(result)

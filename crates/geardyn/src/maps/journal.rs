@@ -8,7 +8,60 @@ use std::io::{BufRead, BufReader, Seek, Write};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use super::{Cell, Table};
+use super::{Cell, RowError, Table};
+
+/// Why a journal could not be resumed. Every message is one line naming the file.
+#[derive(Debug, thiserror::Error)]
+pub enum JournalError {
+    /// It cannot be opened.
+    #[error("--resume: cannot open the journal {}: {source}", path.display())]
+    Open {
+        /// The journal.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// It cannot be read or cut back.
+    #[error("--resume: cannot {doing} {}: {source}", path.display())]
+    Access {
+        /// The journal.
+        path: PathBuf,
+        /// `read` or `write`.
+        doing: &'static str,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The journal of another map.
+    #[error("--resume: {} is the journal of another map (other scenario, grid or geardyn version); remove it or run without --resume", path.display())]
+    Foreign {
+        /// The journal.
+        path: PathBuf,
+    },
+    /// A line that is not `index,row` of a cell of the grid.
+    #[error("--resume: {} line {line} is not a cell", path.display())]
+    NotACell {
+        /// The journal.
+        path: PathBuf,
+        /// Its line number.
+        line: usize,
+    },
+    /// A cell's row that does not read back.
+    #[error("--resume: {} line {line}: {source}", path.display())]
+    BadRow {
+        /// The journal.
+        path: PathBuf,
+        /// Its line number.
+        line: usize,
+        /// What is wrong with the row.
+        source: RowError,
+    },
+    /// An empty file.
+    #[error("--resume: {} is empty", path.display())]
+    Empty {
+        /// The journal.
+        path: PathBuf,
+    },
+}
 
 /// An open journal.
 pub struct Journal {
@@ -62,13 +115,20 @@ impl Journal {
         identity: u64,
         table: &Table,
         cells: &mut [Option<Cell>],
-    ) -> Result<(Self, usize), String> {
-        let shown = path.display();
+    ) -> Result<(Self, usize), JournalError> {
+        let at = || path.to_path_buf();
+        let access = |doing| {
+            move |source| JournalError::Access {
+                path: path.to_path_buf(),
+                doing,
+                source,
+            }
+        };
         let file = OpenOptions::new()
             .read(true)
             .write(true)
             .open(path)
-            .map_err(|e| format!("--resume: cannot open the journal {shown}: {e}"))?;
+            .map_err(|source| JournalError::Open { path: at(), source })?;
         let mut reader = BufReader::new(&file);
         let mut line = String::new();
         let mut kept = 0_u64;
@@ -76,9 +136,7 @@ impl Journal {
         let mut number = 0;
         loop {
             line.clear();
-            let read = reader
-                .read_line(&mut line)
-                .map_err(|e| format!("--resume: cannot read {shown}: {e}"))?;
+            let read = reader.read_line(&mut line).map_err(access("read"))?;
             if read == 0 || !line.ends_with('\n') {
                 break;
             }
@@ -86,19 +144,22 @@ impl Journal {
             let text = line.trim_end_matches('\n');
             if number == 1 {
                 if text != identity_line(identity) {
-                    return Err(format!(
-                        "--resume: {shown} is the journal of another map (other scenario, grid or geardyn version); remove it or run without --resume"
-                    ));
+                    return Err(JournalError::Foreign { path: at() });
                 }
             } else {
                 let (index, row) = text
                     .split_once(',')
                     .and_then(|(i, row)| Some((i.parse::<usize>().ok()?, row)))
                     .filter(|(i, _)| *i < cells.len())
-                    .ok_or_else(|| format!("--resume: {shown} line {number} is not a cell"))?;
-                let cell = table
-                    .parse(row)
-                    .map_err(|e| format!("--resume: {shown} line {number}: {e}"))?;
+                    .ok_or_else(|| JournalError::NotACell {
+                        path: at(),
+                        line: number,
+                    })?;
+                let cell = table.parse(row).map_err(|source| JournalError::BadRow {
+                    path: at(),
+                    line: number,
+                    source,
+                })?;
                 if cells[index].replace(cell).is_none() {
                     count += 1;
                 }
@@ -106,13 +167,13 @@ impl Journal {
             kept += read as u64;
         }
         if number == 0 {
-            return Err(format!("--resume: {shown} is empty"));
+            return Err(JournalError::Empty { path: at() });
         }
         drop(reader);
         let mut file = file;
         file.set_len(kept)
             .and_then(|()| file.seek(std::io::SeekFrom::End(0)).map(|_| ()))
-            .map_err(|e| format!("--resume: cannot write {shown}: {e}"))?;
+            .map_err(access("write"))?;
         Ok((
             Self {
                 path: path.to_path_buf(),

@@ -17,16 +17,16 @@ mod regime;
 mod table;
 
 pub use basins::{
-    Attractor, BasinSink, BasinSpec, Basins, Label, Probe, basin_probes, basins, basins_csv,
-    basins_from_probes, state_names,
+    Attractor, BasinSink, BasinSpec, Basins, Label, Probe, ProbeError, StateError, basin_probes,
+    basins, basins_csv, basins_from_probes, state_names,
 };
 pub use cell::{Cell, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
-pub use journal::Journal;
+pub use journal::{Journal, JournalError};
 pub use picture::{legend_text, png};
 pub use regime::{MapSpec, map};
-pub use table::Table;
+pub use table::{RowError, Table};
 
 /// Why a map stopped.
 #[derive(Debug, thiserror::Error)]
@@ -34,6 +34,9 @@ pub enum MapError {
     /// A cell could not run (an invalid value, a bad state).
     #[error(transparent)]
     Run(#[from] crate::simulation::RunError),
+    /// A basin picture put together from probes lacks a cell's.
+    #[error("cell {0} has no probe")]
+    MissingProbe(usize),
     /// Writing the finished cells failed.
     #[error("{0}")]
     Io(#[from] std::io::Error),

@@ -6,6 +6,29 @@ use crate::schema::short_number;
 
 use super::{Cell, Grid};
 
+/// A row that is not a cell.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RowError {
+    /// Another number of fields.
+    #[error("{found} fields where a cell has {expected}")]
+    Fields {
+        /// Fields found.
+        found: usize,
+        /// Fields of a cell.
+        expected: usize,
+    },
+    /// A field that does not read back.
+    #[error("{field} = `{text}` is not {not}")]
+    Field {
+        /// Its column.
+        field: &'static str,
+        /// What it holds.
+        text: String,
+        /// What it is not.
+        not: &'static str,
+    },
+}
+
 /// The columns of a map's CSV.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
@@ -87,31 +110,34 @@ impl Table {
     ///
     /// # Errors
     /// A row of another shape or with a field that does not read back (named).
-    pub fn parse(&self, row: &str) -> Result<Cell, String> {
+    pub fn parse(&self, row: &str) -> Result<Cell, RowError> {
         let fields: Vec<&str> = row.split(',').collect();
         let expected = 9 + self.meshes;
         if fields.len() != expected {
-            return Err(format!(
-                "{} fields where a cell has {expected}",
-                fields.len()
-            ));
+            return Err(RowError::Fields {
+                found: fields.len(),
+                expected,
+            });
         }
-        let real = |text: &str, what: &str| -> Result<f64, String> {
+        let real = |text: &str, field: &'static str| -> Result<f64, RowError> {
             if text.is_empty() {
                 Ok(f64::NAN)
             } else {
-                text.parse()
-                    .map_err(|_| format!("{what} = `{text}` is not a number"))
+                text.parse().map_err(|_| RowError::Field {
+                    field,
+                    text: text.to_string(),
+                    not: "a number",
+                })
             }
         };
         let period = if fields[3].is_empty() {
             None
         } else {
-            Some(
-                fields[3]
-                    .parse::<usize>()
-                    .map_err(|_| format!("period = `{}` is not a count", fields[3]))?,
-            )
+            Some(fields[3].parse::<usize>().map_err(|_| RowError::Field {
+                field: "period",
+                text: fields[3].to_string(),
+                not: "a count",
+            })?)
         };
         let classification = match (fields[2], period) {
             ("periodic", Some(period)) => Classification::Periodic { period },
@@ -119,7 +145,13 @@ impl Table {
             ("aperiodic", None) => Classification::Aperiodic,
             ("chaotic", None) => Classification::Chaotic,
             ("diverged", None) => Classification::Diverged,
-            (other, _) => return Err(format!("classification = `{other}` is not one")),
+            (other, _) => {
+                return Err(RowError::Field {
+                    field: "classification",
+                    text: other.to_string(),
+                    not: "one",
+                });
+            }
         };
         let lyapunov = if fields[4].is_empty() && fields[5].is_empty() {
             None
@@ -134,8 +166,11 @@ impl Table {
             *slot = match *text {
                 "" => None,
                 label => Some(
-                    ContactRegime::from_label(label)
-                        .ok_or_else(|| format!("contact = `{label}` is not a regime"))?,
+                    ContactRegime::from_label(label).ok_or_else(|| RowError::Field {
+                        field: "contact",
+                        text: label.to_string(),
+                        not: "a regime",
+                    })?,
                 ),
             };
         }

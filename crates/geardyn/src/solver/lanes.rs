@@ -20,8 +20,7 @@ pub trait Real:
     fn splat(v: f64) -> Self;
     /// Lane `k`'s value (an `f64` is its only lane).
     fn lane(self, k: usize) -> f64;
-    /// `self` held to `[low, high]`, by two comparisons (no branch): `low` where `self` is not
-    /// above it, then `high` where that is not below it.
+    /// `self` held to `[low, high]` (`low ≤ high`): `high` above it, `low` below it.
     fn clamp_to(self, low: Self, high: Self) -> Self;
     /// 1 where `self > other`, 0 elsewhere (a count's increment).
     fn one_if_greater(self, other: Self) -> Self;
@@ -48,10 +47,18 @@ impl Real for f64 {
         self
     }
 
+    /// With branches: one train's contact changes over a few of a mesh period's hundreds of
+    /// steps, so the predictor takes them, and the value is ready a subtraction after `self`
+    /// (two dependent selects cost the scalar RK4 8 %). The same value as [`Lanes`]' selects.
     #[inline(always)]
     fn clamp_to(self, low: Self, high: Self) -> Self {
-        let above = if self > low { self } else { low };
-        if above < high { above } else { high }
+        if self > high {
+            high
+        } else if self < low {
+            low
+        } else {
+            self
+        }
     }
 
     #[inline(always)]
@@ -174,11 +181,18 @@ impl<const L: usize> Real for Lanes<L> {
         self.0[k]
     }
 
-    /// Lane by lane as `f64` does it: comparisons and selects, which vectorise.
+    /// Branch-free, lane by lane: `low` where the lane is not above it, then `high` where
+    /// that is not below it: comparisons and selects, which vectorise. For finite values the
+    /// same as `f64`'s branches.
     #[inline(always)]
     fn clamp_to(mut self, low: Self, high: Self) -> Self {
         for k in 0..L {
-            self.0[k] = self.0[k].clamp_to(low.0[k], high.0[k]);
+            let above = if self.0[k] > low.0[k] {
+                self.0[k]
+            } else {
+                low.0[k]
+            };
+            self.0[k] = if above < high.0[k] { above } else { high.0[k] };
         }
         self
     }
@@ -253,7 +267,9 @@ mod tests {
             for (x, got) in xs.iter().zip(lanes.0) {
                 let want = piecewise(*x, b);
                 assert_eq!(got, want, "x = {x}, b = {b}");
-                assert_eq!(got.to_bits(), crate::model::backlash(*x, b).to_bits());
+                let scalar = crate::model::backlash(*x, b);
+                // Bit for bit but for the sign of an exact zero.
+                assert!(got.to_bits() == scalar.to_bits() || got == 0.0 && scalar == 0.0);
                 assert_eq!(
                     got.is_sign_negative() && got != 0.0,
                     want.is_sign_negative() && want != 0.0
