@@ -128,6 +128,7 @@ pub fn keys() -> Result<(), Failure> {
             Shape::Choice(words, _) => words.join(" | "),
             Shape::Bool => "true | false".to_string(),
             Shape::Text => "text".to_string(),
+            Shape::Name { what, .. } => what.to_string(),
         };
         let optional = if key.optional() { " (optional)" } else { "" };
         let symbol = if key.symbol().is_empty() {

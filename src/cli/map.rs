@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use geardyn::files;
 use geardyn::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
-use geardyn::scenario::{Key, Scenario};
+use geardyn::scenario::{Key, PlaneAxis, Scenario};
 use geardyn::schema::{Shape, Value};
 use geardyn::shard::{self, Merged, Part};
 use geardyn::sweep::Start;
@@ -52,42 +52,46 @@ impl Plane {
     /// cells.
     pub fn grid(&self, scenario: &Scenario) -> Result<Grid, Failure> {
         let run = &scenario.run;
-        let axis =
-            |flag: &str,
-             (name, from, to, steps): (&Option<String>, Option<f64>, Option<f64>, usize),
-             (preset, preset_from, preset_to): (&str, Option<f64>, Option<f64>)| {
-                let name = match name.as_deref().or(Some(preset).filter(|p| !p.is_empty())) {
-                    Some(name) => name.to_string(),
-                    None => {
-                        return Err(Failure::Input(format!(
-                            "no --{flag}: give it, or set plane_{flag} in the scenario"
-                        )));
-                    }
-                };
-                let same = name == preset;
-                let end = |given: Option<f64>, preset: Option<f64>, end: &str| {
-                    given.or(preset.filter(|_| same)).ok_or_else(|| {
+        let axis = |flag: &str,
+                    (name, from, to, steps): (&Option<String>, Option<f64>, Option<f64>, usize),
+                    (preset, preset_from, preset_to): (
+            Option<PlaneAxis>,
+            Option<f64>,
+            Option<f64>,
+        )| {
+            let preset = preset.map_or("", PlaneAxis::name);
+            let name = match name.as_deref().or(Some(preset).filter(|p| !p.is_empty())) {
+                Some(name) => name.to_string(),
+                None => {
+                    return Err(Failure::Input(format!(
+                        "no --{flag}: give it, or set plane_{flag} in the scenario"
+                    )));
+                }
+            };
+            let same = name == preset;
+            let end = |given: Option<f64>, preset: Option<f64>, end: &str| {
+                given.or(preset.filter(|_| same)).ok_or_else(|| {
                     Failure::Input(format!(
                         "no --{flag}-{end}: give it, or set plane_{flag}_{end} in the scenario (with plane_{flag} = {name})"
                     ))
                 })
-                };
-                Ok(Axis {
-                    from: end(from, preset_from, "from")?,
-                    to: end(to, preset_to, "to")?,
-                    name,
-                    steps,
-                })
             };
+            Ok(Axis {
+                from: end(from, preset_from, "from")?,
+                to: end(to, preset_to, "to")?,
+                name,
+                steps,
+            })
+        };
         let x = axis(
             "x",
             (&self.x, self.x_from, self.x_to, self.x_steps),
-            (&run.plane_x, run.plane_x_from, run.plane_x_to),
+            (run.plane_x, run.plane_x_from, run.plane_x_to),
         )?;
         let y = axis(
             "y",
             (&self.y, self.y_from, self.y_to, self.y_steps),
-            (&run.plane_y, run.plane_y_from, run.plane_y_to),
+            (run.plane_y, run.plane_y_from, run.plane_y_to),
         )?;
         Grid::new(x, y).map_err(Failure::input)
     }
@@ -146,9 +150,9 @@ impl CellLengths {
         with_periods(
             scenario,
             &[
-                ("transient_periods", self.transient),
-                ("record_periods", self.record),
-                ("lyapunov_periods", Some(self.lyapunov)),
+                (Key::TRANSIENT_PERIODS, self.transient),
+                (Key::RECORD_PERIODS, self.record),
+                (Key::LYAPUNOV_PERIODS, Some(self.lyapunov)),
             ],
         )
     }
@@ -160,17 +164,12 @@ impl CellLengths {
 /// A length outside its key's range.
 pub(super) fn with_periods(
     scenario: &Scenario,
-    lengths: &[(&str, Option<u32>)],
+    lengths: &[(Key, Option<u32>)],
 ) -> Result<Scenario, Failure> {
-    let mut assignments = Vec::new();
-    for (name, periods) in lengths {
-        if let Some(periods) = periods {
-            assignments.push((
-                Key::named(name).map_err(Failure::input)?,
-                Value::Integer((*periods).into()),
-            ));
-        }
-    }
+    let assignments: Vec<(Key, Value)> = lengths
+        .iter()
+        .filter_map(|(key, periods)| periods.map(|p| (*key, Value::Integer(p.into()))))
+        .collect();
     scenario.with(&assignments).map_err(Failure::input)
 }
 

@@ -66,8 +66,11 @@ pub(super) fn study(scenario: &Scenario, range: &StudyRange) -> Result<(Key, f64
     let StudyRange { param, from, to } = range;
     let (param, from, to) = (param.as_deref(), *from, *to);
     let run = &scenario.run;
-    let key = swept_key(param.unwrap_or(&run.study_key))?;
-    let same_key = param.is_none_or(|p| p == run.study_key);
+    let key = match param {
+        Some(name) => swept_key(name)?,
+        None => run.study_key,
+    };
+    let same_key = key == run.study_key;
     let end = |given: Option<f64>, preset: Option<f64>, flag: &str, name: &str| {
         given.or(preset.filter(|_| same_key)).ok_or_else(|| {
             Failure::Input(format!(
@@ -189,8 +192,8 @@ pub(super) fn prepare(
     let scenario = super::map::with_periods(
         scenario,
         &[
-            ("transient_periods", request.transient),
-            ("record_periods", request.record),
+            (Key::TRANSIENT_PERIODS, request.transient),
+            (Key::RECORD_PERIODS, request.record),
         ],
     )?;
     let spec = SweepSpec {
@@ -210,11 +213,11 @@ fn table(scenario: &Scenario, key: Key, points: &[sweep::SweepPoint]) -> Vec<u8>
     let scales = Scales::new(&coefficients, &scenario.params);
     let units = scenario.run.units;
     let dimension = build(&coefficients)
-        .observable(&scenario.run.observable)
+        .observable(scenario.run.observable)
         .map_or(Dimension::Length, |o| o.quantity.dimension());
     export::sweep_csv(
         key.name(),
-        &scenario.run.observable,
+        geardyn::schema::Choice::word(scenario.run.observable),
         points,
         scales.unit(dimension, units),
         scales.unit(Dimension::Length, units),

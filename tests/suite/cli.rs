@@ -341,3 +341,28 @@ fn the_scenario_a_run_writes_reproduces_the_run() {
     assert_eq!(summary(&first), summary(&second));
     assert!(summary(&first)["lyapunov_per_period"].is_number());
 }
+
+/// A misspelt observable is an input error at once (exit 2, one line naming it and the
+/// choices), not a failure when the run starts.
+#[test]
+fn a_misspelt_observable_is_exit_2_naming_the_choices() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("run");
+    let o = geardyn(&[
+        "run",
+        "--preset",
+        "paper-fig4",
+        "--set",
+        "observable=dleta1",
+        "--out",
+        out.to_str().expect("path"),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let message = stderr(&o);
+    assert_eq!(message.trim_end().lines().count(), 1, "{message}");
+    assert!(
+        message.contains("observable") && message.contains("dleta1") && message.contains("delta1"),
+        "{message}"
+    );
+    assert!(!out.exists(), "nothing written");
+}

@@ -13,7 +13,7 @@ fn amplitude(report: &RunReport, key: &str) -> f64 {
     let index = report
         .observables
         .iter()
-        .position(|o| o.key == key)
+        .position(|o| o.key.to_string() == key)
         .expect("observable");
     report.amplitudes[index].peak_to_peak()
 }

@@ -142,3 +142,111 @@ fn a_file_that_is_a_device_or_too_large_is_refused() {
         .to_string();
     assert!(message.contains("directory"), "{message}");
 }
+
+/// `observable`, `study_key` and `plane_x`/`plane_y` are typed: a misspelt name is refused
+/// when the scenario loads, naming the key and what it takes, not at the start of a run.
+#[test]
+fn misspelt_names_are_refused_when_the_scenario_loads() {
+    let message = error_of("observable = \"delta3\"");
+    assert!(
+        message.contains("observable")
+            && message.contains("delta3")
+            && message.contains("delta1, delta1_dot"),
+        "{message}"
+    );
+    let message = error_of("study_key = \"sped\"");
+    assert!(
+        message.contains("study_key") && message.contains("real-valued key"),
+        "{message}"
+    );
+    // A key that is not real-valued is no study key.
+    let message = error_of("study_key = \"coupled\"");
+    assert!(message.contains("study_key"), "{message}");
+    let message = error_of("plane_x = \"z9\"");
+    assert!(
+        message.contains("plane_x") && message.contains("state coordinate"),
+        "{message}"
+    );
+}
+
+/// A name the model does not have is refused too: pair 2's observable on the uncoupled
+/// model, y1g on rigid supports, a basin axis the model lacks; the message lists what the
+/// model has.
+#[test]
+fn a_name_the_model_lacks_is_refused_with_the_models_names() {
+    let base = preset("idle-rattle").expect("preset");
+    let message = base
+        .with_assignments(&["coupled=false"])
+        .expect_err("the uncoupled model has no delta2")
+        .to_string();
+    assert!(
+        message.contains("observable = delta2")
+            && message.contains("it has")
+            && message.contains("delta1"),
+        "{message}"
+    );
+    let rigid = preset("paper-fig4").and_then(|s| s.with_assignments(&["supports=rigid"]));
+    assert!(rigid.is_err(), "y1g on rigid supports");
+    let message = preset("coexisting-attractors")
+        .expect("preset")
+        .with_assignments(&["plane_x=y1p"])
+        .expect_err("the rigid pair has no y1p")
+        .to_string();
+    assert!(message.contains("plane_x = y1p"), "{message}");
+}
+
+/// The window's controls change the model's shape without refusing: an observable the new
+/// model lacks becomes the nearest it has (pair 1's for pair 2's, else δ1).
+#[test]
+fn a_shape_change_from_the_window_fits_the_observable() {
+    use geardyn::model::ObservableName;
+    use geardyn::scenario::Key;
+    use geardyn::schema::Value;
+    let coupled = Key::named("coupled").expect("key");
+    let supports = Key::named("supports").expect("key");
+    for (preset_name, observable, change, fitted) in [
+        (
+            "idle-rattle",
+            "delta2",
+            (coupled, Value::Bool(false)),
+            ObservableName::Delta1,
+        ),
+        (
+            "idle-rattle",
+            "F2",
+            (coupled, Value::Bool(false)),
+            ObservableName::F1,
+        ),
+        (
+            "paper-fig4",
+            "y1g",
+            (supports, Value::Word("rigid")),
+            ObservableName::Delta1,
+        ),
+        (
+            "paper-fig4",
+            "z2",
+            (supports, Value::Word("rigid")),
+            ObservableName::Z2,
+        ),
+    ] {
+        let base = preset(preset_name)
+            .and_then(|s| s.with_assignments(&[format!("observable={observable}")]))
+            .expect("preset");
+        let next = base
+            .with_observable_fitted(std::slice::from_ref(&change))
+            .expect("the change is taken");
+        assert_eq!(next.run.observable, fitted, "{preset_name} {observable}");
+        assert_eq!(next.get(change.0), change.1);
+    }
+}
+
+/// A scenario file of an earlier version, which wrote an unset plane as `plane_x = ""`,
+/// still loads, its plane unset.
+#[test]
+fn an_earlier_versions_unset_plane_still_loads() {
+    let scenario =
+        Scenario::from_toml("plane_x = \"\"\nplane_y = \"\"", "old.toml").expect("loads");
+    assert_eq!(scenario.run.plane_x, None);
+    assert_eq!(scenario.run.plane_y, None);
+}

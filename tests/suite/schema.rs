@@ -43,6 +43,7 @@ fn another_value(key: Key, scenario: &Scenario) -> Option<Value> {
         Shape::Bool => Value::Bool(current != Value::Bool(true)),
         Shape::Choice(words, _) => Value::Word(words.iter().find(|w| current != Value::Word(w))?),
         Shape::Text => Value::Text("a \"quoted\" line".to_string()),
+        Shape::Name { example, .. } => Value::Text(example.to_string()),
     })
 }
 

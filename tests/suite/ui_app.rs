@@ -354,6 +354,8 @@ fn loading_a_preset_file_sets_every_control() {
         "steps_per_period=128",
         "transient_periods=3",
         "supports=\"rigid\"",
+        // Rigid supports have no y1g.
+        "observable=\"delta1\"",
         "integrator=\"dopri5\"",
     ]);
     let custom = custom.expect("valid custom scenario");
@@ -394,7 +396,7 @@ fn loading_a_preset_file_sets_every_control() {
         Some("DOPRI5 (adaptive)")
     );
     assert_eq!(combo(&w, "Coupling form").as_deref(), Some("Lagrange"));
-    assert_eq!(combo(&w, "Observable").as_deref(), Some("y1g"));
+    assert_eq!(combo(&w, "Observable").as_deref(), Some("delta1"));
 }
 
 #[test]
@@ -553,7 +555,7 @@ fn inject_engine_run(h: &mut Harness<'_, Hosted>, scenario: &Scenario) {
             strobe_meshes: 1,
             contact: vec![ContactRegime::NoImpact, ContactRegime::NoContact],
             amplitude: 1.25,
-            observable: scenario.run.observable.clone(),
+            observable: scenario.run.observable,
             elapsed: Duration::from_millis(120),
             warnings: Vec::new(),
         },
@@ -939,7 +941,7 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
     let run = &w.app().runs()[0];
     let info = &run.info;
     let (x, y) = info
-        .phase_pair(&scenario.run.observable)
+        .phase_pair(scenario.run.observable)
         .expect("a phase pair");
     let strobes: Vec<&Vec<f64>> = run
         .strobes
@@ -957,11 +959,9 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
         spread(x) < 1e-6 && spread(y) < 1e-6,
         "a period-1 orbit: the strobes repeat"
     );
-    let memory = egui_plot::PlotMemory::load(
-        &w.h.ctx,
-        geardyn_gui::shared::PhaseAxes::plot_id("poincare"),
-    )
-    .expect("the Poincaré plot drawn");
+    let memory =
+        egui_plot::PlotMemory::load(&w.h.ctx, geardyn_gui::plot::PhaseAxes::plot_id("poincare"))
+            .expect("the Poincaré plot drawn");
     let transform = memory.transform();
     let pixels: Vec<egui::Pos2> = strobes
         .iter()
@@ -984,7 +984,7 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
     };
     for (axis, column) in [x, y].into_iter().enumerate() {
         let span = bounds.max()[axis] - bounds.min()[axis];
-        let floor = geardyn_gui::shared::RANGE_FLOOR * factor(column);
+        let floor = geardyn_gui::plot::RANGE_FLOOR * factor(column);
         assert!(
             span >= 0.9 * floor,
             "axis {axis} spans {span}, the floor is {floor}"
@@ -997,7 +997,7 @@ fn a_period_1_orbit_shows_one_poincare_point_and_distinct_tick_labels() {
                     value: bounds.min()[axis] + k as f64 * step,
                     step_size: step,
                 };
-                geardyn_gui::shared::tick_label(mark, &(0.0..=1.0))
+                geardyn_gui::plot::tick_label(mark, &(0.0..=1.0))
             })
             .collect();
         let mut distinct = labels.clone();
@@ -1332,7 +1332,7 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
             .expect("the second model's legend entry in the Poincaré panel");
     entry.click();
     w.h.run_steps(3);
-    let id = geardyn_gui::shared::PhaseAxes::plot_id("poincare");
+    let id = geardyn_gui::plot::PhaseAxes::plot_id("poincare");
     let memory = egui_plot::PlotMemory::load(&w.h.ctx, id).expect("the plot");
     assert_eq!(memory.hidden_items.len(), 1, "one series hidden");
     let image = w.h.render().expect("a software rendering");
@@ -1347,7 +1347,7 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
 }
 
 /// A plot of a cluster of points in one corner (`state`: the cluster's centre), with a
-/// legend of two entries placed by [`geardyn_gui::shared::Survey`].
+/// legend of two entries placed by [`geardyn_gui::plot::Survey`].
 fn clustered_plot(ui: &mut egui::Ui, centre: &mut [f64; 2]) {
     let id = egui::Id::unique("legend test");
     let cluster: Vec<egui_plot::PlotPoint> = (0..400)
@@ -1357,14 +1357,14 @@ fn clustered_plot(ui: &mut egui::Ui, centre: &mut [f64; 2]) {
         })
         .collect();
     let entries = ["first".to_string(), "second".to_string()];
-    let survey = geardyn_gui::shared::Survey::of(ui, id, &entries, cluster.iter().copied());
+    let survey = geardyn_gui::plot::Survey::of(ui, id, &entries, cluster.iter().copied());
     let plot = egui_plot::Plot::new("legend test")
         .id(id)
         .include_x(0.0)
         .include_x(1.0)
         .include_y(0.0)
         .include_y(1.0);
-    geardyn_gui::shared::with_legend(plot, ui.ctx(), &survey).show(ui, |plot_ui| {
+    geardyn_gui::plot::with_legend(plot, ui.ctx(), &survey).show(ui, |plot_ui| {
         for name in &entries {
             plot_ui.points(egui_plot::Points::new(
                 name.as_str(),

@@ -14,9 +14,11 @@ use egui::{ComboBox, RichText, Slider, SliderClamping, TextEdit, Ui};
 use geardyn::model::Coefficients;
 use geardyn::scenario::text::{brief, parse_value};
 use geardyn::scenario::{Key, PRESETS, Scenario};
-use geardyn::schema::{Control, Section, Shape, Shown, Value, Widget, short_number};
+use geardyn::schema::{Choice, Control, Section, Shape, Shown, Value, Widget, short_number};
 
-use super::shared::{Command, Snapshot, buttons};
+use crate::command::Command;
+use crate::views::Snapshot;
+use crate::widgets::buttons;
 
 /// The keys shown in `section`, in schema order, with their controls.
 pub fn keys_in(section: Section) -> impl Iterator<Item = (Key, Control)> {
@@ -265,18 +267,22 @@ impl Controls {
                     set(Value::Word(chosen))
                 }
             }
-            (Widget::Observable, _, Value::Text(current)) => {
-                let mut chosen = current.clone();
+            (Widget::Observable, _, Value::Word(current)) => {
+                let mut chosen = current;
                 let observables = snap
                     .runs
                     .first()
                     .map(|r| r.info.observables.clone())
                     .unwrap_or_default();
                 ComboBox::from_label(control.label)
-                    .selected_text(&current)
+                    .selected_text(current)
                     .show_ui(ui, |ui| {
                         for o in &observables {
-                            ui.selectable_value(&mut chosen, o.key.clone(), o.key.as_str());
+                            ui.selectable_value(
+                                &mut chosen,
+                                Choice::word(o.key),
+                                Choice::word(o.key),
+                            );
                         }
                     })
                     .response
@@ -284,7 +290,7 @@ impl Controls {
                 if chosen == current {
                     Command::Nothing
                 } else {
-                    set(Value::Text(chosen))
+                    set(Value::Word(chosen))
                 }
             }
             _ => Command::Nothing,
@@ -446,7 +452,7 @@ fn typed_command(key: Key, label: &'static str, text: &str, s: &Scenario) -> Com
 /// What a slider's value means beside it: Ω's equivalents, or the SI value of a ratio.
 fn details(ui: &mut Ui, key: Key, s: &Scenario) {
     let line = match key.shown() {
-        _ if key.name() == "speed" => speed_details(s),
+        _ if key == Key::SPEED => speed_details(s),
         Shown::DampingRatio | Shown::StiffnessRatio => match key.effective(s) {
             Some(si) => format!("   {} = {} {}", key.symbol(), short_number(si), key.unit()),
             None => return,

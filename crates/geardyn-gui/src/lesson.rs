@@ -6,7 +6,7 @@ use egui::{RichText, Ui};
 use geardyn::lessons::Lesson;
 
 use super::panels::PanelId;
-use super::shared::Command;
+use crate::command::Command;
 
 /// A lesson and the step it is at.
 #[derive(Debug, Clone, PartialEq)]

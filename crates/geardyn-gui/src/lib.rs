@@ -4,28 +4,32 @@
 //! [`worker`] integrates off the UI thread and streams chunks; [`app::App`] coordinates: the
 //! persisted [`app::Settings`], the [`worker::Worker`] handle, the side panels (`controls`, `status`, `teaching`, `help`) and the plot
 //! [`panels`] behind the [`panels::Panel`] trait. Every panel's `ui(&mut self, ui,
-//! &Snapshot)` returns a [`Command`] that the app applies in one place.
+//! &Snapshot)` ([`views`]) returns a [`Command`] ([`command`]) that the app applies in one
+//! place; [`plot`] and [`widgets`] are what the panels draw with.
 
 pub mod app;
+pub mod command;
 pub mod controls;
 pub mod dialog;
 pub mod help;
 pub mod lesson;
 pub mod panels;
 pub mod perf;
+pub mod plot;
 pub mod raster;
-pub mod shared;
 pub mod status;
 pub mod teaching;
+pub mod views;
+pub mod widgets;
 pub mod worker;
 
 use std::path::PathBuf;
 use std::sync::Arc;
 
 pub use app::{App, AppOptions, MIN_PRESENTATION_TEXT_PX, Settings, SettingsFile};
+pub use command::{Command, PanelId};
 pub use dialog::{FileDialog, FileFilter, RfdDialog};
-pub use panels::PanelId;
-pub use shared::{Command, Snapshot};
+pub use views::Snapshot;
 
 /// The one-line hint given when there is no display.
 pub const HEADLESS_HINT: &str =

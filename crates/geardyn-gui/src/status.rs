@@ -5,7 +5,10 @@ use egui::{RichText, Ui};
 
 use geardyn::analysis::Classification;
 
-use super::shared::{Command, Snapshot, buttons, run_color, value_unit};
+use crate::command::Command;
+use crate::plot::{run_color, value_unit};
+use crate::views::Snapshot;
+use crate::widgets::buttons;
 
 /// The status strip.
 #[derive(Default)]
@@ -36,7 +39,7 @@ pub fn status_text(run: &crate::worker::RunHistory, units: geardyn::model::UnitS
         parts.push(format!("mesh {}: {}", i + 1, regime.label()));
     }
     let scales = run.info.scales();
-    if let Some(i) = run.info.observable_index(&status.observable) {
+    if let Some(i) = run.info.observable_index(status.observable) {
         let (factor, unit) = value_unit(&scales, run.info.observables[i].quantity, units);
         let unit = if unit == "um" { "µm" } else { unit };
         parts.push(format!(

@@ -176,7 +176,7 @@ fn speed_sweep(c: &mut Criterion) {
     group.sample_size(10);
     for start in [Start::Equilibrium, Start::Continuation] {
         let spec = SweepSpec {
-            key: Key::named("paper_speed").expect("a key"),
+            key: Key::PAPER_SPEED,
             from: 0.5,
             to: 8.0,
             steps: 400,
@@ -193,7 +193,7 @@ fn speed_sweep(c: &mut Criterion) {
     }
     // The scalar parallel sweep the ensemble replaced: each value on its own through the
     // engine's Integration (what `sweep` did per value before), the values in parallel.
-    let key = Key::named("paper_speed").expect("a key");
+    let key = Key::PAPER_SPEED;
     let values: Vec<_> = (0..400)
         .map(|k| {
             scenario

@@ -32,8 +32,8 @@ fn regime_map(c: &mut Criterion) {
         steps: side,
     };
     let spec = MapSpec {
-        x: Key::named("paper_speed").expect("key"),
-        y: Key::named("backlash").expect("key"),
+        x: Key::PAPER_SPEED,
+        y: Key::BACKLASH,
         grid: Grid::new(
             axis("paper_speed", 2.0, 8.0),
             axis("backlash", 20e-6, 100e-6),

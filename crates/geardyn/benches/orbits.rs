@@ -12,7 +12,7 @@ use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 const POINTS: usize = 300;
 
 fn continuation(c: &mut Criterion) {
-    let speed = Key::named("speed").expect("the speed key");
+    let speed = Key::SPEED;
     let base = preset("jump-phenomenon")
         .and_then(|s| s.with_value(speed, 0.6))
         .expect("the preset");

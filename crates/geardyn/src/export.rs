@@ -283,19 +283,15 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         .zip(&report.amplitudes)
         .map(|(o, s)| {
             let factor = scales.unit(o.quantity.dimension(), units).0;
-            (o.key.clone(), serde_json::json!(s.peak_to_peak() * factor))
+            (
+                o.key.to_string(),
+                serde_json::json!(s.peak_to_peak() * factor),
+            )
         })
         .collect();
     let dimension = report.observables[report.observable].quantity.dimension();
     let lambda = outcome.lyapunov_per_period();
-    let dte_rms = report
-        .observables
-        .iter()
-        .position(|o| o.key == "delta1")
-        .and_then(|k| report.amplitudes.get(k))
-        .map_or(f64::NAN, |s| {
-            s.rms_fluctuation() * scales.unit(Dimension::Length, units).0
-        });
+    let dte_rms = outcome.dte.rms_fluctuation() * scales.unit(Dimension::Length, units).0;
     Summary {
         classification: outcome.classification.name().to_string(),
         period: outcome.classification.period(),
@@ -330,7 +326,7 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
                 amplitude: p.amplitude * scales.unit(dimension, units).0,
             })
             .collect(),
-        observable: report.observables[report.observable].key.clone(),
+        observable: report.observables[report.observable].key.to_string(),
         units,
         model: c.model.describe(),
         speed: c.speed,

@@ -90,6 +90,14 @@ pub enum Shape {
     List,
     /// Free text.
     Text,
+    /// The name of something the scenario has (a key, a state coordinate), written as text
+    /// and read back as the thing, or refused.
+    Name {
+        /// What it names, as a phrase: "a real-valued key, e.g. speed".
+        what: &'static str,
+        /// A name it takes.
+        example: &'static str,
+    },
 }
 
 /// An interval of allowed values.

@@ -230,7 +230,7 @@ mod tests {
             let base = crate::scenario::preset(name)
                 .and_then(|s| s.with_assignments(&["transient_periods=30", "record_periods=12"]))
                 .expect("preset");
-            let key = Key::named("speed").expect("key");
+            let key = Key::SPEED;
             let spec = SweepSpec {
                 key,
                 from: 0.5,

@@ -9,8 +9,8 @@ use geardyn::lessons::Lesson;
 
 use super::super::lesson::LessonState;
 use super::super::panels::PanelId;
-use super::super::shared::Command;
 use super::App;
+use crate::command::Command;
 
 impl App {
     /// Restarts the live run with the current scenario.
@@ -43,7 +43,8 @@ impl App {
     pub fn apply(&mut self, ctx: &egui::Context, command: Command) {
         match command {
             Command::Nothing => {}
-            Command::Set { label, changes } => match self.scenario.with(&changes) {
+            Command::Set { label, changes } => match self.scenario.with_observable_fitted(&changes)
+            {
                 Ok(s) => self.set_scenario(s, None),
                 Err(e) => self.note(format!("{label}: {e}"), true),
             },
@@ -172,20 +173,17 @@ impl App {
     /// Starts a sweep of the scenario with the bifurcation panel's transient and record.
     fn compute_sweep(&mut self, spec: geardyn::sweep::SweepSpec) {
         let settings = &self.panels.bifurcation.settings;
-        let lengths = [
-            ("transient_periods", settings.transient),
-            ("record_periods", settings.record),
-        ];
-        let changes: Result<Vec<(Key, Value)>, _> = lengths
-            .into_iter()
-            .map(|(name, periods)| Key::named(name).map(|k| (k, Value::Integer(periods.into()))))
-            .collect();
-        let base = changes.and_then(|changes| self.scenario.with(&changes));
+        let changes = [
+            (Key::TRANSIENT_PERIODS, settings.transient),
+            (Key::RECORD_PERIODS, settings.record),
+        ]
+        .map(|(key, periods)| (key, Value::Integer(periods.into())));
+        let base = self.scenario.with(&changes);
         let sweep = &mut self.live.sweep;
         match base {
             Ok(base) => {
                 sweep.state.start(spec.key);
-                sweep.observable.clone_from(&base.run.observable);
+                sweep.observable = Some(base.run.observable);
                 let _ = self.worker.study(&base, Study::Sweep(spec));
             }
             Err(e) => sweep.state.error = Some(e.to_string()),

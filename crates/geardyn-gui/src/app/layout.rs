@@ -3,8 +3,8 @@
 
 use super::super::lesson::LessonState;
 use super::super::panels::Arrangement;
-use super::super::shared::Command;
 use super::{App, snapshot, toolbar};
+use crate::command::Command;
 
 impl App {
     /// Draws every panel and returns their commands.

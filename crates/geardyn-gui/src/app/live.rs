@@ -8,15 +8,15 @@ use geardyn::analysis::Spectrum;
 use geardyn::scenario::Scenario;
 
 use super::super::panels::spectrum::SPECTRUM_SAMPLES;
-use super::super::shared::{BranchesView, MapView, StudyState, SweepView};
 use super::{App, DRAIN_BUDGET};
+use crate::views::{BranchesView, MapView, StudyState, SweepView};
 
 /// How often the live spectra are recomputed.
 const SPECTRUM_INTERVAL: std::time::Duration = std::time::Duration::from_millis(250);
 
 /// The streamed state.
 #[derive(Default)]
-pub struct Live {
+pub struct Streamed {
     /// Live runs of the current generation.
     pub runs: Vec<RunHistory>,
     /// Their spectra of the analysed observable (aligned with `runs`).
@@ -35,7 +35,7 @@ pub struct Live {
     pub map: MapView,
 }
 
-impl Live {
+impl Streamed {
     /// How the study of `kind` stands.
     pub fn study(&mut self, kind: StudyKind) -> &mut StudyState {
         match kind {
@@ -61,7 +61,7 @@ impl Live {
         }
         self.spectra_at = Some(Instant::now());
         self.data_changed = false;
-        let key = &scenario.run.observable;
+        let key = scenario.run.observable;
         self.spectra = self
             .runs
             .iter()

@@ -25,12 +25,13 @@ use super::help::Help;
 use super::lesson::LessonState;
 use super::panels::{PanelId, Panels};
 use super::perf::Perf;
-use super::shared::{BranchesView, Command, Message, Snapshot, SweepView};
+use crate::command::Command;
+use crate::views::{BranchesView, Message, Snapshot, SweepView};
 
 use super::status::StatusStrip;
 use super::teaching::Teaching;
 
-pub use live::Live;
+pub use live::Streamed;
 pub use screenshot::save_png;
 pub use settings::{Settings, SettingsFile};
 pub use toolbar::SHORTCUTS;
@@ -125,7 +126,7 @@ pub struct App {
     scenario: Scenario,
     worker: Worker,
     /// What the worker has streamed.
-    live: Live,
+    live: Streamed,
     messages: Vec<Message>,
     dialog: Box<dyn FileDialog>,
     export_folder: Option<PathBuf>,
@@ -195,7 +196,7 @@ impl App {
             settings_file: options.settings_file.filter(|_| screenshot_mode.is_none()),
             scenario,
             worker,
-            live: Live::default(),
+            live: Streamed::default(),
             messages,
             dialog: options.dialog,
             export_folder: options.export_folder,
@@ -225,7 +226,7 @@ impl App {
                     app.apply(ctx, command);
                 }
                 // The map of the scenario's plane, when it has one.
-                if !app.scenario.run.plane_x.is_empty() {
+                if app.scenario.run.plane_x.is_some() {
                     app.panels.map.settings.adopt(&app.scenario);
                     if let Ok((study, lengths)) = app.panels.map.settings.study(&app.scenario) {
                         app.apply(ctx, Command::ComputeMap { study, lengths });
@@ -286,7 +287,7 @@ impl App {
 
     /// The regime map or basin picture.
     #[must_use]
-    pub fn map(&self) -> &super::shared::MapView {
+    pub fn map(&self) -> &super::views::MapView {
         &self.live.map
     }
 
@@ -370,7 +371,7 @@ impl App {
 fn snapshot<'a>(
     settings: &'a Settings,
     scenario: &'a Scenario,
-    live: &'a Live,
+    live: &'a Streamed,
     messages: &'a [Message],
     generation: u64,
 ) -> Snapshot<'a> {

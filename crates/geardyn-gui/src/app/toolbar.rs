@@ -3,8 +3,8 @@
 use geardyn::model::{Coefficients, UnitSystem};
 use geardyn::scenario::Scenario;
 
-use super::super::shared::Command;
 use super::Settings;
+use crate::command::Command;
 
 /// A keyboard shortcut: its keys, how the help names them, what it does, and its command in
 /// the current settings (`None`: nothing to do now).

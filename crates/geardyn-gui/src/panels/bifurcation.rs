@@ -8,10 +8,11 @@
 use egui::Ui;
 use egui_plot::{PlotPoint, VLine};
 
+use crate::command::Command;
+use crate::plot::{Survey, axis_label, run_color, value_unit};
 use crate::raster::{RasterTextures, Style};
-use crate::shared::{
-    Command, Snapshot, StudyState, Survey, axis_label, choice_combo, run_color, value_unit,
-};
+use crate::views::{Snapshot, StudyState};
+use crate::widgets::choice_combo;
 use crate::worker::StudyKind;
 use geardyn::export;
 use geardyn::model::observables::Dimension;
@@ -65,7 +66,7 @@ impl SweepSettings {
     #[must_use]
     pub fn spec(&self) -> Option<SweepSpec> {
         Some(SweepSpec {
-            key: Key::named("speed").ok()?,
+            key: Key::SPEED,
             from: self.from,
             to: self.to,
             steps: self.steps,
@@ -79,7 +80,7 @@ impl SweepSettings {
     #[must_use]
     pub fn continuation(&self, samples: u32) -> Option<ContinuationSpec> {
         Some(ContinuationSpec {
-            key: Key::named("speed").ok()?,
+            key: Key::SPEED,
             from: self.from,
             to: self.to,
             max_points: 300,
@@ -135,10 +136,6 @@ impl Panel for Bifurcation {
         PanelId::Bifurcation
     }
 
-    fn title(&self) -> &'static str {
-        "Bifurcation diagram"
-    }
-
     /// The view shown: the sweep, or the continued branches (`geardyn continue`'s CSV).
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
         let Some(first) = snap.runs.first() else {
@@ -157,17 +154,20 @@ impl Panel for Bifurcation {
             )];
         }
         let sweep = snap.sweep;
-        let (Some(key), Some(index)) = (
+        let (Some(key), Some(observable)) = (
             sweep.state.key.filter(|_| !sweep.points.is_empty()),
-            info.observable_index(&sweep.observable),
+            sweep.observable,
         ) else {
+            return Vec::new();
+        };
+        let Some(index) = info.observable_index(observable) else {
             return Vec::new();
         };
         let unit = value_unit(&scales, info.observables[index].quantity, snap.units);
         let length = scales.unit(Dimension::Length, snap.units);
         vec![(
             String::new(),
-            export::sweep_csv(key.name(), &sweep.observable, &sweep.points, unit, length),
+            export::sweep_csv(key.name(), observable.word(), &sweep.points, unit, length),
         )]
     }
 
@@ -361,11 +361,10 @@ impl Bifurcation {
             textures,
             ..
         } = self;
-        let observable = if snap.sweep.observable.is_empty() {
-            &snap.scenario.run.observable
-        } else {
-            &snap.sweep.observable
-        };
+        let observable = snap
+            .sweep
+            .observable
+            .unwrap_or(snap.scenario.run.observable);
         let (factor, unit) = snap
             .runs
             .first()
@@ -413,14 +412,14 @@ impl Bifurcation {
         let survey = Survey::of(ui, plot_id(), &entries, points.iter().flatten().copied());
         // The plot's height less its x axis (tick labels and axis label).
         let height = ui.available_height() - 3.0 * ui.text_style_height(&egui::TextStyle::Body);
-        let y_label = crate::shared::fitting_label(
+        let y_label = crate::plot::fitting_label(
             ui,
             format!("{} at strobes", axis_label(observable, unit)),
             axis_label(observable, unit),
             height,
         );
-        let plot = crate::shared::labelled_plot("bifurcation", "Ω = ω_h1 / ω_n", y_label);
-        let response = crate::shared::with_legend(plot, ui.ctx(), &survey)
+        let plot = crate::plot::labelled_plot("bifurcation", "Ω = ω_h1 / ω_n", y_label);
+        let response = crate::plot::with_legend(plot, ui.ctx(), &survey)
             .id(plot_id())
             // Before the first sweep the axis shows the range it will cover.
             .include_x(settings.from)
@@ -449,10 +448,10 @@ impl Bifurcation {
         response
             .response
             .on_hover_text("Click to run the live view at that speed");
-        match (response.inner, Key::named("speed")) {
-            (Some(point), Ok(speed)) if point.x > 0.0 => Command::Set {
+        match response.inner {
+            Some(point) if point.x > 0.0 => Command::Set {
                 label: "Speed Ω",
-                changes: vec![(speed, Value::Real(point.x))],
+                changes: vec![(Key::SPEED, Value::Real(point.x))],
             },
             _ => Command::Nothing,
         }

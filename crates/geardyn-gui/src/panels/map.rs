@@ -8,11 +8,13 @@ use egui::{Color32, ColorImage, TextureHandle, TextureOptions, Ui};
 use egui_plot::{PlotImage, PlotPoint};
 use serde::{Deserialize, Serialize};
 
-use crate::shared::{Command, MapView, Snapshot, choice_combo};
+use crate::command::Command;
+use crate::views::{MapView, Snapshot};
+use crate::widgets::choice_combo;
 use crate::worker::{MapStudy, StudyKind};
 use geardyn::maps::{self, Axis, BasinSpec, Colouring, Grid, Label, Legend, MapSpec, Rgb, Table};
 use geardyn::model::{Coefficients, build};
-use geardyn::scenario::{Key, Scenario};
+use geardyn::scenario::{Key, PlaneAxis, Scenario};
 use geardyn::schema::{Shape, Value, short_number};
 use geardyn::sweep::Start;
 
@@ -130,14 +132,13 @@ impl MapSettings {
         };
         let grid = Grid::new(axes[0].axis(), axes[1].axis()).map_err(|e| e.to_string())?;
         let lengths = [
-            ("transient_periods", self.transient),
-            ("record_periods", self.record),
-            ("lyapunov_periods", self.lyapunov),
+            (Key::TRANSIENT_PERIODS, self.transient),
+            (Key::RECORD_PERIODS, self.record),
+            (Key::LYAPUNOV_PERIODS, self.lyapunov),
         ]
         .into_iter()
-        .map(|(name, n)| Key::named(name).map(|k| (k, Value::Integer(n.into()))))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
+        .map(|(key, n)| (key, Value::Integer(n.into())))
+        .collect();
         let study = match self.kind {
             MapKind::Regime => {
                 let spec = MapSpec {
@@ -168,20 +169,21 @@ impl MapSettings {
         ) else {
             return;
         };
-        let states = maps::state_names(scenario);
-        let kind = if states.contains(&run.plane_x) && states.contains(&run.plane_y) {
-            MapKind::Basins
-        } else if Key::named(&run.plane_x).is_ok() && Key::named(&run.plane_y).is_ok() {
-            MapKind::Regime
-        } else {
-            return;
+        // The scenario checked its plane whole: two keys or two of its state coordinates.
+        self.kind = match (run.plane_x, run.plane_y) {
+            (Some(PlaneAxis::State(_)), Some(PlaneAxis::State(_))) => MapKind::Basins,
+            (Some(PlaneAxis::Key(_)), Some(PlaneAxis::Key(_))) => MapKind::Regime,
+            _ => return,
         };
-        self.kind = kind;
+        let names = (
+            run.plane_x.map_or("", PlaneAxis::name),
+            run.plane_y.map_or("", PlaneAxis::name),
+        );
         let axes = self.axes();
         let steps = (axes[0].steps, axes[1].steps);
         *axes = [
-            AxisSettings::new(&run.plane_x, x_from, x_to, steps.0),
-            AxisSettings::new(&run.plane_y, y_from, y_to, steps.1),
+            AxisSettings::new(names.0, x_from, x_to, steps.0),
+            AxisSettings::new(names.1, y_from, y_to, steps.1),
         ];
     }
 }
@@ -227,10 +229,6 @@ impl MapPanel {
 impl Panel for MapPanel {
     fn id(&self) -> PanelId {
         PanelId::Map
-    }
-
-    fn title(&self) -> &'static str {
-        "Regime map / basins"
     }
 
     /// The cells done so far: `geardyn map`'s or `geardyn basins`' CSV.
@@ -375,40 +373,37 @@ impl MapPanel {
                     format!("{name} [{unit}]")
                 }
             };
-            let response = crate::shared::labelled_plot(
-                "map",
-                label(&grid.x.name, ux),
-                label(&grid.y.name, uy),
-            )
-            .legend(crate::shared::legend())
-            .id(plot_id())
-            .width(plot_width.max(50.0))
-            .height(height.max(50.0))
-            .include_x(x_range.0 * fx)
-            .include_x(x_range.1 * fx)
-            .include_y(y_range.0 * fy)
-            .include_y(y_range.1 * fy)
-            .show(ui, |plot_ui| {
-                plot_ui.image(
-                    PlotImage::new(
-                        "",
-                        texture,
-                        PlotPoint::new(
-                            (x_range.0 + x_range.1) / 2.0 * fx,
-                            (y_range.0 + y_range.1) / 2.0 * fy,
-                        ),
-                        egui::vec2(
-                            ((x_range.1 - x_range.0) * fx) as f32,
-                            ((y_range.1 - y_range.0) * fy) as f32,
-                        ),
-                    )
-                    .uv(uv),
-                );
-                let cell = plot_ui
-                    .pointer_coordinate()
-                    .and_then(|p| cell_at(&grid, p.x / fx, p.y / fy));
-                (cell, plot_ui.response().clicked())
-            });
+            let response =
+                crate::plot::labelled_plot("map", label(&grid.x.name, ux), label(&grid.y.name, uy))
+                    .legend(crate::plot::legend())
+                    .id(plot_id())
+                    .width(plot_width.max(50.0))
+                    .height(height.max(50.0))
+                    .include_x(x_range.0 * fx)
+                    .include_x(x_range.1 * fx)
+                    .include_y(y_range.0 * fy)
+                    .include_y(y_range.1 * fy)
+                    .show(ui, |plot_ui| {
+                        plot_ui.image(
+                            PlotImage::new(
+                                "",
+                                texture,
+                                PlotPoint::new(
+                                    (x_range.0 + x_range.1) / 2.0 * fx,
+                                    (y_range.0 + y_range.1) / 2.0 * fy,
+                                ),
+                                egui::vec2(
+                                    ((x_range.1 - x_range.0) * fx) as f32,
+                                    ((y_range.1 - y_range.0) * fy) as f32,
+                                ),
+                            )
+                            .uv(uv),
+                        );
+                        let cell = plot_ui
+                            .pointer_coordinate()
+                            .and_then(|p| cell_at(&grid, p.x / fx, p.y / fy));
+                        (cell, plot_ui.response().clicked())
+                    });
             let (hovered, clicked) = response.inner;
             if let Some(index) = hovered {
                 let lines = describe(map, study, index, (fx, ux), (fy, uy));

@@ -14,7 +14,9 @@ pub mod time_history;
 use egui::Ui;
 use serde::{Deserialize, Serialize};
 
-use super::shared::{Command, Snapshot};
+use crate::command::Command;
+pub use crate::command::PanelId;
+use crate::views::Snapshot;
 
 pub use bifurcation::Bifurcation;
 pub use map::MapPanel;
@@ -22,33 +24,6 @@ pub use phase::Phase;
 pub use poincare::Poincare;
 pub use spectrum::SpectrumPanel;
 pub use time_history::TimeHistory;
-
-geardyn::choice! {
-    /// The plot panels (the word is the file-name stem of their exports).
-    pub enum PanelId {
-        /// Time history.
-        #[default]
-        TimeHistory = "history" / "Time history",
-        /// Phase portrait.
-        Phase = "phase" / "Phase portrait",
-        /// Poincaré map.
-        Poincare = "poincare" / "Poincaré map",
-        /// Amplitude spectrum.
-        Spectrum = "spectrum" / "Spectrum (FFT)",
-        /// Bifurcation diagram.
-        Bifurcation = "bifurcation" / "Bifurcation diagram",
-        /// Regime map or basins of attraction.
-        Map = "map" / "Regime map / basins",
-    }
-}
-
-impl PanelId {
-    /// A file-name stem.
-    #[must_use]
-    pub fn stem(self) -> &'static str {
-        geardyn::schema::Choice::word(self)
-    }
-}
 
 /// One CSV file of what a panel shows: the file name's suffix (a run's label, or empty for
 /// the first file) and its bytes.
@@ -58,8 +33,10 @@ pub type CsvFile = (String, Vec<u8>);
 pub trait Panel {
     /// Which panel.
     fn id(&self) -> PanelId;
-    /// The title in its header.
-    fn title(&self) -> &'static str;
+    /// The title in its header: its id's label.
+    fn title(&self) -> &'static str {
+        geardyn::schema::Choice::label(self.id())
+    }
     /// Draws the body (below the header the layout draws).
     fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command;
     /// What it shows as CSV, one file per run (empty: nothing to export yet).

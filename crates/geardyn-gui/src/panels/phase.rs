@@ -4,8 +4,10 @@ use egui::Ui;
 use egui_plot::PlotPoint;
 use serde::{Deserialize, Serialize};
 
+use crate::command::Command;
+use crate::plot::{PhaseAxes, data_per_pixel, per_run};
 use crate::raster::{RasterTextures, Style};
-use crate::shared::{Command, PhaseAxes, Snapshot, data_per_pixel, per_run};
+use crate::views::Snapshot;
 use crate::worker::RunHistory;
 use geardyn::analysis::decimate::simplify_polyline;
 use geardyn::export::{self, Columns};
@@ -64,10 +66,6 @@ impl Panel for Phase {
         PanelId::Phase
     }
 
-    fn title(&self) -> &'static str {
-        "Phase portrait"
-    }
-
     /// τ (or t) and the two phase-plane observables over the periods shown.
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
         let Some(axes) = PhaseAxes::of(snap) else {
@@ -76,10 +74,7 @@ impl Panel for Phase {
         per_run_files(snap, |k| {
             let run = &snap.runs[k];
             let (xi, yi) = axes.indices(run)?;
-            let observables = [
-                run.info.observables[xi].clone(),
-                run.info.observables[yi].clone(),
-            ];
+            let observables = [run.info.observables[xi], run.info.observables[yi]];
             let columns = Columns {
                 observables: &observables,
                 scales: run.info.scales(),

@@ -3,8 +3,10 @@
 use egui::Ui;
 use egui_plot::PlotPoint;
 
+use crate::command::Command;
+use crate::plot::{PhaseAxes, per_run};
 use crate::raster::{RasterTextures, Style};
-use crate::shared::{Command, PhaseAxes, Snapshot, per_run};
+use crate::views::Snapshot;
 use crate::worker::{Ring, RunHistory};
 use geardyn::analysis::Strobe;
 use geardyn::export;
@@ -62,10 +64,6 @@ impl Cloud {
 impl Panel for Poincare {
     fn id(&self) -> PanelId {
         PanelId::Poincare
-    }
-
-    fn title(&self) -> &'static str {
-        "Poincaré map"
     }
 
     /// Every observable at each kept strobe (the engine's `poincare.csv` of each run).

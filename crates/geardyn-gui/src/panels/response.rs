@@ -9,7 +9,9 @@ use egui_plot::{
     Line, LineStyle, MarkerShape, PlotPoint, PlotPoints, PlotTransform, Points, VLine,
 };
 
-use crate::shared::{Command, Snapshot, run_color};
+use crate::command::Command;
+use crate::plot::run_color;
+use crate::views::Snapshot;
 use geardyn::model::observables::Dimension;
 use geardyn::orbits::{BranchPoint, Special};
 use geardyn::schema::Value;
@@ -149,12 +151,12 @@ impl Response {
             picks,
             ..
         } = self;
-        let response = crate::shared::labelled_plot(
+        let response = crate::plot::labelled_plot(
             "frequency_response",
             "Ω = ω_h1 / ω_n",
             format!("δ1 {measure} [{unit}]"),
         )
-        .legend(crate::shared::legend())
+        .legend(crate::plot::legend())
         .id(plot_id())
         .include_x(settings.from)
         .include_x(settings.to)

@@ -5,7 +5,9 @@ use egui::Ui;
 use egui_plot::{PlotPoint, VLine};
 use serde::{Deserialize, Serialize};
 
-use crate::shared::{Command, Snapshot, Survey, axis_label, value_unit};
+use crate::command::Command;
+use crate::plot::{Survey, axis_label, value_unit};
+use crate::views::Snapshot;
 use geardyn::export;
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
@@ -59,15 +61,11 @@ impl Panel for SpectrumPanel {
         PanelId::Spectrum
     }
 
-    fn title(&self) -> &'static str {
-        "Spectrum (FFT)"
-    }
-
     /// The live spectrum of the observable (the engine's `spectrum.csv` of each run).
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
         per_run_files(snap, |k| {
             let (run, spectrum) = (&snap.runs[k], snap.spectra.get(k)?);
-            let observable = run.info.observable_index(&snap.scenario.run.observable)?;
+            let observable = run.info.observable_index(snap.scenario.run.observable)?;
             let columns = run.info.columns(snap.units);
             let speed = run.info.coefficients.speed;
             (!spectrum.frequency.is_empty())
@@ -97,7 +95,7 @@ impl Panel for SpectrumPanel {
         let Some(first) = snap.runs.first() else {
             return command;
         };
-        let key = &snap.scenario.run.observable;
+        let key = snap.scenario.run.observable;
         let scales = first.info.scales();
         let speed = first.info.coefficients.speed;
         let (frequency_factor, frequency_label) = match snap.units {
@@ -146,16 +144,16 @@ impl Panel for SpectrumPanel {
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
         let id = egui::Id::unique("spectrum");
-        let plot = crate::shared::labelled_plot("spectrum", frequency_label, y_label).id(id);
+        let plot = crate::plot::labelled_plot("spectrum", frequency_label, y_label).id(id);
         // Its legend names the mesh lines (and the runs, if more than one), where it fits
         // (not in a narrow cell), in the corner where it covers the least of the spectrum.
         let mut entries = vec![MESH_1.to_string()];
         if coupled || snap.overlay {
             entries.push(MESH_2.to_string());
         }
-        entries.extend(crate::shared::run_entries(snap.runs));
+        entries.extend(crate::plot::run_entries(snap.runs));
         let survey = Survey::of(ui, id, &entries, lines.iter().flatten().copied());
-        let plot = crate::shared::with_legend(plot, ui.ctx(), &survey);
+        let plot = crate::plot::with_legend(plot, ui.ctx(), &survey);
         plot.show(ui, |plot_ui| {
             plot_ui.vline(
                 VLine::new(MESH_1, speed * frequency_factor)
@@ -169,7 +167,7 @@ impl Panel for SpectrumPanel {
                         .width(0.8),
                 );
             }
-            crate::shared::run_lines(plot_ui, lines, snap.runs, width);
+            crate::plot::run_lines(plot_ui, lines, snap.runs, width);
         });
         command
     }

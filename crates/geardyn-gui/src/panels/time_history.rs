@@ -7,9 +7,9 @@ use serde::{Deserialize, Serialize};
 use geardyn::export;
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
-use crate::shared::{
-    Command, Snapshot, Survey, Trace, axis_label, decimated_trace, time_axis, value_unit,
-};
+use crate::command::Command;
+use crate::plot::{Survey, Trace, axis_label, decimated_trace, time_axis, value_unit};
+use crate::views::Snapshot;
 
 /// What the time-history panel shows (kept between launches).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -60,10 +60,6 @@ impl Panel for TimeHistory {
         PanelId::TimeHistory
     }
 
-    fn title(&self) -> &'static str {
-        "Time history"
-    }
-
     /// Every observable of every kept sample (the engine's `history.csv` of each run).
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
         per_run_files(snap, |k| {
@@ -86,7 +82,7 @@ impl Panel for TimeHistory {
             drawn,
         } = self;
         let command = Command::Nothing;
-        let key = &snap.scenario.run.observable;
+        let key = snap.scenario.run.observable;
         ui.horizontal(|ui| {
             ui.checkbox(whole_buffer, "Whole buffer")
                 .on_hover_text("Show every kept sample (up to 2^18 per run), decimated per pixel");
@@ -155,21 +151,19 @@ impl Panel for TimeHistory {
             .observable_index(key)
             .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).0);
         let id = egui::Id::unique("time_history");
-        let entries = crate::shared::run_entries(snap.runs);
+        let entries = crate::plot::run_entries(snap.runs);
         let survey = Survey::of(ui, id, &entries, traces.iter().flat_map(Trace::points));
-        let plot = crate::shared::labelled_plot("time_history", time_label, axis_label(key, unit))
+        let plot = crate::plot::labelled_plot("time_history", time_label, axis_label(key, unit))
             .id(id)
             .auto_bounds([following, true]);
-        let plot = crate::shared::with_legend(plot, ui.ctx(), &survey);
-        let response = crate::shared::with_range_floor(plot, &survey, [None, value_scale]).show(
-            ui,
-            |plot_ui| {
+        let plot = crate::plot::with_legend(plot, ui.ctx(), &survey);
+        let response =
+            crate::plot::with_range_floor(plot, &survey, [None, value_scale]).show(ui, |plot_ui| {
                 if following && newest.is_finite() {
                     plot_ui.set_plot_bounds_x(range.0 * time_factor..=range.1 * time_factor);
                 }
-                crate::shared::run_traces(plot_ui, traces, snap.runs, width);
-            },
-        );
+                crate::plot::run_traces(plot_ui, traces, snap.runs, width);
+            });
         let bounds = response.transform.bounds();
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));
         command

@@ -22,7 +22,7 @@ use geardyn::analysis::{
 };
 use geardyn::export::StrobeSample;
 use geardyn::model::observables::{Quantity, Scales};
-use geardyn::model::{Coefficients, Observable};
+use geardyn::model::{Coefficients, Observable, ObservableName};
 use geardyn::scenario::Scenario;
 use geardyn::simulation::{Chunk, Outcome, Session, Stage};
 
@@ -253,14 +253,14 @@ impl RunInfo {
 
     /// Index of the observable called `key`.
     #[must_use]
-    pub fn observable_index(&self, key: &str) -> Option<usize> {
+    pub fn observable_index(&self, key: ObservableName) -> Option<usize> {
         self.observables.iter().position(|o| o.key == key)
     }
 
     /// The phase-portrait pair of the observable `key`: itself and its time derivative, or
     /// δ1 and δ1' when it has none among the observables.
     #[must_use]
-    pub fn phase_pair(&self, key: &str) -> Option<(usize, usize)> {
+    pub fn phase_pair(&self, key: ObservableName) -> Option<(usize, usize)> {
         let find = |q: Quantity| self.observables.iter().position(|o| o.quantity == q);
         let primary = self.observable_index(key)?;
         if let Some(derivative) = self.observables[primary].quantity.derivative()
@@ -278,7 +278,7 @@ impl RunInfo {
     /// phase pair (phase portrait). A change of observable restarts the run, so they are fixed.
     #[must_use]
     pub fn shown_columns(&self) -> Vec<usize> {
-        let key = &self.scenario.run.observable;
+        let key = self.scenario.run.observable;
         let pair = self.phase_pair(key);
         let mut shown: Vec<usize> = self
             .observable_index(key)
@@ -307,7 +307,7 @@ pub struct Status {
     /// Peak-to-peak of the analysed observable over the recorded window (dimensionless).
     pub amplitude: f64,
     /// Key of the analysed observable.
-    pub observable: String,
+    pub observable: ObservableName,
     /// Wall time from the start of the run to its status.
     pub elapsed: Duration,
     /// Warnings of the run (coarse steps, …).
@@ -324,7 +324,7 @@ impl Status {
         info: &RunInfo,
         elapsed: Duration,
     ) -> Self {
-        let observable = &info.scenario.run.observable;
+        let observable = info.scenario.run.observable;
         let amplitude = info
             .observable_index(observable)
             .and_then(|i| amplitudes.get(i))
@@ -335,7 +335,7 @@ impl Status {
             strobe_meshes: (info.strobe_period / info.mesh_period()).round() as u32,
             contact: outcome.contact.iter().map(|c| c.regime).collect(),
             amplitude,
-            observable: observable.clone(),
+            observable,
             elapsed,
             warnings: info.warnings.clone(),
         }
@@ -566,7 +566,7 @@ mod tests {
     fn only_the_shown_columns_are_copied_and_every_column_exports_aligned() {
         let history = streamed(50, 40);
         let shown = history.info.shown_columns();
-        let key = &history.info.scenario.run.observable;
+        let key = history.info.scenario.run.observable;
         let (x, v) = history.info.phase_pair(key).expect("pair");
         assert!(shown.contains(&x) && shown.contains(&v));
         assert!(shown.contains(&history.info.observable_index(key).expect("observable")));

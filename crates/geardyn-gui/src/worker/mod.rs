@@ -207,7 +207,7 @@ impl Worker {
         };
         let thread = std::thread::Builder::new()
             .name("geardyn-worker".into())
-            .spawn(move || Live::new(outbox).serve(&command_rx))
+            .spawn(move || WorkerThread::new(outbox).serve(&command_rx))
             .ok();
         Self {
             commands,
@@ -349,7 +349,7 @@ struct Stream {
 }
 
 /// The worker thread's state.
-struct Live {
+struct WorkerThread {
     outbox: Outbox,
     generation: u64,
     streams: Vec<Stream>,
@@ -367,7 +367,7 @@ const BACKLOG_WAIT: Duration = Duration::from_millis(2);
 /// Default pace: mesh periods per second of wall time.
 pub const DEFAULT_PACE: f64 = 5000.0;
 
-impl Live {
+impl WorkerThread {
     fn new(outbox: Outbox) -> Self {
         Self {
             outbox,
@@ -508,6 +508,8 @@ impl Live {
         coupled.params.coupled = true;
         let mut uncoupled = scenario.clone();
         uncoupled.params.coupled = false;
+        // The uncoupled model has no pair-2 observables: pair 1's instead.
+        uncoupled.run.observable = uncoupled.run.observable.on_pair1();
         vec![
             ("coupled".to_string(), coupled),
             ("uncoupled".to_string(), uncoupled),
@@ -519,14 +521,10 @@ impl Live {
         let previous = std::mem::take(&mut self.streams);
         let mut note = None;
         let mut streams = Vec::new();
-        for (k, (label, mut scenario)) in Self::scenarios_of(scenario, overlay)
+        for (k, (label, scenario)) in Self::scenarios_of(scenario, overlay)
             .into_iter()
             .enumerate()
         {
-            // The uncoupled model has no pair-2 observables: fall back to δ1.
-            if !scenario.params.coupled && scenario.run.observable.ends_with('2') {
-                scenario.run.observable = "delta1".to_string();
-            }
             let resumed = match (&from, previous.get(k)) {
                 (StartFrom::State(state), _) if k == 0 => {
                     match Session::resume(&scenario, state, 0) {

@@ -204,7 +204,7 @@ mod tests {
         let base = crate::scenario::preset(name)
             .and_then(|s| s.with_assignments(lengths))
             .expect("preset");
-        let key = Key::named("speed").expect("key");
+        let key = Key::SPEED;
         speeds
             .iter()
             .map(|&v| base.with_value(key, v).expect("speed"))

@@ -101,7 +101,7 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
         let Some(first) = systems.first() else {
             return Ok(None);
         };
-        let observable = observable_index(&first.observables(), &scenarios[0].run.observable)?;
+        let observable = observable_index(&first.observables(), scenarios[0].run.observable)?;
         let Some((ensemble, strobe)) = lock_step(&systems, scenarios, states, index) else {
             return Ok(None);
         };

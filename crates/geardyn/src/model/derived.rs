@@ -153,6 +153,40 @@ pub struct ModelKind {
 }
 
 impl ModelKind {
+    /// The shape `p` selects.
+    #[must_use]
+    pub fn of(p: &super::Params) -> Self {
+        Self {
+            coupled: p.coupled,
+            form: p.coupling_form,
+            supports: p.supports,
+        }
+    }
+
+    /// The coordinates of this shape (docs/model.md §3): y1p and y1g on elastic supports, z1,
+    /// and z2 when coupled.
+    #[must_use]
+    pub fn coordinates(&self) -> &'static [&'static str] {
+        match (self.coupled, self.supports) {
+            (false, Supports::Elastic) => &["y1p", "y1g", "z1"],
+            (false, Supports::Rigid) => &["z1"],
+            (true, Supports::Elastic) => &["y1p", "y1g", "z1", "z2"],
+            (true, Supports::Rigid) => &["z1", "z2"],
+        }
+    }
+
+    /// Its meshes: 2 coupled, 1 uncoupled.
+    #[must_use]
+    pub fn meshes(&self) -> usize {
+        if self.coupled { 2 } else { 1 }
+    }
+
+    /// Its observables, in [`super::Model::observables`] order.
+    #[must_use]
+    pub fn observables(&self) -> Vec<super::Observable> {
+        super::observables::observables_of(self.coordinates(), self.meshes())
+    }
+
     /// A short human-readable name, e.g. "coupled (Lagrange), elastic supports".
     #[must_use]
     pub fn describe(&self) -> String {
@@ -201,11 +235,7 @@ impl Coefficients {
                 p.series_terms,
             )
         });
-        let model = ModelKind {
-            coupled: p.coupled,
-            form: p.coupling_form,
-            supports: p.supports,
-        };
+        let model = ModelKind::of(p);
         let [mt1p, _, mt2p, _] = g.torsional_mass;
         let r1g = g.radius(Gear::G1);
         let ma = mt1p / me;
@@ -259,12 +289,13 @@ impl Coefficients {
         );
         let mut meshes = vec![pair1.clone()];
         if p.coupled {
+            let pair2 = p.pair2();
             let own = mesh(
-                p.pair2_mesh_stiffness.unwrap_or(p.mesh_stiffness),
-                p.pair2_stiffness_amplitude.unwrap_or(p.stiffness_amplitude),
-                p.pair2_mesh_damping.unwrap_or(p.mesh_damping),
-                p.pair2_backlash.unwrap_or(p.backlash),
-                p.pair2_transmission_error.unwrap_or(p.transmission_error),
+                pair2.mesh_stiffness,
+                pair2.stiffness_amplitude,
+                pair2.mesh_damping,
+                pair2.backlash,
+                pair2.transmission_error,
                 rho * speed,
             );
             meshes.push(match p.coupling_form {

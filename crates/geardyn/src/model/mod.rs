@@ -12,8 +12,8 @@ pub mod params;
 pub mod train;
 
 pub use derived::{Coefficients, Geometry, MeshCoefficients, ModelKind};
-pub use observables::{Observable, Quantity, UnitSystem};
-pub use params::{CouplingForm, Params, Supports};
+pub use observables::{Observable, ObservableName, Quantity, UnitSystem};
+pub use params::{CouplingForm, Pair2, Params, Supports};
 pub use train::{Entry, GearTrain, Mesh, MeshForcing, Structure, backlash};
 
 /// A gear model of any of the four shapes, ready to integrate.
@@ -152,7 +152,7 @@ pub fn build(c: &Coefficients) -> Model {
     if !c.model.coupled {
         return if elastic {
             Model::Single(GearTrain {
-                coordinates: &["y1p", "y1g", "z1"],
+                coordinates: c.model.coordinates(),
                 support,
                 force_map: [[1.0 / c.m1], [-1.0 / c.m2], [1.0], [0.0]],
                 gap_map: [[1.0, -1.0, 1.0, 0.0]],
@@ -164,7 +164,7 @@ pub fn build(c: &Coefficients) -> Model {
             })
         } else {
             Model::SingleRigid(GearTrain {
-                coordinates: &["z1"],
+                coordinates: c.model.coordinates(),
                 support: [0.0; 4],
                 force_map: [[1.0], [0.0], [0.0], [0.0]],
                 gap_map: [[1.0, 0.0, 0.0, 0.0]],
@@ -185,7 +185,7 @@ pub fn build(c: &Coefficients) -> Model {
     if elastic {
         let back = shafts_feel_idle_mesh * c.alpha;
         Model::Coupled(GearTrain {
-            coordinates: &["y1p", "y1g", "z1", "z2"],
+            coordinates: c.model.coordinates(),
             support,
             force_map: [
                 [1.0 / c.m1, back / c.m1],
@@ -202,7 +202,7 @@ pub fn build(c: &Coefficients) -> Model {
         })
     } else {
         Model::CoupledRigid(GearTrain {
-            coordinates: &["z1", "z2"],
+            coordinates: c.model.coordinates(),
             support: [0.0; 4],
             force_map: [[b11, b12], [b21, b22], [0.0, 0.0], [0.0, 0.0]],
             gap_map: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]],
@@ -261,8 +261,12 @@ mod tests {
                 "coupled=true supports=rigid coupling_form=paper",
             ] {
                 for extra in ["", "transmission_error=0", "backlash=1e-4 input_torque=7"] {
-                    let assignments: Vec<&str> =
-                        model.split(' ').chain(extra.split_whitespace()).collect();
+                    // An observable every shape has (idle-rattle's δ2 is pair 2's).
+                    let assignments: Vec<&str> = model
+                        .split(' ')
+                        .chain(extra.split_whitespace())
+                        .chain(["observable=delta1"])
+                        .collect();
                     let scenario = preset(name)
                         .and_then(|s| s.with_assignments(&assignments))
                         .expect("scenario");
@@ -276,6 +280,30 @@ mod tests {
             }
         }
         assert_eq!(shapes.len(), 4, "{shapes:?}");
+    }
+
+    /// Every shape's observables are named ([`ObservableName`]): 2n + 3·meshes + 1 of them,
+    /// as many as a train observes.
+    #[test]
+    fn every_shape_names_all_its_observables() {
+        for (coupled, supports) in [
+            (false, Supports::Elastic),
+            (false, Supports::Rigid),
+            (true, Supports::Elastic),
+            (true, Supports::Rigid),
+        ] {
+            let kind = ModelKind {
+                coupled,
+                supports,
+                ..ModelKind::default()
+            };
+            let n = kind.coordinates().len();
+            assert_eq!(
+                kind.observables().len(),
+                2 * n + 3 * kind.meshes() + 1,
+                "{kind:?}"
+            );
+        }
     }
 
     /// A coefficient other than the structure says is noticed.

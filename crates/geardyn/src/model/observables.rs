@@ -58,6 +58,78 @@ impl Quantity {
 }
 
 crate::choice! {
+    /// An observable by name: a coordinate, its rate, a mesh's deflection δ_i (the dynamic
+    /// transmission error), its rate or force F_i, or the dynamic factor. Which of them a
+    /// model has follows from its shape ([`super::ModelKind::observables`]): pair 2's only
+    /// when coupled, y1p and y1g only on elastic supports.
+    pub enum ObservableName {
+        /// y1p.
+        Y1p = "y1p" / "y1p: pinion 1 transverse displacement",
+        /// y1g.
+        #[default]
+        Y1g = "y1g" / "y1g: gear 1 transverse displacement",
+        /// z1.
+        Z1 = "z1" / "z1: pair 1 relative rotation",
+        /// z2.
+        Z2 = "z2" / "z2: pair 2 relative rotation",
+        /// y1p'.
+        Y1pDot = "y1p_dot" / "y1p': pinion 1 transverse velocity",
+        /// y1g'.
+        Y1gDot = "y1g_dot" / "y1g': gear 1 transverse velocity",
+        /// z1'.
+        Z1Dot = "z1_dot" / "z1': pair 1 relative rotation rate",
+        /// z2'.
+        Z2Dot = "z2_dot" / "z2': pair 2 relative rotation rate",
+        /// δ1.
+        Delta1 = "delta1" / "δ1: pair 1 dynamic transmission error",
+        /// δ1'.
+        Delta1Dot = "delta1_dot" / "δ1': its rate",
+        /// F1.
+        F1 = "F1" / "F1: pair 1 mesh force",
+        /// δ2.
+        Delta2 = "delta2" / "δ2: pair 2 dynamic transmission error",
+        /// δ2'.
+        Delta2Dot = "delta2_dot" / "δ2': its rate",
+        /// F2.
+        F2 = "F2" / "F2: pair 2 mesh force",
+        /// F1/F̃.
+        DynamicFactor = "dynamic_factor" / "F1/F̃: dynamic factor",
+    }
+}
+
+impl ObservableName {
+    /// Whether it is a state coordinate (a coordinate or its rate).
+    #[must_use]
+    pub fn is_state(self) -> bool {
+        matches!(
+            self,
+            Self::Y1p
+                | Self::Y1g
+                | Self::Z1
+                | Self::Z2
+                | Self::Y1pDot
+                | Self::Y1gDot
+                | Self::Z1Dot
+                | Self::Z2Dot
+        )
+    }
+
+    /// Pair 1's counterpart of a pair-2 observable (δ2 → δ1, δ2' → δ1', F2 → F1, z2 → z1,
+    /// z2' → z1'); any other is its own.
+    #[must_use]
+    pub fn on_pair1(self) -> Self {
+        match self {
+            Self::Z2 => Self::Z1,
+            Self::Z2Dot => Self::Z1Dot,
+            Self::Delta2 => Self::Delta1,
+            Self::Delta2Dot => Self::Delta1Dot,
+            Self::F2 => Self::F1,
+            other => other,
+        }
+    }
+}
+
+crate::choice! {
     /// Dimensionless or physical units.
     pub enum UnitSystem {
         /// docs/model.md §2: τ, b_c, k_m b_c.
@@ -135,12 +207,12 @@ impl Scales {
 }
 
 /// One observable of a model: what it measures and its key (e.g. `y1g`, `delta1`, `F2`).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Observable {
     /// What it measures.
     pub quantity: Quantity,
     /// Key used in files, on the command line and in the UI.
-    pub key: String,
+    pub key: ObservableName,
 }
 
 impl Observable {
@@ -157,9 +229,14 @@ impl Observable {
 
 /// Every observable of a model of `coordinates` and `meshes` meshes, in a fixed order:
 /// coordinates, velocities, then per mesh δ, δ', F, then the dynamic factor.
-fn observables_of(coordinates: &[&str], meshes: usize) -> Vec<Observable> {
+pub(super) fn observables_of(coordinates: &[&str], meshes: usize) -> Vec<Observable> {
     let mut list: Vec<Observable> = Vec::new();
-    let mut push = |quantity, key: String| list.push(Observable { quantity, key });
+    // Every model's names are [`ObservableName`]s (a unit test holds it).
+    let mut push = |quantity, key: String| {
+        if let Some(key) = <ObservableName as crate::schema::Choice>::from_word(&key) {
+            list.push(Observable { quantity, key });
+        }
+    };
     for (j, name) in coordinates.iter().enumerate() {
         push(Quantity::Coordinate(j), (*name).to_string());
     }
@@ -185,7 +262,7 @@ impl Model {
 
     /// The observable called `key`, if this model has it.
     #[must_use]
-    pub fn observable(&self, key: &str) -> Option<Observable> {
+    pub fn observable(&self, key: ObservableName) -> Option<Observable> {
         self.observables().into_iter().find(|o| o.key == key)
     }
 

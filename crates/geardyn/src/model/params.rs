@@ -133,29 +133,29 @@ schema_struct! {
             Info::new("k_m2", "N/m", "pair 2's own k_m (unset: pair 1's)")
                 .range(STIFFNESS)
                 .slider(Section::Pair2, "Pair 2 stiffness k_m2", (1e7, 1e10), true)
-                .fallback(|p| p.mesh_stiffness);
+                .fallback(|p| p.pair2().mesh_stiffness);
         /// Pair 2's own stiffness amplitude, N/m (unset: pair 1's).
         pair2_stiffness_amplitude: Option<f64> = None,
             Info::new("k_a2", "N/m", "pair 2's own k_a (unset: pair 1's)")
                 .range(AMPLITUDE)
                 .slider(Section::Pair2, "Pair 2 amplitude k_a2", (0.0, 2e8), false)
-                .fallback(|p| p.stiffness_amplitude);
+                .fallback(|p| p.pair2().stiffness_amplitude);
         /// Pair 2's own mesh damping, N s/m (unset: pair 1's).
         pair2_mesh_damping: Option<f64> = None,
             Info::new("c2", "N s/m", "pair 2's own c (unset: pair 1's)")
                 .range(DAMPING)
                 .slider(Section::Pair2, "Pair 2 damping c2", (0.0, 2000.0), false)
-                .fallback(|p| p.mesh_damping);
+                .fallback(|p| p.pair2().mesh_damping);
         /// Pair 2's own half backlash, m (unset: pair 1's).
         pair2_backlash: Option<f64> = None,
             length("b2", "pair 2's own b (unset: pair 1's)")
                 .slider(Section::Pair2, "Pair 2 backlash b2", (0.0, 200.0), false)
-                .fallback(|p| p.backlash);
+                .fallback(|p| p.pair2().backlash);
         /// Pair 2's own transmission error amplitude, m (unset: pair 1's).
         pair2_transmission_error: Option<f64> = None,
             length("e2", "pair 2's own e (unset: pair 1's)")
                 .slider(Section::Pair2, "Pair 2 error e2", (0.0, 100.0), false)
-                .fallback(|p| p.transmission_error);
+                .fallback(|p| p.pair2().transmission_error);
         /// Mean mesh stiffness k_m, N/m (M3).
         mesh_stiffness: f64 = 4.64e8,
             Info::new("k_m", "N/m", "mean mesh stiffness").range(STIFFNESS);
@@ -211,5 +211,40 @@ schema_struct! {
         /// Axial position a_2 of pair 2 on the shafts, m (0.14853: docs/model.md §6, item 4).
         pair2_position: f64 = 0.14853,
             Info::new("a_2", "m", "axial position of pair 2").range(POSITION);
+    }
+}
+
+/// Pair 2's mesh values in effect: its own where set, pair 1's where not ([`Params::pair2`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pair2 {
+    /// k_m2, N/m.
+    pub mesh_stiffness: f64,
+    /// k_a2, N/m.
+    pub stiffness_amplitude: f64,
+    /// c2, N s/m.
+    pub mesh_damping: f64,
+    /// b2, m.
+    pub backlash: f64,
+    /// e2, m.
+    pub transmission_error: f64,
+}
+
+impl Params {
+    /// Pair 2's mesh values in effect: each `pair2_*` key where set, pair 1's value where not
+    /// (the one statement of that rule: the model, the consistency check and the keys'
+    /// fallbacks read it).
+    #[must_use]
+    pub fn pair2(&self) -> Pair2 {
+        Pair2 {
+            mesh_stiffness: self.pair2_mesh_stiffness.unwrap_or(self.mesh_stiffness),
+            stiffness_amplitude: self
+                .pair2_stiffness_amplitude
+                .unwrap_or(self.stiffness_amplitude),
+            mesh_damping: self.pair2_mesh_damping.unwrap_or(self.mesh_damping),
+            backlash: self.pair2_backlash.unwrap_or(self.backlash),
+            transmission_error: self
+                .pair2_transmission_error
+                .unwrap_or(self.transmission_error),
+        }
     }
 }

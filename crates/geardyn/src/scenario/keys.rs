@@ -4,7 +4,7 @@
 use std::fmt;
 
 use crate::model::{Geometry, Params};
-use crate::schema::{Control, Field, Info, Range, Shape, Shown, Value};
+use crate::schema::{Control, Field, FieldValue, Info, Range, Shape, Shown, Value};
 
 use super::{RunSettings, Scenario, ScenarioError};
 
@@ -26,7 +26,7 @@ static DESCRIPTION: Field<Scenario> = Field {
 
 /// Which struct holds a key's field.
 #[derive(Clone, Copy)]
-enum Part {
+enum Holder {
     Meta(&'static Field<Scenario>),
     Model(&'static Field<Params>),
     Run(&'static Field<RunSettings>),
@@ -34,15 +34,15 @@ enum Part {
 
 /// One key of a scenario, with its schema entry and typed access to its value.
 #[derive(Clone, Copy)]
-pub struct Key(Part);
+pub struct Key(Holder);
 
 /// Evaluates `$body` with `$field` bound to the key's [`Field`], whatever struct holds it.
 macro_rules! on_field {
     ($key:expr, $field:ident => $body:expr) => {
         match $key.0 {
-            Part::Meta($field) => $body,
-            Part::Model($field) => $body,
-            Part::Run($field) => $body,
+            Holder::Meta($field) => $body,
+            Holder::Model($field) => $body,
+            Holder::Run($field) => $body,
         }
     };
 }
@@ -50,9 +50,9 @@ macro_rules! on_field {
 impl Key {
     /// Every key, in file and control order.
     pub fn all() -> impl Iterator<Item = Self> {
-        std::iter::once(Self(Part::Meta(&DESCRIPTION)))
-            .chain(Params::FIELDS.iter().map(|f| Self(Part::Model(f))))
-            .chain(RunSettings::FIELDS.iter().map(|f| Self(Part::Run(f))))
+        std::iter::once(Self(Holder::Meta(&DESCRIPTION)))
+            .chain(Params::FIELDS.iter().map(|f| Self(Holder::Model(f))))
+            .chain(RunSettings::FIELDS.iter().map(|f| Self(Holder::Run(f))))
     }
 
     /// The key called `name`.
@@ -137,18 +137,18 @@ impl Key {
     #[must_use]
     pub fn get(self, s: &Scenario) -> Value {
         match self.0 {
-            Part::Meta(f) => (f.get)(s),
-            Part::Model(f) => (f.get)(&s.params),
-            Part::Run(f) => (f.get)(&s.run),
+            Holder::Meta(f) => (f.get)(s),
+            Holder::Model(f) => (f.get)(&s.params),
+            Holder::Run(f) => (f.get)(&s.run),
         }
     }
 
     /// Writes `value` (of the right shape; unchecked range) into `s`.
     pub(super) fn put(self, s: &mut Scenario, value: Value) -> Option<()> {
         match self.0 {
-            Part::Meta(f) => (f.set)(s, value),
-            Part::Model(f) => (f.set)(&mut s.params, value),
-            Part::Run(f) => (f.set)(&mut s.run, value),
+            Holder::Meta(f) => (f.set)(s, value),
+            Holder::Model(f) => (f.set)(&mut s.params, value),
+            Holder::Run(f) => (f.set)(&mut s.run, value),
         }
     }
 
@@ -156,9 +156,9 @@ impl Key {
     #[must_use]
     pub fn effective(self, s: &Scenario) -> Option<f64> {
         let fallback = match self.0 {
-            Part::Meta(_) => None,
-            Part::Model(f) => f.info.fallback.map(|g| g(&s.params)),
-            Part::Run(f) => f.info.fallback.map(|g| g(&s.run)),
+            Holder::Meta(_) => None,
+            Holder::Model(f) => f.info.fallback.map(|g| g(&s.params)),
+            Holder::Run(f) => f.info.fallback.map(|g| g(&s.run)),
         };
         self.get(s).as_real().or(fallback)
     }
@@ -216,6 +216,78 @@ impl Key {
             Shape::Bool => "true or false".to_string(),
             Shape::Choice(words, _) => format!("one of {}", words.join(", ")),
             Shape::Text => "text".to_string(),
+            Shape::Name { what, .. } => what.to_string(),
+        }
+    }
+}
+
+/// Keys the code names, found at compile time (a misspelt name does not build).
+impl Key {
+    /// Ω, the dimensionless speed.
+    pub const SPEED: Self = Self::model("speed");
+    /// ω, the paper's speed.
+    pub const PAPER_SPEED: Self = Self::model("paper_speed");
+    /// b, pair 1's half backlash.
+    pub const BACKLASH: Self = Self::model("backlash");
+    /// Mesh periods discarded before recording.
+    pub const TRANSIENT_PERIODS: Self = Self::run("transient_periods");
+    /// Mesh periods recorded.
+    pub const RECORD_PERIODS: Self = Self::run("record_periods");
+    /// Mesh periods of the Lyapunov stretch.
+    pub const LYAPUNOV_PERIODS: Self = Self::run("lyapunov_periods");
+
+    /// The key of [`Params`]' field `name`.
+    const fn model(name: &str) -> Self {
+        Self(Holder::Model(field(Params::FIELDS, name)))
+    }
+
+    /// The key of [`RunSettings`]' field `name`.
+    const fn run(name: &str) -> Self {
+        Self(Holder::Run(field(RunSettings::FIELDS, name)))
+    }
+}
+
+/// The field called `name` (at compile time: a name that is not a field stops the build).
+const fn field<T>(fields: &'static [Field<T>], name: &str) -> &'static Field<T> {
+    let mut i = 0;
+    while i < fields.len() {
+        if same(fields[i].name, name) {
+            return &fields[i];
+        }
+        i += 1;
+    }
+    panic!("no field of that name")
+}
+
+/// `a == b`, in a `const fn`.
+const fn same(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// A real-valued key as a field's value: `study_key`.
+impl FieldValue for Key {
+    const SHAPE: Shape = Shape::Name {
+        what: "a real-valued key, e.g. speed, backlash, mesh_damping (geardyn info --keys lists them)",
+        example: "backlash",
+    };
+    fn to_value(&self) -> Value {
+        Value::Text(self.name().to_string())
+    }
+    fn from_value(value: Value) -> Option<Self> {
+        match value {
+            Value::Text(name) => Key::named(&name).ok().filter(|k| k.shape() == Shape::Real),
+            _ => None,
         }
     }
 }

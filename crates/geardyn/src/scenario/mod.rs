@@ -6,6 +6,7 @@
 //! at the edges: files ([`toml`](self::toml)) and `--set KEY=VALUE` ([`text`]).
 
 mod keys;
+mod plane;
 pub mod presets;
 mod run;
 pub mod text;
@@ -14,9 +15,10 @@ pub mod toml;
 use thiserror::Error;
 
 use crate::model::Params;
-use crate::schema::{Shape, Value, short_number};
+use crate::schema::{Choice, Shape, Value, short_number};
 
 pub use keys::Key;
+pub use plane::PlaneAxis;
 pub use presets::{PRESETS, preset};
 pub use run::{Integrator, RunSettings};
 
@@ -126,7 +128,8 @@ fn checked(key: Key, value: Value) -> Result<Value, ScenarioError> {
         (Shape::Choice(words, _), Value::Word(word)) if words.contains(&word) => {
             Ok(Value::Word(word))
         }
-        (Shape::Bool, value @ Value::Bool(_)) | (Shape::Text, value @ Value::Text(_)) => Ok(value),
+        (Shape::Bool, value @ Value::Bool(_))
+        | (Shape::Text | Shape::Name { .. }, value @ Value::Text(_)) => Ok(value),
         (_, value) => Err(ScenarioError::wrong_type(key, &value)),
     }
 }
@@ -168,6 +171,30 @@ impl Scenario {
         Ok(next)
     }
 
+    /// [`Scenario::with`] for a control that may change the model's shape (`coupled`,
+    /// `supports`): an observable the new model lacks becomes the nearest it has (pair 1's
+    /// for pair 2's, else δ1, which every model has) rather than refusing the change.
+    ///
+    /// # Errors
+    /// As [`Scenario::with`].
+    pub fn with_observable_fitted(
+        &self,
+        assignments: &[(Key, Value)],
+    ) -> Result<Self, ScenarioError> {
+        let mut next = self.clone();
+        for (key, value) in assignments {
+            next.set(*key, value.clone())?;
+        }
+        let has = crate::model::ModelKind::of(&next.params).observables();
+        let observable = next.run.observable;
+        next.run.observable = [observable, observable.on_pair1()]
+            .into_iter()
+            .find(|o| has.iter().any(|h| h.key == *o))
+            .unwrap_or(crate::model::ObservableName::Delta1);
+        next.check_consistency()?;
+        Ok(next)
+    }
+
     /// A copy with one real-valued key set (sweeps, maps).
     ///
     /// # Errors
@@ -192,6 +219,22 @@ impl Scenario {
         self.with(&parsed?)
     }
 
+    /// Checks that a plane's state coordinate (`plane_x`, `plane_y` of a basin picture) is one
+    /// of the model's.
+    fn check_plane(&self, observables: &[crate::model::Observable]) -> Result<(), ScenarioError> {
+        for (key, axis) in [("plane_x", self.run.plane_x), ("plane_y", self.run.plane_y)] {
+            if let Some(PlaneAxis::State(coordinate)) = axis
+                && !observables.iter().any(|o| o.key == coordinate)
+            {
+                return Err(ScenarioError::Conflict(format!(
+                    "{key} = {coordinate}: not a state coordinate of the {} model",
+                    crate::model::ModelKind::of(&self.params).describe()
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// Checks what single keys cannot: one speed, positive stiffness, positions on the shaft,
     /// a bounded number of steps.
     ///
@@ -208,20 +251,30 @@ impl Scenario {
             _ => {}
         }
         let harmonics: f64 = p.stiffness_harmonics.iter().sum();
-        let pair2_mean = match p.pair2_mesh_stiffness {
-            Some(k) => ("pair2_mesh_stiffness", k),
-            None => ("mesh_stiffness", p.mesh_stiffness),
-        };
-        let pair2_amplitude = match p.pair2_stiffness_amplitude {
-            Some(k) => ("pair2_stiffness_amplitude", k),
-            None => ("stiffness_amplitude", p.stiffness_amplitude),
+        // Pair 2's values in effect, named by the key that holds them (its own, or pair 1's).
+        let pair2 = p.pair2();
+        let named = |own: Option<f64>, key: &'static str, pair1_key: &'static str, value| {
+            (if own.is_some() { key } else { pair1_key }, value)
         };
         for ((amplitude_key, amplitude), (mean_key, mean)) in [
             (
                 ("stiffness_amplitude", p.stiffness_amplitude),
                 ("mesh_stiffness", p.mesh_stiffness),
             ),
-            (pair2_amplitude, pair2_mean),
+            (
+                named(
+                    p.pair2_stiffness_amplitude,
+                    "pair2_stiffness_amplitude",
+                    "stiffness_amplitude",
+                    pair2.stiffness_amplitude,
+                ),
+                named(
+                    p.pair2_mesh_stiffness,
+                    "pair2_mesh_stiffness",
+                    "mesh_stiffness",
+                    pair2.mesh_stiffness,
+                ),
+            ),
         ] {
             if amplitude + harmonics >= mean {
                 return conflict(format!(
@@ -245,14 +298,23 @@ impl Scenario {
             }
         }
         let r = &self.run;
-        let study = Key::named(&r.study_key)
-            .map_err(|e| ScenarioError::Conflict(format!("study_key: {e}")))?;
-        if study.shape() != Shape::Real {
+        let kind = crate::model::ModelKind::of(p);
+        let observables = kind.observables();
+        if !observables.iter().any(|o| o.key == r.observable) {
             return conflict(format!(
-                "study_key = {}: a sweep varies real-valued keys only",
-                text::brief(&r.study_key)
+                "observable = {}: the {} model has no {}; it has {}",
+                r.observable,
+                kind.describe(),
+                r.observable,
+                observables
+                    .iter()
+                    .map(|o| o.key.word())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ));
         }
+        let study = r.study_key;
+        self.check_plane(&observables)?;
         for (name, value) in [("study_from", r.study_from), ("study_to", r.study_to)] {
             if let (Some(v), Some(range)) = (value, study.range())
                 && !range.contains(v)

@@ -2,7 +2,9 @@
 //! its schema entries ([`crate::schema`]).
 
 use crate::analysis::{Strobe, Window};
-use crate::model::UnitSystem;
+use crate::model::{ObservableName, UnitSystem};
+
+use super::{Key, PlaneAxis};
 use crate::schema::{Info, Range, Section, Widget};
 use crate::{choice, schema_struct};
 
@@ -44,9 +46,9 @@ schema_struct! {
         strobe: Strobe = Strobe::Common,
             Info::new("", "", "Poincaré strobe: pair 1's mesh period or the common period of both meshes")
                 .pick(Section::Integration, "Strobe");
-        /// Observable of the Poincaré map, spectrum and sweeps.
-        observable: String = "y1g".to_string(),
-            Info::new("", "", "observable of the Poincaré map, spectrum and sweeps (e.g. y1g, delta1, F2)")
+        /// Observable of the Poincaré map, spectrum and sweeps (one the model has).
+        observable: ObservableName = ObservableName::Y1g,
+            Info::new("", "", "observable of the Poincaré map, spectrum and sweeps (one the model has)")
                 .widget(Section::Integration, "Observable", Widget::Observable);
         /// Mesh periods recorded (and analysed: period, contact, amplitude, spectrum).
         record_periods: u32 = 200,
@@ -69,7 +71,7 @@ schema_struct! {
             Info::new("", "", "longest period n the classifier looks for")
                 .range(Range::closed(1.0, 1024.0));
         /// The real-valued key sweeps and continuations vary unless told otherwise.
-        study_key: String = "speed".to_string(),
+        study_key: Key = Key::SPEED,
             Info::new("", "", "the real-valued key a sweep or a continuation varies by default");
         /// Where a sweep or a continuation starts unless told otherwise (in study_key's unit).
         study_from: Option<f64> = None,
@@ -81,7 +83,7 @@ schema_struct! {
                 .range(STUDY);
         /// What a regime map (scenario keys) or a basin picture (state coordinates) varies
         /// along x unless told otherwise.
-        plane_x: String = String::new(),
+        plane_x: Option<PlaneAxis> = None,
             Info::new("", "", "the key (map) or state coordinate (basins) a plane varies along x by default");
         /// Where x starts unless told otherwise (plane_x's unit).
         plane_x_from: Option<f64> = None,
@@ -90,7 +92,7 @@ schema_struct! {
         plane_x_to: Option<f64> = None,
             Info::new("", "", "where a plane's x ends by default (plane_x's unit)").range(STUDY);
         /// What a plane varies along y unless told otherwise.
-        plane_y: String = String::new(),
+        plane_y: Option<PlaneAxis> = None,
             Info::new("", "", "the key (map) or state coordinate (basins) a plane varies along y by default");
         /// Where y starts unless told otherwise (plane_y's unit).
         plane_y_from: Option<f64> = None,

@@ -74,7 +74,7 @@ pub fn parse_value(key: Key, text: &str) -> Result<Value, ScenarioError> {
             let items: Option<Vec<f64>> = inner.split(',').map(number).collect();
             items.map(Value::List).ok_or_else(wrong)
         }
-        Shape::Text => Ok(Value::Text(unquote(text).to_string())),
+        Shape::Text | Shape::Name { .. } => Ok(Value::Text(unquote(text).to_string())),
     }
 }
 

@@ -97,7 +97,9 @@ fn from_toml_value(key: Key, value: &::toml::Value) -> Result<Value, ScenarioErr
             let items: Option<Vec<f64>> = items.iter().map(real).collect();
             Value::List(items.ok_or_else(wrong)?)
         }
-        (Shape::Text, T::String(s)) => Value::Text(s.clone()),
+        // Files of earlier versions wrote an unset name (a plane's axis) as "".
+        (Shape::Name { .. }, T::String(s)) if s.is_empty() && key.optional() => Value::Unset,
+        (Shape::Text | Shape::Name { .. }, T::String(s)) => Value::Text(s.clone()),
         _ => return Err(wrong()),
     })
 }

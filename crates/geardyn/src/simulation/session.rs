@@ -6,7 +6,7 @@
 
 use crate::analysis::lyapunov::Renormaliser;
 use crate::analysis::{LyapunovEstimate, RunningStats, Strobe};
-use crate::model::{Coefficients, GearTrain, Model, Observable, build};
+use crate::model::{Coefficients, GearTrain, Model, Observable, ObservableName, build};
 use crate::scenario::{RunSettings, Scenario};
 use crate::solver::SolverError;
 use crate::with_model;
@@ -104,12 +104,19 @@ impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
             let sampled = stride.is_some_and(|s| n % s == 0);
             let strobed = n % strobe_steps == 0;
             let amplitudes = tallying == Tallying::WithAmplitudes;
-            if sampled || strobed || amplitudes {
+            let observed = sampled || strobed || amplitudes;
+            if observed {
                 system.observe_forced(y, forcing, static_force, &mut row);
             }
             if tallying != Tallying::Off {
-                let deflections: [f64; NM] =
-                    std::array::from_fn(|i| system.mesh_state(i, y, &forcing[i]).deflection);
+                // δ_i is a column of the row when it was observed.
+                let deflections: [f64; NM] = std::array::from_fn(|i| {
+                    if observed {
+                        row[N + 3 * i]
+                    } else {
+                        system.mesh_state(i, y, &forcing[i]).deflection
+                    }
+                });
                 window.tally.push(y, &deflections, &backlash);
                 if amplitudes {
                     for (s, v) in window.amplitudes.iter_mut().zip(&row) {
@@ -193,7 +200,10 @@ pub struct Session {
 ///
 /// # Errors
 /// [`RunError::UnknownObservable`] listing the model's observables.
-pub fn observable_index(observables: &[Observable], key: &str) -> Result<usize, RunError> {
+pub fn observable_index(
+    observables: &[Observable],
+    key: ObservableName,
+) -> Result<usize, RunError> {
     observables
         .iter()
         .position(|o| o.key == key)
@@ -201,7 +211,7 @@ pub fn observable_index(observables: &[Observable], key: &str) -> Result<usize, 
             key: key.to_string(),
             available: observables
                 .iter()
-                .map(|o| o.key.as_str())
+                .map(|o| o.key.to_string())
                 .collect::<Vec<_>>()
                 .join(", "),
         })
@@ -279,7 +289,7 @@ impl Session {
     fn start(scenario: &Scenario, start: Option<(&[f64], u64)>) -> Result<Self, RunError> {
         let coefficients = Coefficients::new(&scenario.params);
         let model = build(&coefficients);
-        let observable = observable_index(&model.observables(), &scenario.run.observable)?;
+        let observable = observable_index(&model.observables(), scenario.run.observable)?;
         let stepper = with_model!(&model, sys => stepper(sys, &scenario.run, start, observable)?);
         Ok(Self {
             stepper,

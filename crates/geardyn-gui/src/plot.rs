@@ -1,271 +1,15 @@
-//! What the panels share: the [`Snapshot`] they draw from, the [`Command`] they return, colours,
-//! unit helpers, plot builders and per-pixel decimation into plot points.
+//! How the panels plot: run colours and units, time traces decimated per pixel column, the
+//! phase axes, automatic ranges with a floor, legends placed clear of the data, geardyn's grid
+//! and tick labels.
 
 use egui::Color32;
 use egui_plot::PlotPoint;
 
+use crate::views::Snapshot;
 use crate::worker::RunHistory;
-use crate::worker::{MapStudy, MapUpdate, StudyKind};
-use geardyn::analysis::Spectrum;
 use geardyn::analysis::decimate::{Decimated, per_column};
-use geardyn::maps::{Attractor, Cell, Label};
-use geardyn::model::UnitSystem;
 use geardyn::model::observables::{Quantity, Scales};
-use geardyn::orbits::{Branch, ContinuationSpec};
-use geardyn::scenario::{Key, Scenario};
-use geardyn::schema::Value;
-use geardyn::sweep::{SweepPoint, SweepSpec};
-
-use super::panels::PanelId;
-
-/// What a panel asks the app to do; applied in one place ([`crate::App`]).
-#[must_use]
-#[derive(Debug, Clone, PartialEq)]
-pub enum Command {
-    /// Nothing.
-    Nothing,
-    /// Set keys of the scenario to typed values, all or none (the app checks them; a refused
-    /// value becomes a message naming the control, the value and the allowed range).
-    Set {
-        /// The control's label, for the message.
-        label: &'static str,
-        /// The keys and their new values.
-        changes: Vec<(Key, Value)>,
-    },
-    /// A typed text that is no value: its message (naming the control and what it takes).
-    Refuse(String),
-    /// Run the coupled and uncoupled models side by side, or not.
-    Overlay(bool),
-    /// Continue from the current state on a change (instead of the equilibrium).
-    ContinueOnChange(bool),
-    /// Wall-clock pace, mesh periods per second (`None`: unlimited).
-    Pace(Option<f64>),
-    /// Load a shipped preset.
-    LoadPreset(String),
-    /// Open a scenario file through the dialog.
-    OpenPresetFile,
-    /// Save the scenario as a preset file through the dialog.
-    SavePresetFile,
-    /// Pause or resume.
-    TogglePause,
-    /// Restart from the equilibrium.
-    Reset,
-    /// Restart from the current state with the current parameters.
-    ContinueNow,
-    /// Export what a panel shows as CSV.
-    ExportCsv(PanelId),
-    /// Save a PNG of the window.
-    ScreenshotWindow,
-    /// Save a PNG of one panel.
-    ScreenshotPanel(PanelId),
-    /// Compute a bifurcation diagram.
-    ComputeSweep(SweepSpec),
-    /// Continue the periodic orbits of period `period` over a range.
-    ComputeContinuation {
-        /// The range.
-        spec: ContinuationSpec,
-        /// Period of the start orbit.
-        period: u32,
-    },
-    /// Compute a regime map or a basin picture, with these stage lengths per cell.
-    ComputeMap {
-        /// What to compute.
-        study: MapStudy,
-        /// `transient_periods`, `record_periods`, `lyapunov_periods` for each cell.
-        lengths: Vec<(Key, Value)>,
-    },
-    /// Cancel a running study.
-    CancelStudy(StudyKind),
-    /// Run the live view from an orbit: set the keys, start from its Poincaré point.
-    StartFromOrbit {
-        /// The control's label, for a message.
-        label: &'static str,
-        /// The keys and their values at the orbit.
-        changes: Vec<(Key, Value)>,
-        /// Its state at τ = 0.
-        state: Vec<f64>,
-    },
-    /// Display units.
-    Units(UnitSystem),
-    /// Presentation mode on or off.
-    Presentation(bool),
-    /// Show or hide the teaching panel.
-    ShowTeaching(bool),
-    /// Show or hide the help panel.
-    ShowHelp(bool),
-    /// Show or hide the bifurcation diagram.
-    ShowBifurcation(bool),
-    /// Let one plot panel fill the central area alone (`None`: all of them again).
-    Maximize(Option<PanelId>),
-    /// Start a shipped lesson (by name).
-    OpenLesson(String),
-    /// Start a lesson from a file the user picks.
-    OpenLessonFile,
-    /// Go to step `k` (from 0) of the lesson.
-    LessonStep(usize),
-    /// Close the lesson.
-    EndLesson,
-}
-
-impl Command {
-    /// Keeps the first command of a frame: takes `other` only while `self` is
-    /// [`Command::Nothing`].
-    pub fn keep(&mut self, other: Self) {
-        if *self == Self::Nothing {
-            *self = other;
-        }
-    }
-}
-
-/// How a background study stands.
-#[derive(Debug, Clone, Default)]
-pub struct StudyState {
-    /// Running now.
-    pub running: bool,
-    /// Progress of the running study.
-    pub fraction: f64,
-    /// The key it varies.
-    pub key: Option<Key>,
-    /// Why the last one failed.
-    pub error: Option<String>,
-}
-
-impl StudyState {
-    /// A study of `key` starts.
-    pub fn start(&mut self, key: Key) {
-        *self = Self {
-            running: true,
-            fraction: 0.0,
-            key: Some(key),
-            error: None,
-        };
-    }
-}
-
-/// The bifurcation sweep.
-#[derive(Debug, Clone, Default)]
-pub struct SweepView {
-    /// How it stands.
-    pub state: StudyState,
-    /// The last finished points.
-    pub points: Vec<SweepPoint>,
-    /// The observable of the points.
-    pub observable: String,
-}
-
-/// The continued branches of periodic orbits.
-#[derive(Debug, Clone, Default)]
-pub struct BranchesView {
-    /// How it stands.
-    pub state: StudyState,
-    /// The last finished branches.
-    pub branches: Vec<Branch>,
-}
-
-/// A regime map or a basin picture as it fills in, coarse to fine.
-#[derive(Debug, Clone, Default)]
-pub struct MapView {
-    /// How it stands.
-    pub state: StudyState,
-    /// What it computes (`None` before the first).
-    pub study: Option<MapStudy>,
-    /// The scenario its cells vary (a click starts the live run from it).
-    pub scenario: Option<Scenario>,
-    /// Regime-map cells (`None`: not done yet).
-    pub cells: Vec<Option<Cell>>,
-    /// Basin cells.
-    pub labels: Vec<Option<Label>>,
-    /// The attractors found so far.
-    pub attractors: Vec<Attractor>,
-    /// Bumped on every change, so the panel repaints its picture only then.
-    pub revision: u64,
-}
-
-impl MapView {
-    /// A new picture of `study` over `scenario` starts.
-    pub fn start(&mut self, study: MapStudy, scenario: Scenario) {
-        let cells = study.grid().len();
-        *self = Self {
-            state: StudyState {
-                running: true,
-                ..StudyState::default()
-            },
-            cells: vec![None; cells],
-            labels: vec![None; cells],
-            study: Some(study),
-            scenario: Some(scenario),
-            attractors: Vec::new(),
-            revision: self.revision + 1,
-        };
-    }
-
-    /// Takes in cells as they are done.
-    pub fn apply(&mut self, update: MapUpdate) {
-        match update {
-            MapUpdate::Regime(cells) => {
-                for (index, cell) in cells {
-                    if let Some(slot) = self.cells.get_mut(index) {
-                        *slot = Some(cell);
-                    }
-                }
-            }
-            MapUpdate::Basins(labels, attractors) => {
-                for (index, label) in labels {
-                    if let Some(slot) = self.labels.get_mut(index) {
-                        *slot = Some(label);
-                    }
-                }
-                self.attractors = attractors;
-            }
-        }
-        self.revision += 1;
-    }
-}
-
-/// Everything the panels draw from (read-only).
-pub struct Snapshot<'a> {
-    /// The scenario the controls show.
-    pub scenario: &'a Scenario,
-    /// The live runs (one, or coupled and uncoupled in overlay mode).
-    pub runs: &'a [RunHistory],
-    /// Their generation (a restart makes new runs with a new one).
-    pub generation: u64,
-    /// Their spectra of the analysed observable (aligned with `runs`).
-    pub spectra: &'a [Spectrum],
-    /// Display units.
-    pub units: UnitSystem,
-    /// Line-width factor (presentation mode).
-    pub line_scale: f32,
-    /// Overlay mode.
-    pub overlay: bool,
-    /// Paused.
-    pub paused: bool,
-    /// Continue from the current state on a change.
-    pub continue_on_change: bool,
-    /// Pace, mesh periods per second (`None`: unlimited).
-    pub pace: Option<f64>,
-    /// The bifurcation sweep.
-    pub sweep: &'a SweepView,
-    /// The continued branches.
-    pub continuation: &'a BranchesView,
-    /// The regime map or basin picture.
-    pub map: &'a MapView,
-    /// Messages (newest last).
-    pub messages: &'a [Message],
-    /// The preset last loaded.
-    pub preset: Option<&'a str>,
-    /// Presentation mode.
-    pub presentation: bool,
-}
-
-/// A message in the status strip.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Message {
-    /// The text.
-    pub text: String,
-    /// An error (red) rather than a note.
-    pub error: bool,
-}
+use geardyn::model::{ObservableName, UnitSystem};
 
 /// Colour of run `k` (coupled blue, uncoupled orange).
 #[must_use]
@@ -295,7 +39,7 @@ pub fn time_axis(scales: &Scales, units: UnitSystem) -> (f64, String) {
 
 /// An axis label such as `y1g [b_c]` or `δ1 [µm]`.
 #[must_use]
-pub fn axis_label(key: &str, unit: &str) -> String {
+pub fn axis_label(key: impl std::fmt::Display, unit: &str) -> String {
     let unit = if unit == "um" { "µm" } else { unit };
     format!("{key} [{unit}]")
 }
@@ -393,7 +137,7 @@ pub fn run_traces<'a>(
 /// with their display factors and labels.
 pub struct PhaseAxes {
     /// Keys of the x and y observables.
-    pub keys: [String; 2],
+    pub keys: [ObservableName; 2],
     /// Display factors of x and y.
     pub factors: [f64; 2],
     /// Axis labels with units.
@@ -405,15 +149,15 @@ impl PhaseAxes {
     #[must_use]
     pub fn of(snap: &Snapshot<'_>) -> Option<Self> {
         let first = snap.runs.first()?;
-        let (x, y) = first.info.phase_pair(&snap.scenario.run.observable)?;
+        let (x, y) = first.info.phase_pair(snap.scenario.run.observable)?;
         let scales = first.info.scales();
         let observables = &first.info.observables;
         let axis = |i: usize| {
             let (factor, unit) = value_unit(&scales, observables[i].quantity, snap.units);
             (
-                observables[i].key.clone(),
+                observables[i].key,
                 factor,
-                axis_label(&observables[i].key, unit),
+                axis_label(observables[i].key, unit),
             )
         };
         let ((x_key, x_factor, x_label), (y_key, y_factor, y_label)) = (axis(x), axis(y));
@@ -428,8 +172,8 @@ impl PhaseAxes {
     #[must_use]
     pub fn indices(&self, run: &RunHistory) -> Option<(usize, usize)> {
         Some((
-            run.info.observable_index(&self.keys[0])?,
-            run.info.observable_index(&self.keys[1])?,
+            run.info.observable_index(self.keys[0])?,
+            run.info.observable_index(self.keys[1])?,
         ))
     }
 
@@ -662,17 +406,6 @@ pub fn with_range_floor<'a>(
     plot
 }
 
-/// A row of buttons, each with its hover text and the command a click gives.
-pub fn buttons<const K: usize>(ui: &mut egui::Ui, row: [(&str, &str, Command); K]) -> Command {
-    let mut command = Command::Nothing;
-    for (label, hint, clicked) in row {
-        if ui.button(label).on_hover_text(hint).clicked() {
-            command = clicked;
-        }
-    }
-    command
-}
-
 /// Data units per screen pixel along x and y of a plot (the phase portrait simplifies in pixels).
 #[must_use]
 pub fn data_per_pixel(transform: &egui_plot::PlotTransform) -> [f64; 2] {
@@ -812,24 +545,6 @@ pub fn grid_1_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
 pub fn tick_label(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
     let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 12.0) as usize;
     format!("{:.decimals$}", mark.value)
-}
-
-/// A combo box of the words of a [`geardyn::schema::Choice`], showing their labels.
-pub fn choice_combo<T: geardyn::schema::Choice + PartialEq + Copy>(
-    ui: &mut egui::Ui,
-    salt: &str,
-    value: &mut T,
-    hint: &str,
-) {
-    egui::ComboBox::from_id_salt(salt)
-        .selected_text(value.label())
-        .show_ui(ui, |ui| {
-            for choice in T::VARIANTS {
-                ui.selectable_value(value, *choice, choice.label());
-            }
-        })
-        .response
-        .on_hover_text(hint);
 }
 
 #[cfg(test)]
