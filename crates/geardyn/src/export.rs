@@ -54,6 +54,34 @@ impl Columns<'_> {
     }
 }
 
+/// A table of numbers: named columns with their units, as a run's CSV files hold them and the
+/// Python package hands them out (the same values: a file is its table's numbers written).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Table {
+    /// Column headers with units, e.g. `tau`, `y1g [b_c]`, `F1 [N]`.
+    pub headers: Vec<String>,
+    /// The columns, each aligned with the others.
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl Table {
+    /// Number of rows.
+    #[must_use]
+    pub fn rows(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+
+    /// The table as CSV text: a header row, then the rows, each number in exponent form with
+    /// 11 significant digits.
+    #[must_use]
+    pub fn csv(&self) -> Vec<u8> {
+        csv_text(
+            &self.headers,
+            (0..self.rows()).map(|k| self.columns.iter().map(|c| c[k]).collect()),
+        )
+    }
+}
+
 /// A CSV table as text: a header row, then rows of numbers.
 #[must_use]
 pub fn csv_text(headers: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Vec<u8> {
@@ -75,30 +103,32 @@ pub fn csv_rows(headers: &[String], rows: impl Iterator<Item = Vec<String>>) -> 
     writer.into_inner().unwrap_or_default()
 }
 
-/// `history.csv`: τ (or t) and each observable of `columns` at every sample; `values[j]` is
-/// observable `j`'s column, aligned with `tau`.
+/// The history table (`history.csv`): τ (or t) and each observable of `columns` at every
+/// sample; `values[j]` is observable `j`'s column, aligned with `tau`.
 #[must_use]
-pub fn history_csv(columns: &Columns<'_>, tau: &[f64], values: &[&[f64]]) -> Vec<u8> {
+pub fn history(columns: &Columns<'_>, tau: &[f64], values: &[&[f64]]) -> Table {
     let (time_factor, _) = columns.scales.time(columns.units);
     let (mut headers, factors) = columns.headers();
     headers.insert(0, columns.scales.time_header(columns.units));
-    csv_text(
-        &headers,
-        (0..tau.len()).map(|k| {
-            std::iter::once(tau[k] * time_factor)
-                .chain(values.iter().zip(&factors).map(|(c, f)| c[k] * f))
-                .collect()
-        }),
-    )
+    let scaled = |column: &[f64], factor: f64| column.iter().map(|v| v * factor).collect();
+    Table {
+        headers,
+        columns: std::iter::once(scaled(tau, time_factor))
+            .chain(values.iter().zip(&factors).map(|(c, f)| scaled(c, *f)))
+            .collect(),
+    }
 }
 
-/// `poincare.csv`: strobe number, τ (or t) and every observable at each strobe.
+/// `history.csv`: [`history`] as CSV.
 #[must_use]
-pub fn poincare_csv(
-    columns: &Columns<'_>,
-    strobes: &[StrobeSample],
-    strobe_period: f64,
-) -> Vec<u8> {
+pub fn history_csv(columns: &Columns<'_>, tau: &[f64], values: &[&[f64]]) -> Vec<u8> {
+    history(columns, tau, values).csv()
+}
+
+/// The Poincaré table (`poincare.csv`): strobe number, τ (or t) and every observable at each
+/// strobe.
+#[must_use]
+pub fn poincare(columns: &Columns<'_>, strobes: &[StrobeSample], strobe_period: f64) -> Table {
     let (time_factor, _) = columns.scales.time(columns.units);
     let (observables, factors) = columns.headers();
     let headers: Vec<String> = [
@@ -108,69 +138,91 @@ pub fn poincare_csv(
     .into_iter()
     .chain(observables)
     .collect();
-    csv_text(
-        &headers,
-        strobes.iter().map(|(_, tau, row)| {
-            [(tau / strobe_period).round(), tau * time_factor]
-                .into_iter()
-                .chain(row.iter().zip(&factors).map(|(v, f)| v * f))
-                .collect()
-        }),
-    )
+    let mut table = Table {
+        columns: vec![Vec::with_capacity(strobes.len()); headers.len()],
+        headers,
+    };
+    for (_, tau, row) in strobes {
+        let values = [(tau / strobe_period).round(), tau * time_factor]
+            .into_iter()
+            .chain(row.iter().zip(&factors).map(|(v, f)| v * f));
+        for (column, v) in table.columns.iter_mut().zip(values) {
+            column.push(v);
+        }
+    }
+    table
 }
 
-/// `spectrum.csv` of observable `observable` of `columns`: frequency as ω/ω_n, in Hz and in
-/// mesh orders of pair 1 (mesh frequency Ω = `speed`), and the amplitude.
+/// `poincare.csv`: [`poincare`] as CSV.
 #[must_use]
-pub fn spectrum_csv(
+pub fn poincare_csv(
+    columns: &Columns<'_>,
+    strobes: &[StrobeSample],
+    strobe_period: f64,
+) -> Vec<u8> {
+    poincare(columns, strobes, strobe_period).csv()
+}
+
+/// The spectrum table (`spectrum.csv`) of observable `observable` of `columns`: frequency as
+/// ω/ω_n, in Hz and in mesh orders of pair 1 (mesh frequency Ω = `speed`), and the amplitude.
+#[must_use]
+pub fn spectrum(
     columns: &Columns<'_>,
     observable: usize,
     spectrum: &Spectrum,
     speed: f64,
-) -> Vec<u8> {
+) -> Table {
     let observable = &columns.observables[observable];
     let (factor, unit) = columns
         .scales
         .unit(observable.quantity.dimension(), columns.units);
-    let headers = vec![
-        "omega [omega_n]".to_string(),
-        "frequency [Hz]".to_string(),
-        "order [mesh 1]".to_string(),
-        format!("{} amplitude [{unit}]", observable.key),
-    ];
     let omega_n = columns.scales.omega_n;
-    csv_text(
-        &headers,
-        spectrum
-            .frequency
-            .iter()
-            .zip(&spectrum.amplitude)
-            .map(|(w, a)| {
-                vec![
-                    *w,
-                    w * omega_n / std::f64::consts::TAU,
-                    w / speed,
-                    a * factor,
-                ]
-            }),
-    )
+    let omega = &spectrum.frequency;
+    Table {
+        headers: vec![
+            "omega [omega_n]".to_string(),
+            "frequency [Hz]".to_string(),
+            "order [mesh 1]".to_string(),
+            format!("{} amplitude [{unit}]", observable.key),
+        ],
+        columns: vec![
+            omega.clone(),
+            omega
+                .iter()
+                .map(|w| w * omega_n / std::f64::consts::TAU)
+                .collect(),
+            omega.iter().map(|w| w / speed).collect(),
+            spectrum.amplitude.iter().map(|a| a * factor).collect(),
+        ],
+    }
 }
 
-/// The three tables of a run's report: history, Poincaré and spectrum.
+/// `spectrum.csv`: [`spectrum`] as CSV.
 #[must_use]
-pub fn report_csvs(report: &RunReport, units: UnitSystem) -> [(&'static str, Vec<u8>); 3] {
+pub fn spectrum_csv(
+    columns: &Columns<'_>,
+    observable: usize,
+    spectrum_of: &Spectrum,
+    speed: f64,
+) -> Vec<u8> {
+    spectrum(columns, observable, spectrum_of, speed).csv()
+}
+
+/// The three tables of a run's report, by file name: history, Poincaré and spectrum.
+#[must_use]
+pub fn report_tables(report: &RunReport, units: UnitSystem) -> [(&'static str, Table); 3] {
     let columns = Columns::of(report, units);
     let h = &report.history;
     let values: Vec<&[f64]> = h.values.iter().map(Vec::as_slice).collect();
     [
-        ("history.csv", history_csv(&columns, &h.tau, &values)),
+        ("history.csv", history(&columns, &h.tau, &values)),
         (
             "poincare.csv",
-            poincare_csv(&columns, &h.strobes, report.outcome.strobe_period),
+            poincare(&columns, &h.strobes, report.outcome.strobe_period),
         ),
         (
             "spectrum.csv",
-            spectrum_csv(
+            spectrum(
                 &columns,
                 report.observable,
                 &report.spectrum,
@@ -178,6 +230,12 @@ pub fn report_csvs(report: &RunReport, units: UnitSystem) -> [(&'static str, Vec
             ),
         ),
     ]
+}
+
+/// The three tables of a run's report as CSV files.
+#[must_use]
+pub fn report_csvs(report: &RunReport, units: UnitSystem) -> [(&'static str, Vec<u8>); 3] {
+    report_tables(report, units).map(|(name, table)| (name, table.csv()))
 }
 
 /// One dominant frequency in `summary.json`.

@@ -1,0 +1,27 @@
+"""Type stubs of the compiled engine module (``geardyn._geardyn``); the package's API is
+``geardyn`` (``__init__.py``), which wraps these."""
+
+from typing import Any, Callable, Optional
+
+import numpy as np
+
+__version__: str
+
+class InputError(ValueError):
+    """Bad input: a key, a value, a file (the command line's one-line message)."""
+
+def presets() -> list[tuple[str, str]]: ...
+def keys() -> list[dict[str, Any]]: ...
+def info(
+    preset: Optional[str] = None,
+    params: Optional[str] = None,
+    assignments: list[str] = ...,
+) -> dict[str, Any]: ...
+def run(
+    preset: Optional[str] = None,
+    params: Optional[str] = None,
+    assignments: list[str] = ...,
+    progress: Optional[Callable[[str, float], Any]] = None,
+) -> dict[str, Any]: ...
+
+Table = tuple[list[str], list[np.ndarray]]
