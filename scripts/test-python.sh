@@ -12,7 +12,7 @@ rm -rf "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
 # The build reuses the workspace's target directory (the engine's artifacts).
 CARGO_TARGET_DIR="$root/target" "$venv/bin/pip" install --quiet "$root/python"
-"$venv/bin/pip" install --quiet pytest pandas tqdm
+"$venv/bin/pip" install --quiet pytest pandas tqdm matplotlib
 cargo build --release --quiet
 cd "$(mktemp -d)"
 GEARDYN_CLI="$root/target/release/geardyn" "$venv/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests"

@@ -13,6 +13,9 @@ Bad input raises :class:`InputError` (a ``ValueError``) with the command line's 
 message, naming the key, the value and what it takes. A run that diverges is a result whose
 ``classification`` is ``"diverged"``.
 
+One run (:func:`run`) and the studies: :func:`sweep`, :func:`continue_orbits`, :func:`map`
+and :func:`basins`, with the command line's options as keyword arguments.
+
 Long calls release the GIL and stop on Ctrl-C (``KeyboardInterrupt``); ``progress=`` takes a
 callable ``progress(stage, fraction)``, or ``True`` for a tqdm bar when tqdm is installed.
 """
@@ -20,77 +23,35 @@ callable ``progress(stage, fraction)``, or ``True`` for a tqdm bar when tqdm is 
 from __future__ import annotations
 
 import json
-import math
-from collections.abc import Callable, Iterator, Mapping
-from typing import Any, Optional, Union
-
-import numpy as np
+from collections.abc import Mapping
+from typing import Any, Optional
 
 from . import _geardyn
+from ._args import Progress, assignments, progress_of
 from ._geardyn import InputError, __version__
+from ._studies import (Basins, Continuation, Map, Plane, Sweep, basins, continue_orbits, map,
+                       sweep)
+from ._table import Table
 
 __all__ = [
+    "Basins",
+    "Continuation",
     "InputError",
+    "Map",
+    "Plane",
     "Run",
+    "Sweep",
     "Table",
     "__version__",
+    "basins",
+    "continue_orbits",
     "info",
     "keys",
+    "map",
     "presets",
     "run",
+    "sweep",
 ]
-
-#: A progress callback, ``progress(stage, fraction)``, or ``True`` for a tqdm bar.
-Progress = Union[None, bool, Callable[[str, float], Any]]
-
-
-class Table(Mapping[str, np.ndarray]):
-    """One table of a result: column name → NumPy array, as the command line's CSV file of
-    the same table holds it (the CSV writes these numbers to 11 significant digits).
-
-    ``units`` maps each column to its unit (``b_c``, ``um``, ``N``, ``s``, ``Hz``, ``-``;
-    ``""`` for a count or the dimensionless time τ); ``headers`` are the CSV's headers.
-    """
-
-    def __init__(self, headers: list[str], columns: list[np.ndarray]) -> None:
-        self.headers: list[str] = list(headers)
-        names, units = zip(*(_split_header(h) for h in self.headers)) if headers else ((), ())
-        self._data: dict[str, np.ndarray] = dict(zip(names, columns))
-        self.units: dict[str, str] = dict(zip(names, units))
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self._data[name]
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(self._data)
-
-    def __len__(self) -> int:
-        return len(self._data)
-
-    @property
-    def rows(self) -> int:
-        """Number of rows."""
-        return len(next(iter(self._data.values()))) if self._data else 0
-
-    def to_pandas(self) -> Any:
-        """The table as a ``pandas.DataFrame`` (columns named by their headers, units
-        included). Needs pandas, which geardyn does not require."""
-        try:
-            import pandas
-        except ImportError as e:
-            raise ImportError("Table.to_pandas() needs pandas: pip install pandas") from e
-        return pandas.DataFrame(dict(zip(self.headers, self._data.values())))
-
-    def __repr__(self) -> str:
-        return f"Table({self.rows} rows: {', '.join(self.headers)})"
-
-
-def _split_header(header: str) -> tuple[str, str]:
-    """``"y1g [b_c]"`` → ``("y1g", "b_c")``; ``"tau"`` → ``("tau", "")``."""
-    if header.endswith("]") and " [" in header:
-        name, unit = header[:-1].rsplit(" [", 1)
-        return name, unit
-    return header, ""
 
 
 class Run:
@@ -148,7 +109,7 @@ def info(
     """The derived quantities of a scenario: ``model``, ``coefficients`` (the dimensionless
     coefficients of ``geardyn info --json``), ``omega_n`` (rad/s), ``coordinates``,
     ``natural_frequencies`` (over ω_n, with b = 0 and ε = 0) and ``mode_shapes``."""
-    raw = dict(_geardyn.info(preset, params, _assignments(set, keys)))
+    raw = dict(_geardyn.info(preset, params, assignments(set, keys)))
     raw["coefficients"] = json.loads(raw["coefficients"])
     return raw
 
@@ -164,73 +125,6 @@ def run(
     """Integrates one scenario as ``geardyn run`` does (transient, record, Lyapunov
     stretch; spectrum and classification) and returns its :class:`Run`: the numbers of
     ``history.csv``, ``poincare.csv``, ``spectrum.csv`` and ``summary.json``."""
-    with _progress(progress) as callback:
-        raw = _geardyn.run(preset, params, _assignments(set, keys), callback)
+    with progress_of(progress) as callback:
+        raw = _geardyn.run(preset, params, assignments(set, keys), callback)
     return Run(raw)
-
-
-def _assignments(set: Optional[Mapping[str, Any]], keys: Mapping[str, Any]) -> list[str]:
-    """``KEY=VALUE`` texts, as ``--set`` takes them, of ``set`` then the keyword arguments."""
-    merged = dict(set or {})
-    merged.update(keys)
-    return [f"{key}={_value_text(key, value)}" for key, value in merged.items()]
-
-
-def _value_text(key: str, value: Any) -> str:
-    """A Python value as ``--set`` writes it (numbers exactly: the shortest text that reads
-    back to the same float)."""
-    if value is None:
-        return "unset"
-    if isinstance(value, (bool, np.bool_)):
-        return "true" if value else "false"
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        return _number(float(value))
-    if isinstance(value, str):
-        return value
-    if isinstance(value, (list, tuple, np.ndarray)):
-        try:
-            return "[" + ", ".join(_number(float(v)) for v in value) + "]"
-        except (TypeError, ValueError):
-            pass
-    raise InputError(f"{key} = {value!r}: not a value a scenario key takes (a number, a word, "
-                     "true or false, a list of numbers, or None to unset)")
-
-
-def _number(x: float) -> str:
-    if math.isnan(x):
-        return "nan"
-    if math.isinf(x):
-        return "inf" if x > 0 else "-inf"
-    return repr(x)
-
-
-class _progress:
-    """The callback of ``progress=``: the caller's, a tqdm bar (``True``), or none."""
-
-    def __init__(self, progress: Progress) -> None:
-        self._given = progress
-        self._bar: Any = None
-
-    def __enter__(self) -> Optional[Callable[[str, float], Any]]:
-        if self._given is None or self._given is False:
-            return None
-        if self._given is True:
-            try:
-                from tqdm.auto import tqdm
-            except ImportError:
-                return None
-            self._bar = tqdm(total=1000, unit="‰", leave=False)
-            return self._show
-        if not callable(self._given):
-            raise InputError("progress: expected a callable progress(stage, fraction), True or None")
-        return self._given
-
-    def _show(self, stage: str, fraction: float) -> None:
-        self._bar.set_description(stage, refresh=False)
-        self._bar.update(round(fraction * 1000) - self._bar.n)
-
-    def __exit__(self, *exc: Any) -> None:
-        if self._bar is not None:
-            self._bar.close()

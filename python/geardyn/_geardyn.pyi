@@ -1,7 +1,7 @@
 """Type stubs of the compiled engine module (``geardyn._geardyn``); the package's API is
 ``geardyn`` (``__init__.py``), which wraps these."""
 
-from typing import Any, Callable, Optional
+from typing import Any, Callable, Optional, Union
 
 import numpy as np
 
@@ -24,4 +24,34 @@ def run(
     progress: Optional[Callable[[str, float], Any]] = None,
 ) -> dict[str, Any]: ...
 
-Table = tuple[list[str], list[np.ndarray]]
+#: A table as the engine hands it: headers, and a column each (an array, or a list of str).
+RawTable = tuple[list[str], list[Union[np.ndarray, list[str]]]]
+
+def sweep(
+    preset: Optional[str] = None,
+    params: Optional[str] = None,
+    assignments: list[str] = ...,
+    request_json: str = "{}",
+    progress: Optional[Callable[[str, float], Any]] = None,
+) -> dict[str, Any]: ...
+def continue_orbits(
+    preset: Optional[str] = None,
+    params: Optional[str] = None,
+    assignments: list[str] = ...,
+    request_json: str = "{}",
+    progress: Optional[Callable[[str, float], Any]] = None,
+) -> dict[str, Any]: ...
+def map(
+    preset: Optional[str] = None,
+    params: Optional[str] = None,
+    assignments: list[str] = ...,
+    request_json: str = "{}",
+    progress: Optional[Callable[[str, float], Any]] = None,
+) -> dict[str, Any]: ...
+def basins(
+    preset: Optional[str] = None,
+    params: Optional[str] = None,
+    assignments: list[str] = ...,
+    request_json: str = "{}",
+    progress: Optional[Callable[[str, float], Any]] = None,
+) -> dict[str, Any]: ...

@@ -10,6 +10,7 @@
 //! into Python.
 
 mod scenario;
+mod studies;
 mod tables;
 mod watch;
 
@@ -154,5 +155,9 @@ fn _geardyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(keys, m)?)?;
     m.add_function(wrap_pyfunction!(info, m)?)?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::continue_orbits, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::map, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::basins, m)?)?;
     Ok(())
 }

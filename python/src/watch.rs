@@ -3,8 +3,8 @@
 //! cancelled and waited for, nothing left running) and hands the progress to a callback.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Condvar, Mutex};
 use std::time::Duration;
 
 use pyo3::prelude::*;
@@ -18,7 +18,9 @@ pub const POLL: Duration = Duration::from_millis(50);
 #[derive(Default)]
 pub struct Watch {
     cancelled: AtomicBool,
-    finished: AtomicBool,
+    /// Set by the work's thread when it ends, with `ended` notified.
+    finished: Mutex<bool>,
+    ended: Condvar,
     progress: Mutex<Option<(Stage, f64)>>,
 }
 
@@ -39,6 +41,32 @@ impl Watch {
     fn take(&self) -> Option<(Stage, f64)> {
         self.progress.lock().ok().and_then(|mut p| p.take())
     }
+
+    /// Marks the work ended and wakes the calling thread.
+    fn finish(&self) {
+        if let Ok(mut finished) = self.finished.lock() {
+            *finished = true;
+        }
+        self.ended.notify_all();
+    }
+
+    /// Waits until the work has ended, at most `limit` (`None`: however long it takes);
+    /// whether it has. Woken at once when it ends.
+    fn wait(&self, limit: Option<Duration>) -> bool {
+        let Ok(finished) = self.finished.lock() else {
+            return true;
+        };
+        match limit {
+            Some(limit) => self
+                .ended
+                .wait_timeout_while(finished, limit, |done| !*done)
+                .map_or(true, |(f, _)| *f),
+            None => self
+                .ended
+                .wait_while(finished, |done| !*done)
+                .map_or(true, |f| *f),
+        }
+    }
 }
 
 /// Runs `work` with a [`Watch`] as its monitor, the GIL released, and returns what it
@@ -57,16 +85,16 @@ pub fn long<T: Send>(
     std::thread::scope(|scope| {
         let worker = scope.spawn(|| {
             let result = catch_unwind(AssertUnwindSafe(|| work(&watch)));
-            watch.finished.store(true, Ordering::Release);
+            watch.finish();
             result
         });
         let stop = |error: PyErr| {
             watch.cancelled.store(true, Ordering::Relaxed);
-            py.detach(|| wait(&watch, None));
+            py.detach(|| watch.wait(None));
             Err(error)
         };
         loop {
-            if py.detach(|| wait(&watch, Some(POLL))) {
+            if py.detach(|| watch.wait(Some(POLL))) {
                 break;
             }
             if let Err(e) = py.check_signals() {
@@ -87,16 +115,4 @@ pub fn long<T: Send>(
             )
         })
     })
-}
-
-/// Waits until the work has finished, at most `limit`; whether it has.
-fn wait(watch: &Watch, limit: Option<Duration>) -> bool {
-    let started = std::time::Instant::now();
-    while !watch.finished.load(Ordering::Acquire) {
-        if limit.is_some_and(|l| started.elapsed() >= l) {
-            return false;
-        }
-        std::thread::sleep(Duration::from_millis(2));
-    }
-    true
 }

@@ -5,23 +5,22 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use geardyn::maps::{self, Axis, BasinSpec, Grid, Label, Probe};
+use geardyn::export::BasinsSummary;
+use geardyn::maps::{self, Axis, BasinSpec, Grid, Probe};
 use geardyn::scenario::Scenario;
 use geardyn::shard::{self, Merged, Part};
 
-use super::map::{CellLengths, Plane, write_csv_and_json, write_png, written};
+use geardyn::request::BasinsRequest;
+
+use super::map::{write_csv_and_json, write_png, written};
 use super::{Failure, Progress, out};
 
 /// What the command line asks a basin picture for.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// The plane: two state coordinates (e.g. z1 and z1_dot; dimensionless, b_c and b_c per
-    /// unit τ) and their ranges; the others start at the static equilibrium.
+    /// The picture: the plane of two state coordinates and the stage lengths of each cell.
     #[command(flatten)]
-    pub plane: Plane,
-    /// Stage lengths of each cell.
-    #[command(flatten)]
-    pub lengths: CellLengths,
+    pub basins: BasinsRequest,
     /// Also write the picture as a PNG (what it shows is in its text chunks).
     #[arg(long)]
     pub png: Option<std::path::PathBuf>,
@@ -90,10 +89,7 @@ pub(super) fn prepare(
     scenario: &Scenario,
     request: &Request,
 ) -> Result<(Scenario, BasinSpec), Failure> {
-    let grid = request.plane.grid(scenario)?;
-    let base = request.lengths.apply(scenario)?;
-    let spec = BasinSpec::new(&base, grid).map_err(Failure::input)?;
-    Ok((base, spec))
+    Ok(request.basins.prepare(scenario)?)
 }
 
 /// What a basin shard's header keeps of the request, for the merge to write the rest.
@@ -125,8 +121,8 @@ fn write_basins(
     basins: &maps::Basins,
     path: &Path,
     png: Option<&Path>,
-) -> Result<Summary, Failure> {
-    let summary = Summary::of(base, spec, basins);
+) -> Result<BasinsSummary, Failure> {
+    let summary = BasinsSummary::of(base, spec, basins);
     let csv = |out: &mut dyn std::io::Write| {
         maps::basins_csv(&spec.grid, &basins.labels, &basins.attractors, out)
     };
@@ -168,87 +164,4 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
     }
     let summary = write_basins(&base, &spec, &basins, path, request.png.as_deref())?;
     Ok(written(&spec.grid, "", &summary.shares(), path))
-}
-
-/// One attractor in `FILE.json`.
-#[derive(Debug, Serialize)]
-struct AttractorEntry {
-    id: usize,
-    classification: String,
-    period: Option<usize>,
-    /// A Poincaré point on it: state coordinate → value (dimensionless).
-    point: serde_json::Map<String, serde_json::Value>,
-    /// Every Poincaré point of a periodic attractor (n of them), in the order of `point`'s keys.
-    points: Vec<Vec<f64>>,
-    /// Fraction of the cells that settle on it.
-    basin_fraction: f64,
-}
-
-/// `FILE.json`.
-#[derive(Debug, Serialize)]
-struct Summary {
-    grid: Grid,
-    cells: usize,
-    attractors: Vec<AttractorEntry>,
-    diverged_fraction: f64,
-    unsettled_fraction: f64,
-    version: &'static str,
-    scenario: String,
-}
-
-impl Summary {
-    fn of(base: &Scenario, spec: &BasinSpec, basins: &maps::Basins) -> Self {
-        let names = maps::state_names(base);
-        Self {
-            grid: spec.grid.clone(),
-            cells: basins.labels.len(),
-            attractors: basins
-                .attractors
-                .iter()
-                .map(|a| AttractorEntry {
-                    id: a.id,
-                    classification: a.classification.name().to_string(),
-                    period: a.classification.period(),
-                    point: names
-                        .iter()
-                        .zip(a.points.first().into_iter().flatten())
-                        .map(|(n, v)| (n.clone(), serde_json::json!(v)))
-                        .collect(),
-                    points: a.points.clone(),
-                    basin_fraction: basins.fraction(Label::Attractor(a.id)),
-                })
-                .collect(),
-            diverged_fraction: basins.fraction(Label::Diverged),
-            unsettled_fraction: basins.fraction(Label::Unsettled),
-            version: env!("CARGO_PKG_VERSION"),
-            scenario: base.to_toml(),
-        }
-    }
-
-    /// "attractor 1 (period-1) 62 %, attractor 2 (period-1) 38 %".
-    fn shares(&self) -> String {
-        let mut parts: Vec<String> = self
-            .attractors
-            .iter()
-            .map(|a| {
-                let kind = a
-                    .period
-                    .map_or(a.classification.clone(), |p| format!("period-{p}"));
-                format!(
-                    "attractor {} ({kind}) {:.1} %",
-                    a.id,
-                    100.0 * a.basin_fraction
-                )
-            })
-            .collect();
-        for (name, f) in [
-            ("diverged", self.diverged_fraction),
-            ("unsettled", self.unsettled_fraction),
-        ] {
-            if f > 0.0 {
-                parts.push(format!("{name} {:.1} %", 100.0 * f));
-            }
-        }
-        parts.join(", ")
-    }
 }

@@ -5,111 +5,22 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use geardyn::export::MapSummary;
 use geardyn::files;
 use geardyn::maps::{self, Axis, Cell, Colouring, Grid, Journal, MapSpec, Table};
-use geardyn::scenario::{Key, PlaneAxis, Scenario};
-use geardyn::schema::{Shape, Value};
+use geardyn::request::{MapRequest, map_spec};
+use geardyn::scenario::Scenario;
 use geardyn::shard::{self, Merged, Part};
 use geardyn::sweep::Start;
 
 use super::{Failure, Progress, out};
 
-/// A plane of two axes, as the command line gives it; what it leaves out comes from the
-/// scenario's `plane_*` keys.
-#[derive(Debug, Clone, clap::Args)]
-pub struct Plane {
-    /// What varies along x (default: the scenario's plane_x).
-    #[arg(long)]
-    pub x: Option<String>,
-    /// First x value (default: the scenario's plane_x_from).
-    #[arg(long, allow_negative_numbers = true)]
-    pub x_from: Option<f64>,
-    /// Last x value (default: the scenario's plane_x_to).
-    #[arg(long, allow_negative_numbers = true)]
-    pub x_to: Option<f64>,
-    /// Number of x values.
-    #[arg(long, default_value_t = 100)]
-    pub x_steps: usize,
-    /// What varies along y (default: the scenario's plane_y).
-    #[arg(long)]
-    pub y: Option<String>,
-    /// First y value (default: the scenario's plane_y_from).
-    #[arg(long, allow_negative_numbers = true)]
-    pub y_from: Option<f64>,
-    /// Last y value (default: the scenario's plane_y_to).
-    #[arg(long, allow_negative_numbers = true)]
-    pub y_to: Option<f64>,
-    /// Number of y values.
-    #[arg(long, default_value_t = 100)]
-    pub y_steps: usize,
-}
-
-impl Plane {
-    /// The checked grid: the command line's axes, else the scenario's plane.
-    ///
-    /// # Errors
-    /// An axis given by neither, the same axis twice, too few steps, an empty range, too many
-    /// cells.
-    pub fn grid(&self, scenario: &Scenario) -> Result<Grid, Failure> {
-        let run = &scenario.run;
-        let axis = |flag: &str,
-                    (name, from, to, steps): (&Option<String>, Option<f64>, Option<f64>, usize),
-                    (preset, preset_from, preset_to): (
-            Option<PlaneAxis>,
-            Option<f64>,
-            Option<f64>,
-        )| {
-            let preset = preset.map_or("", PlaneAxis::name);
-            let name = match name.as_deref().or(Some(preset).filter(|p| !p.is_empty())) {
-                Some(name) => name.to_string(),
-                None => {
-                    return Err(Failure::Input(format!(
-                        "no --{flag}: give it, or set plane_{flag} in the scenario"
-                    )));
-                }
-            };
-            let same = name == preset;
-            let end = |given: Option<f64>, preset: Option<f64>, end: &str| {
-                given.or(preset.filter(|_| same)).ok_or_else(|| {
-                    Failure::Input(format!(
-                        "no --{flag}-{end}: give it, or set plane_{flag}_{end} in the scenario (with plane_{flag} = {name})"
-                    ))
-                })
-            };
-            Ok(Axis {
-                from: end(from, preset_from, "from")?,
-                to: end(to, preset_to, "to")?,
-                name,
-                steps,
-            })
-        };
-        let x = axis(
-            "x",
-            (&self.x, self.x_from, self.x_to, self.x_steps),
-            (run.plane_x, run.plane_x_from, run.plane_x_to),
-        )?;
-        let y = axis(
-            "y",
-            (&self.y, self.y_from, self.y_to, self.y_steps),
-            (run.plane_y, run.plane_y_from, run.plane_y_to),
-        )?;
-        Grid::new(x, y).map_err(Failure::input)
-    }
-}
-
 /// What the command line asks a map for.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// The plane: two real scenario keys and their ranges.
+    /// The map: the plane, the stage lengths of each cell, their start.
     #[command(flatten)]
-    pub plane: Plane,
-    /// Stage lengths of each cell.
-    #[command(flatten)]
-    pub lengths: CellLengths,
-    /// Start of each cell: the static equilibrium (cells in parallel), or continuation along
-    /// each row from its left neighbour (rows in parallel), so hysteresis shows.
-    #[arg(long, default_value = "equilibrium", value_parser = out::choice::<Start>())]
-    pub start: Start,
+    pub map: MapRequest,
     /// Also write the map as a PNG (what it shows is in its text chunks).
     #[arg(long)]
     pub png: Option<PathBuf>,
@@ -123,66 +34,6 @@ pub struct Request {
     /// continuation) into FILE, a shard file for `geardyn merge`.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<Part>,
-}
-
-/// The stages of each cell of a map or a basin picture, as the command line gives them.
-#[derive(Debug, Clone, clap::Args)]
-pub struct CellLengths {
-    /// Transient mesh periods per cell (default: the scenario's; a basin cell stops early once
-    /// it is on an attractor already found).
-    #[arg(long)]
-    pub transient: Option<u32>,
-    /// Recorded mesh periods per cell (default: the scenario's).
-    #[arg(long)]
-    pub record: Option<u32>,
-    /// Mesh periods of the Lyapunov stretch per cell (0: not computed, and a cell that is not
-    /// periodic cannot be told chaotic: "aperiodic" in a map, "unsettled" in basins; it costs).
-    #[arg(long, default_value_t = 0)]
-    pub lyapunov: u32,
-}
-
-impl CellLengths {
-    /// `scenario` with these lengths.
-    ///
-    /// # Errors
-    /// A length outside its key's range.
-    pub fn apply(&self, scenario: &Scenario) -> Result<Scenario, Failure> {
-        with_periods(
-            scenario,
-            &[
-                (Key::TRANSIENT_PERIODS, self.transient),
-                (Key::RECORD_PERIODS, self.record),
-                (Key::LYAPUNOV_PERIODS, Some(self.lyapunov)),
-            ],
-        )
-    }
-}
-
-/// A scenario with the stage lengths the command line gives (`None`: the scenario's).
-///
-/// # Errors
-/// A length outside its key's range.
-pub(super) fn with_periods(
-    scenario: &Scenario,
-    lengths: &[(Key, Option<u32>)],
-) -> Result<Scenario, Failure> {
-    let assignments: Vec<(Key, Value)> = lengths
-        .iter()
-        .filter_map(|(key, periods)| periods.map(|p| (*key, Value::Integer(p.into()))))
-        .collect();
-    scenario.with(&assignments).map_err(Failure::input)
-}
-
-/// The key named on `--x` or `--y`: a real-valued one.
-fn plane_key(flag: &str, name: &str) -> Result<Key, Failure> {
-    let key = Key::named(name).map_err(|e| Failure::Input(format!("--{flag}: {e}")))?;
-    if key.shape() != Shape::Real {
-        return Err(Failure::Input(format!(
-            "--{flag} {name}: a map varies real-valued keys ({name} takes {})",
-            key.expected()
-        )));
-    }
-    Ok(key)
 }
 
 /// What a map shard's header keeps of the request, for the merge to write the rest.
@@ -321,16 +172,7 @@ pub(super) fn prepare(
     scenario: &Scenario,
     request: &Request,
 ) -> Result<(Scenario, MapSpec), Failure> {
-    let grid = request.plane.grid(scenario)?;
-    let spec = MapSpec {
-        x: plane_key("x", &grid.x.name)?,
-        y: plane_key("y", &grid.y.name)?,
-        grid,
-        start: request.start,
-    };
-    let base = request.lengths.apply(scenario)?;
-    spec.check(&base).map_err(Failure::input)?;
-    Ok((base, spec))
+    Ok(request.map.prepare(scenario)?)
 }
 
 /// Writes `path` (the CSV `csv` writes) and `path.json` (`summary`), each whole or not at all.
@@ -353,8 +195,8 @@ fn write_map(
     path: &Path,
     png: Option<&Path>,
     color: Colouring,
-) -> Result<Summary, Failure> {
-    let summary = Summary::of(base, spec, cells);
+) -> Result<MapSummary, Failure> {
+    let summary = MapSummary::of(base, spec, cells);
     write_csv_and_json(path, |out| table.write(cells, out), &summary)?;
     if let Some(png_path) = png {
         let title = format!(
@@ -376,12 +218,10 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
     let bad = |what: &dyn std::fmt::Display| Failure::Input(format!("merge: {what}"));
     let base = merged.scenario().map_err(|e| bad(&e))?;
     let request: ShardRequest = merged.request().map_err(|e| bad(&e))?;
-    let spec = MapSpec {
-        x: plane_key("x", &request.x.name)?,
-        y: plane_key("y", &request.y.name)?,
-        grid: Grid::new(request.x, request.y).map_err(Failure::input)?,
-        start: request.start,
-    };
+    let spec = map_spec(
+        Grid::new(request.x, request.y).map_err(Failure::input)?,
+        request.start,
+    )?;
     let table = Table::of(&base, &spec.grid);
     merged
         .check_hash(identity(&base, &spec, &table))
@@ -472,49 +312,4 @@ pub(super) fn write_png(
         out::create_dir(parent)?;
     }
     out::write(path, &bytes)
-}
-
-/// `FILE.json`: the plane, the counts of each classification and the scenario.
-#[derive(Debug, Serialize)]
-struct Summary {
-    grid: Grid,
-    start: String,
-    cells: usize,
-    /// Cells per classification label (`period-1`, `chaotic`, …), largest first.
-    classifications: Vec<(String, usize)>,
-    diverged: usize,
-    version: &'static str,
-    scenario: String,
-}
-
-impl Summary {
-    fn of(base: &Scenario, spec: &MapSpec, cells: &[Option<Cell>]) -> Self {
-        let mut counts: Vec<(String, usize)> = Vec::new();
-        for cell in cells.iter().flatten() {
-            let label = cell.classification.label();
-            match counts.iter_mut().find(|(l, _)| *l == label) {
-                Some((_, n)) => *n += 1,
-                None => counts.push((label, 1)),
-            }
-        }
-        counts.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
-        Self {
-            grid: spec.grid.clone(),
-            start: spec.start.to_string(),
-            cells: cells.len(),
-            diverged: cells.iter().flatten().filter(|c| c.diverged()).count(),
-            classifications: counts,
-            version: env!("CARGO_PKG_VERSION"),
-            scenario: base.to_toml(),
-        }
-    }
-
-    /// "period-1 62 %, chaotic 20 %, …".
-    fn shares(&self) -> String {
-        self.classifications
-            .iter()
-            .map(|(label, n)| format!("{label} {:.0} %", 100.0 * *n as f64 / self.cells as f64))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
 }

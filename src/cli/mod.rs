@@ -62,7 +62,7 @@ pub enum Command {
         #[command(flatten)]
         input: Input,
         #[command(flatten)]
-        request: continuation::Request,
+        request: geardyn::request::ContinuationRequest,
         /// Output CSV file (the special points go to the same name with .json).
         #[arg(long)]
         out: PathBuf,

@@ -4,7 +4,6 @@ use std::io::Write;
 use std::path::Path;
 
 use geardyn::files;
-use geardyn::schema::Choice;
 
 /// A failure with its exit code.
 #[derive(Debug, thiserror::Error)]
@@ -21,6 +20,12 @@ pub enum Failure {
     /// Anything else: exit 1.
     #[error(transparent)]
     Other(#[from] anyhow::Error),
+}
+
+impl From<geardyn::request::RequestError> for Failure {
+    fn from(e: geardyn::request::RequestError) -> Self {
+        Self::Input(e.0)
+    }
 }
 
 impl Failure {
@@ -88,9 +93,4 @@ pub fn write(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
     files::write_atomic(path, bytes).map_err(Failure::input)
 }
 
-/// A clap value parser for the words of a [`Choice`] (listed in `--help` and in errors).
-pub fn choice<T: Choice + Send + Sync>() -> impl clap::builder::TypedValueParser<Value = T> {
-    use clap::builder::TypedValueParser;
-    clap::builder::PossibleValuesParser::new(T::WORDS)
-        .map(|word| T::from_word(&word).unwrap_or(T::VARIANTS[0]))
-}
+pub use geardyn::schema::choice_parser as choice;

@@ -3,99 +3,24 @@
 use std::path::Path;
 
 use geardyn::export;
-use geardyn::model::observables::{Dimension, Scales};
-use geardyn::model::{Coefficients, build};
-use geardyn::scenario::{Key, Scenario};
-use geardyn::schema::Shape;
-use geardyn::sweep::{self, Direction, Start, SweepSpec};
+use geardyn::request::SweepRequest;
+use geardyn::scenario::Scenario;
+use geardyn::sweep::{self, SweepSpec};
 
 use geardyn::shard::{self, Merged, Part};
 
 use super::{Failure, Progress, out};
 
-/// Most values of one sweep.
-const MAX_VALUES: usize = 100_000;
-
-/// The range a sweep or a continuation covers, as the command line gives it.
-#[derive(Debug, Clone, clap::Args)]
-pub struct StudyRange {
-    /// Scenario key to vary (speed, paper_speed, backlash, mesh_damping, ...; default: the
-    /// scenario's study_key).
-    #[arg(long)]
-    pub param: Option<String>,
-    /// Start of the range (default: the scenario's study_from).
-    #[arg(long)]
-    pub from: Option<f64>,
-    /// End of the range (default: the scenario's study_to).
-    #[arg(long)]
-    pub to: Option<f64>,
-}
-
 /// What the command line asks a sweep for.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Request {
-    /// The key and its range.
+    /// The sweep.
     #[command(flatten)]
-    pub range: StudyRange,
-    /// Number of values.
-    #[arg(long, default_value_t = 200)]
-    pub steps: usize,
-    /// Transient mesh periods per value (default: the scenario's).
-    #[arg(long)]
-    pub transient: Option<u32>,
-    /// Recorded mesh periods per value (default: the scenario's).
-    #[arg(long)]
-    pub record: Option<u32>,
-    /// Sweep direction: up, down or both.
-    #[arg(long, default_value = "up", value_parser = out::choice::<Direction>())]
-    pub direction: Direction,
-    /// Start of each value: continuation from the previous one, or equilibrium (parallel).
-    #[arg(long, default_value = "continuation", value_parser = out::choice::<Start>())]
-    pub start: Start,
+    pub sweep: SweepRequest,
     /// Compute only shard I of N (values u with u mod N = I − 1; needs --start equilibrium)
     /// into FILE, a shard file for `geardyn merge`.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<Part>,
-}
-
-/// The range a sweep or a continuation covers: the command line's, or the scenario's study range.
-///
-/// # Errors
-/// No range given by either, or a key that is not real-valued.
-pub(super) fn study(scenario: &Scenario, range: &StudyRange) -> Result<(Key, f64, f64), Failure> {
-    let StudyRange { param, from, to } = range;
-    let (param, from, to) = (param.as_deref(), *from, *to);
-    let run = &scenario.run;
-    let key = match param {
-        Some(name) => swept_key(name)?,
-        None => run.study_key,
-    };
-    let same_key = key == run.study_key;
-    let end = |given: Option<f64>, preset: Option<f64>, flag: &str, name: &str| {
-        given.or(preset.filter(|_| same_key)).ok_or_else(|| {
-            Failure::Input(format!(
-                "no {flag}: give it, or set {name} in the scenario (with study_key = {})",
-                key.name()
-            ))
-        })
-    };
-    Ok((
-        key,
-        end(from, run.study_from, "--from", "study_from")?,
-        end(to, run.study_to, "--to", "study_to")?,
-    ))
-}
-
-/// The swept key: a real-valued one.
-pub(super) fn swept_key(name: &str) -> Result<Key, Failure> {
-    let key = Key::named(name).map_err(|e| Failure::Input(format!("--param: {e}")))?;
-    if key.shape() != Shape::Real {
-        return Err(Failure::Input(format!(
-            "--param {name}: only real-valued keys can be swept ({name} takes {})",
-            key.expected()
-        )));
-    }
-    Ok(key)
 }
 
 /// Runs the sweep and writes its CSV to `path`.
@@ -123,7 +48,7 @@ pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), 
     }
     .map_err(Failure::input)?;
     drop(progress);
-    let csv = table(&scenario, key, &points);
+    let csv = export::sweep_of(&scenario, key, &points).csv();
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }
@@ -176,52 +101,7 @@ pub(super) fn prepare(
     request: &Request,
     sharded: bool,
 ) -> Result<(Scenario, SweepSpec), Failure> {
-    let (key, from, to) = study(scenario, &request.range)?;
-    if !(2..=MAX_VALUES).contains(&request.steps) {
-        return Err(Failure::Input(format!(
-            "--steps = {} is outside the allowed range [2, {MAX_VALUES}]",
-            request.steps
-        )));
-    }
-    if sharded && request.start != Start::Equilibrium {
-        return Err(Failure::Input(
-            "--shard: a sweep by continuation walks its values in order; shard it with --start equilibrium"
-                .to_string(),
-        ));
-    }
-    let scenario = super::map::with_periods(
-        scenario,
-        &[
-            (Key::TRANSIENT_PERIODS, request.transient),
-            (Key::RECORD_PERIODS, request.record),
-        ],
-    )?;
-    let spec = SweepSpec {
-        key,
-        from,
-        to,
-        steps: request.steps,
-        direction: request.direction,
-        start: request.start,
-    };
-    Ok((scenario, spec))
-}
-
-/// The sweep's CSV: a row per Poincaré point (one for a value without any).
-fn table(scenario: &Scenario, key: Key, points: &[sweep::SweepPoint]) -> Vec<u8> {
-    let coefficients = Coefficients::new(&scenario.params);
-    let scales = Scales::new(&coefficients, &scenario.params);
-    let units = scenario.run.units;
-    let dimension = build(&coefficients)
-        .observable(scenario.run.observable)
-        .map_or(Dimension::Length, |o| o.quantity.dimension());
-    export::sweep_csv(
-        key.name(),
-        geardyn::schema::Choice::word(scenario.run.observable),
-        points,
-        scales.unit(dimension, units),
-        scales.unit(Dimension::Length, units),
-    )
+    Ok(request.sweep.prepare(scenario, sharded)?)
 }
 
 /// A shard's rows: the CSV's lines after the header, each with the number of its value.

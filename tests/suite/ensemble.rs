@@ -4,11 +4,13 @@
 //! and through the stages of a run, a map cell, a sweep value and a basin cell in a batch find
 //! what they find alone.
 
-use geardyn::ensemble::{Batch, Ensemble, LANES, LaneBatch, Member, with_trains};
+use geardyn::ensemble::{
+    Batch, Ensemble, LANES, LaneBatch, Member, Settle, settle_batch, with_trains,
+};
 use geardyn::model::{GearTrain, Model, build};
 use geardyn::scenario::{Scenario, preset};
 use geardyn::simulation::{
-    Integration, Plan, Session, Settled, Staged, grid_steps, settle_watching,
+    Integration, Monitor, Plan, Quiet, Session, Settled, Staged, grid_steps, settle_watching,
 };
 use geardyn::solver::lanes::Real;
 use proptest::prelude::*;
@@ -264,9 +266,11 @@ impl Batch for InLanes<'_> {
             Study::BasinCell => settle_watching(
                 Staged::with_plan(batch, plan),
                 Some(&mut |k, y: &[f64]| streaks.see(k, y)),
+                &Quiet,
             ),
-            _ => settle_watching(Staged::with_plan(batch, plan), None),
-        };
+            _ => settle_watching(Staged::with_plan(batch, plan), None, &Quiet),
+        }
+        .expect("a quiet monitor never cancels");
         (settled, streaks.streaks)
     }
 }
@@ -280,10 +284,13 @@ fn alone(scenario: &Scenario, start: &[f64], k: usize, study: Study) -> (Settled
     });
     let mut streaks = Streaks::new(&[start.to_vec()], k);
     let staged = Staged::with_plan(session, plan);
-    let mut settled = match study {
-        Study::BasinCell => settle_watching(staged, Some(&mut |_, y: &[f64]| streaks.see(0, y))),
-        _ => settle_watching(staged, None),
+    let settled = match study {
+        Study::BasinCell => {
+            settle_watching(staged, Some(&mut |_, y: &[f64]| streaks.see(0, y)), &Quiet)
+        }
+        _ => settle_watching(staged, None, &Quiet),
     };
+    let mut settled = settled.expect("a quiet monitor never cancels");
     (settled.swap_remove(0), streaks.streaks[0])
 }
 
@@ -368,5 +375,51 @@ proptest! {
         let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
         let study = [Study::MapCell, Study::SweepValue, Study::BasinCell][study];
         check_study(base, &variations, study, tight);
+    }
+}
+
+/// A monitor that cancels from its `after`-th look on, counting the looks.
+struct CancelAfter {
+    after: usize,
+    looks: std::sync::atomic::AtomicUsize,
+}
+
+impl Monitor for CancelAfter {
+    fn cancelled(&self) -> bool {
+        self.looks
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+            + 1
+            >= self.after
+    }
+}
+
+/// A cancelled batch stops at its next chunk of steps (not at the end of a stage) and settles
+/// nobody; lanes and the scalar path (DOPRI5 members) alike.
+#[test]
+fn a_cancelled_batch_stops_within_a_chunk_and_settles_nobody() {
+    for integrator in ["rk4", "dopri5"] {
+        let long = preset("paper-fig3")
+            .expect("preset")
+            .with_assignments(&[
+                "transient_periods=1000000".to_string(),
+                format!("integrator={integrator}"),
+            ])
+            .expect("valid");
+        let scenarios = vec![long; LANES];
+        let monitor = CancelAfter {
+            after: 3,
+            looks: Default::default(),
+        };
+        let settled = settle_batch(Settle {
+            monitor: &monitor,
+            ..Settle::new(&scenarios)
+        })
+        .expect("runs");
+        assert!(
+            settled.is_empty(),
+            "{integrator}: a cancelled batch settles nobody"
+        );
+        // Three looks: two chunks ran (10⁶ transient periods would be 2.56 × 10⁸ steps).
+        assert_eq!(monitor.looks.into_inner(), 3, "{integrator}");
     }
 }

@@ -27,3 +27,4 @@ mod solver_accuracy;
 mod ui_app;
 #[cfg(feature = "gui")]
 mod ui_screenshot;
+mod workspace;

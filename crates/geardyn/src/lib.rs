@@ -18,6 +18,7 @@ pub mod lessons;
 pub mod maps;
 pub mod model;
 pub mod orbits;
+pub mod request;
 pub mod scenario;
 pub mod schema;
 pub mod shard;

@@ -480,6 +480,14 @@ impl FieldValue for Vec<f64> {
 
 /// An enumeration whose variants are words (in files, on the command line) and labels (in the
 /// window), declared once with [`choice!`](crate::choice).
+/// A clap value parser for the words of a [`Choice`] (listed in `--help` and in errors).
+#[cfg(feature = "clap")]
+pub fn choice_parser<T: Choice + Send + Sync>() -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(T::WORDS)
+        .map(|word| T::from_word(&word).unwrap_or(T::VARIANTS[0]))
+}
+
 pub trait Choice: Copy + PartialEq + 'static {
     /// Every variant, in declaration order.
     const VARIANTS: &'static [Self];

@@ -179,6 +179,7 @@ pub fn from_equilibrium(
             } else {
                 settle_batch(Settle {
                     plan: stages,
+                    monitor,
                     ..Settle::new(batch)
                 })?
             };

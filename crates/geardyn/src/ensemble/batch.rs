@@ -5,7 +5,7 @@
 use crate::model::{Coefficients, GearTrain, Model, build};
 use crate::scenario::{Integrator, Scenario};
 use crate::simulation::{
-    Plan, RunError, Session, Settled, Staged, Watch, grid_steps, settle_watching,
+    Monitor, Plan, Quiet, RunError, Session, Settled, Staged, Watch, grid_steps, settle_watching,
     train_strobe_steps,
 };
 
@@ -116,6 +116,8 @@ pub struct Settle<'a> {
     pub plan: fn(Plan) -> Plan,
     /// Called after each strobe of the transient, which then runs a strobe at a time.
     pub watch: Option<&'a mut Watch<'a>>,
+    /// Looked at between chunks of steps: a cancelled batch settles no member.
+    pub monitor: &'a dyn Monitor,
 }
 
 impl<'a> Settle<'a> {
@@ -127,13 +129,15 @@ impl<'a> Settle<'a> {
             starts: None,
             plan: std::convert::identity,
             watch: None,
+            monitor: &Quiet,
         }
     }
 }
 
 /// Runs each of `job.scenarios` through the stages of a run: in one batch of SIMD lanes when
 /// they can share one ([`LaneBatch`]), one by one on the scalar path ([`Session`]) otherwise.
-/// Every member's result is the same either way, number for number.
+/// Every member's result is the same either way, number for number. A batch whose monitor
+/// cancels settles no member (an empty result).
 ///
 /// # Errors
 /// An invalid scenario, start state or observable.
@@ -156,10 +160,18 @@ pub fn settle_batch(mut job: Settle<'_>) -> Result<Vec<Settled>, RunError> {
             ..(job.plan)(Plan::of(session.coefficients(), session.settings()))
         };
         let staged = Staged::with_plan(session, plan);
-        settled.extend(match job.watch.as_deref_mut() {
-            Some(watch) => settle_watching(staged, Some(&mut |_, state: &[f64]| watch(k, state))),
-            None => settle_watching(staged, None),
-        });
+        let member = match job.watch.as_deref_mut() {
+            Some(watch) => settle_watching(
+                staged,
+                Some(&mut |_, state: &[f64]| watch(k, state)),
+                job.monitor,
+            ),
+            None => settle_watching(staged, None, job.monitor),
+        };
+        match member {
+            Some(member) => settled.extend(member),
+            None => return Ok(Vec::new()),
+        }
     }
     Ok(settled)
 }
@@ -190,7 +202,9 @@ impl Batch for Lanes<'_, '_> {
             return Ok(None);
         };
         let watch = job.watch.as_deref_mut().map(|w| w as &mut Watch<'_>);
-        Ok(Some(settle_watching(Staged::with_plan(batch, plan), watch)))
+        Ok(Some(
+            settle_watching(Staged::with_plan(batch, plan), watch, job.monitor).unwrap_or_default(),
+        ))
     }
 }
 

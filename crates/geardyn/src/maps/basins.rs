@@ -499,6 +499,7 @@ impl Context {
         spec: &BasinSpec,
         cells: &[usize],
         known: &[Attractor],
+        monitor: &dyn Monitor,
     ) -> Result<Vec<(usize, Probe)>, RunError> {
         let starts: Vec<Vec<f64>> = cells
             .iter()
@@ -520,6 +521,7 @@ impl Context {
             starts: Some((&starts, 0)),
             plan: Plan::whole_strobe_transient,
             watch: Some(&mut watch),
+            monitor,
             ..Settle::new(&scenarios)
         })?;
         Ok(cells
@@ -574,7 +576,7 @@ fn walk(
         let known: Vec<Attractor> = result.attractors.clone();
         let resolve = part.is_none() || level_number < finest;
         let batches: Vec<Vec<usize>> = level.chunks(LANES).map(<[usize]>::to_vec).collect();
-        let probe = |cells: &Vec<usize>| context.probe(base, spec, cells, &known);
+        let probe = |cells: &Vec<usize>| context.probe(base, spec, cells, &known, monitor);
         let finished = driver::compute(&batches, LANES, probe, &mut tracker, &mut |batch| {
             let labels = if resolve {
                 result.resolve(&batch, &context.stability)
@@ -591,8 +593,55 @@ fn walk(
     Ok(result)
 }
 
-/// A basin picture as CSV, streamed to `out`: the two initial coordinates, the attractor (its
-/// id, `diverged` or `unsettled`), its classification and period; cells in grid order.
+/// A basin picture's table: one row per computed cell, in cell order (row by row, x
+/// fastest): the cell's initial condition (b_c, b_c per unit τ), the attractor it settles on
+/// (its number, `diverged` or `unsettled`), that attractor's classification and period.
+#[must_use]
+pub fn basins_table(
+    grid: &Grid,
+    labels: &[Option<Label>],
+    attractors: &[Attractor],
+) -> crate::export::Table {
+    use crate::export::Column;
+    let mut columns = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (index, label) in labels.iter().enumerate() {
+        let Some(label) = label else { continue };
+        let (x, y) = grid.values(index);
+        let kind = match label {
+            Label::Attractor(id) => attractors.get(id - 1).map(|a| a.classification),
+            _ => None,
+        };
+        columns.0.push(x);
+        columns.1.push(y);
+        columns.2.push(label.word());
+        columns
+            .3
+            .push(kind.map_or_else(|| label.word(), |k| k.name().to_string()));
+        #[allow(clippy::cast_precision_loss)]
+        columns
+            .4
+            .push(kind.and_then(|k| k.period()).map(|p| p as f64));
+    }
+    crate::export::Table {
+        headers: vec![
+            format!("{} [b_c]", grid.x.name),
+            format!("{} [b_c]", grid.y.name),
+            "attractor".to_string(),
+            "classification".to_string(),
+            "period".to_string(),
+        ],
+        columns: vec![
+            Column::Numbers(columns.0),
+            Column::Numbers(columns.1),
+            Column::Words(columns.2),
+            Column::Words(columns.3),
+            Column::Gaps(columns.4),
+        ],
+    }
+}
+
+/// A basin picture as CSV: [`basins_table`] with its numbers in their shortest round-trip
+/// form, streamed to `out`.
 ///
 /// # Errors
 /// The writer's.
@@ -602,32 +651,7 @@ pub fn basins_csv(
     attractors: &[Attractor],
     out: &mut dyn std::io::Write,
 ) -> std::io::Result<()> {
-    use crate::schema::short_number;
-    writeln!(
-        out,
-        "{} [b_c],{} [b_c],attractor,classification,period",
-        grid.x.name, grid.y.name
-    )?;
-    for (index, label) in labels.iter().enumerate() {
-        let Some(label) = label else { continue };
-        let (x, y) = grid.values(index);
-        let kind = match label {
-            Label::Attractor(id) => attractors.get(id - 1).map(|a| a.classification),
-            _ => None,
-        };
-        writeln!(
-            out,
-            "{},{},{},{},{}",
-            short_number(x),
-            short_number(y),
-            label.word(),
-            kind.map_or_else(|| label.word(), |k| k.name().to_string()),
-            kind.and_then(|k| k.period())
-                .map(|p| p.to_string())
-                .unwrap_or_default()
-        )?;
-    }
-    Ok(())
+    basins_table(grid, labels, attractors).write_shortest(out)
 }
 
 #[cfg(test)]

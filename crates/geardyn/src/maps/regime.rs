@@ -76,7 +76,10 @@ pub fn map(
             .iter()
             .map(|&index| spec.scenario(base, index))
             .collect::<Result<Vec<_>, _>>()?;
-        let settled = settle_batch(Settle::new(&scenarios))?;
+        let settled = settle_batch(Settle {
+            monitor,
+            ..Settle::new(&scenarios)
+        })?;
         Ok(cells
             .iter()
             .zip(settled.iter().zip(&scenarios))
@@ -103,7 +106,7 @@ pub fn map(
                 driver::compute(
                     &rows,
                     grid.x.steps,
-                    |&j| row(base, spec, j),
+                    |&j| row(base, spec, j, monitor),
                     &mut tracker,
                     sink,
                 )?
@@ -117,12 +120,21 @@ pub fn map(
 }
 
 /// Row `j` walked along x, each cell from its left neighbour's end state (the first, and any
-/// after a divergence, from the equilibrium).
-fn row(base: &Scenario, spec: &MapSpec, j: usize) -> Result<Vec<(usize, Cell)>, RunError> {
+/// after a divergence, from the equilibrium); cut short when `monitor` cancels (the driver
+/// then drops it).
+fn row(
+    base: &Scenario,
+    spec: &MapSpec,
+    j: usize,
+    monitor: &dyn Monitor,
+) -> Result<Vec<(usize, Cell)>, RunError> {
     let nx = spec.grid.x.steps;
     let mut cells = Vec::with_capacity(nx);
     let mut state: Option<(Vec<f64>, u64)> = None;
     for index in j * nx..(j + 1) * nx {
+        if monitor.cancelled() {
+            break;
+        }
         let scenario = spec.scenario(base, index)?;
         let start = state.as_ref().map(|(s, n)| (s.as_slice(), *n));
         let settled = settle(&scenario, start)?;

@@ -29,6 +29,42 @@ pub enum RowError {
     },
 }
 
+/// One field of a cell's row.
+#[derive(Debug, Clone, PartialEq)]
+enum Field {
+    /// A real number (not finite: none).
+    Number(f64),
+    /// A count, if there is one.
+    Count(Option<usize>),
+    /// A word (empty: none).
+    Word(String),
+    /// Yes or no.
+    Flag(bool),
+}
+
+impl Field {
+    /// As the CSV writes it.
+    fn text(&self) -> String {
+        match self {
+            Self::Number(v) if v.is_finite() => short_number(*v),
+            Self::Number(_) | Self::Count(None) => String::new(),
+            Self::Count(Some(n)) => n.to_string(),
+            Self::Word(w) => w.clone(),
+            Self::Flag(b) => b.to_string(),
+        }
+    }
+
+    /// As a number (NaN for none, a word or a flag).
+    #[allow(clippy::cast_precision_loss)]
+    fn number(&self) -> f64 {
+        match self {
+            Self::Number(v) => *v,
+            Self::Count(Some(n)) => *n as f64,
+            _ => f64::NAN,
+        }
+    }
+}
+
 /// The columns of a map's CSV.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
@@ -55,9 +91,9 @@ impl Table {
         }
     }
 
-    /// The header line (no newline).
+    /// The column headers.
     #[must_use]
-    pub fn header(&self) -> String {
+    pub fn headers(&self) -> Vec<String> {
         let mut columns = vec![
             self.grid.x.name.clone(),
             self.grid.y.name.clone(),
@@ -70,40 +106,83 @@ impl Table {
         columns.push(format!("dte_rms [{}]", self.length_unit));
         columns.push(format!("dte_peak_to_peak [{}]", self.length_unit));
         columns.push("diverged".to_string());
-        columns.join(",")
+        columns
     }
 
-    /// The row of cell `index` (no newline).
+    /// The header line (no newline).
     #[must_use]
-    pub fn row(&self, index: usize, cell: &Cell) -> String {
+    pub fn header(&self) -> String {
+        self.headers().join(",")
+    }
+
+    /// The fields of cell `index`, in the order of [`Self::headers`].
+    fn fields(&self, index: usize, cell: &Cell) -> Vec<Field> {
         let (x, y) = self.grid.values(index);
-        let number = |v: f64| {
-            if v.is_finite() {
-                short_number(v)
-            } else {
-                String::new()
-            }
-        };
+        let lyapunov = cell.lyapunov.unwrap_or((f64::NAN, f64::NAN));
         let mut fields = vec![
-            short_number(x),
-            short_number(y),
-            cell.classification.name().to_string(),
-            cell.classification
-                .period()
-                .map(|p| p.to_string())
-                .unwrap_or_default(),
-            cell.lyapunov.map(|l| number(l.0)).unwrap_or_default(),
-            cell.lyapunov.map(|l| number(l.1)).unwrap_or_default(),
+            Field::Number(x),
+            Field::Number(y),
+            Field::Word(cell.classification.name().to_string()),
+            Field::Count(cell.classification.period()),
+            Field::Number(lyapunov.0),
+            Field::Number(lyapunov.1),
         ];
         fields.extend(
             cell.contact[..self.meshes]
                 .iter()
-                .map(|c| c.map(|r| r.label().to_string()).unwrap_or_default()),
+                .map(|c| Field::Word(c.map(|r| r.label().to_string()).unwrap_or_default())),
         );
-        fields.push(number(cell.dte_rms));
-        fields.push(number(cell.dte_peak_to_peak));
-        fields.push(cell.diverged().to_string());
-        fields.join(",")
+        fields.push(Field::Number(cell.dte_rms));
+        fields.push(Field::Number(cell.dte_peak_to_peak));
+        fields.push(Field::Flag(cell.diverged()));
+        fields
+    }
+
+    /// The row of cell `index` (no newline): numbers in their shortest round-trip form, empty
+    /// where a cell has none (not finite, no λ, no period, no contact regime).
+    #[must_use]
+    pub fn row(&self, index: usize, cell: &Cell) -> String {
+        self.fields(index, cell)
+            .iter()
+            .map(Field::text)
+            .collect::<Vec<_>>()
+            .join(",")
+    }
+
+    /// The map's cells as a table of columns, in cell order (row by row, x fastest), the
+    /// values the CSV's rows hold before they are written: NaN where a row's field is empty;
+    /// the period as a number (NaN for a cell that is not periodic).
+    ///
+    /// # Panics
+    /// Never: every cell has the same fields.
+    #[must_use]
+    pub fn columns(&self, cells: &[Option<Cell>]) -> crate::export::Table {
+        use crate::export::Column;
+        let rows: Vec<Vec<Field>> = cells
+            .iter()
+            .enumerate()
+            .filter_map(|(index, cell)| Some(self.fields(index, cell.as_ref()?)))
+            .collect();
+        let headers = self.headers();
+        let columns = (0..headers.len())
+            .map(|j| match rows.first().map(|r| &r[j]) {
+                Some(Field::Word(_)) => Column::Words(
+                    rows.iter()
+                        .map(|r| match &r[j] {
+                            Field::Word(w) => w.clone(),
+                            _ => String::new(),
+                        })
+                        .collect(),
+                ),
+                Some(Field::Flag(_)) => Column::Flags(
+                    rows.iter()
+                        .map(|r| matches!(r[j], Field::Flag(true)))
+                        .collect(),
+                ),
+                _ => Column::Numbers(rows.iter().map(|r| r[j].number()).collect()),
+            })
+            .collect();
+        crate::export::Table { headers, columns }
     }
 
     /// Reads back a row written by [`Self::row`].

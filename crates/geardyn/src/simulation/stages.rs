@@ -331,10 +331,20 @@ impl<M: Members> Staged<M> {
 
     /// Drives the stages to their end; every member's findings.
     pub fn settle(mut self) -> (M, Vec<Outcome>) {
-        while self.outcomes.is_none() {
-            let _ = self.step(u64::MAX, Samples::None);
-        }
+        self.drive(&super::Quiet);
         (self.members, self.outcomes.unwrap_or_default())
+    }
+
+    /// Drives the stages to their end, [`CHUNK_STEPS`] at a time while `monitor` does not
+    /// cancel (the results do not depend on the chunks); whether it got there.
+    pub fn drive(&mut self, monitor: &dyn super::Monitor) -> bool {
+        while self.outcomes.is_none() {
+            if monitor.cancelled() {
+                return false;
+            }
+            let _ = self.step(CHUNK_STEPS, Samples::None);
+        }
+        true
     }
 
     /// Moves past stages of no steps; starts the tangents on entering the Lyapunov stretch and
@@ -465,6 +475,10 @@ pub struct Settled {
     pub end: (Vec<f64>, u64),
 }
 
+/// Grid steps a member batch takes between looks at its monitor: a few milliseconds for eight
+/// lanes, so a cancelled study stops well within a second.
+pub const CHUNK_STEPS: u64 = 4096;
+
 /// Drives `staged` through every stage left: what each member keeps.
 pub fn settle<M: Members>(staged: Staged<M>) -> Vec<Settled> {
     let (members, outcomes) = staged.settle();
@@ -485,14 +499,19 @@ pub fn settle<M: Members>(staged: Staged<M>) -> Vec<Settled> {
 pub type Watch<'a> = dyn FnMut(usize, &[f64]) -> bool + 'a;
 
 /// [`settle`], with the transient a strobe at a time under `watch` when given: `watch(k,
-/// state)` sees each running member after each strobe and may retire it.
+/// state)` sees each running member after each strobe and may retire it. `None` when
+/// `monitor` cancelled first.
 pub fn settle_watching<M: Members>(
     mut staged: Staged<M>,
     watch: Option<&mut Watch<'_>>,
-) -> Vec<Settled> {
+    monitor: &dyn super::Monitor,
+) -> Option<Vec<Settled>> {
     if let Some(watch) = watch {
         let strobe = staged.plan.strobe;
         while staged.stage == Stage::Transient {
+            if monitor.cancelled() {
+                return None;
+            }
             let _ = staged.step(strobe, Samples::None);
             for k in 0..staged.members.len() {
                 if staged.members.is_running(k) && watch(k, &staged.members.state(k)) {
@@ -501,5 +520,5 @@ pub fn settle_watching<M: Members>(
             }
         }
     }
-    settle(staged)
+    staged.drive(monitor).then(|| settle(staged))
 }

@@ -10,9 +10,18 @@ use crate::model::derived::speed_from_paper;
 use crate::model::observables::Dimension;
 use crate::model::observables::Scales;
 use crate::model::{Observable, UnitSystem};
-use crate::orbits::Branch;
 use crate::simulation::RunReport;
-use crate::sweep::SweepPoint;
+
+mod studies;
+mod summaries;
+mod table;
+
+pub use studies::{branch_csv, branch_table, branches_of, sweep_csv, sweep_of, sweep_table};
+pub use summaries::{
+    AttractorEntry, BasinsSummary, BranchSummary, ContinuationSummary, MapSummary, SpecialPoint,
+    neutral_directions,
+};
+pub use table::{Column, Table, csv_rows, number};
 
 /// One strobe sample: grid index, τ and every observable (dimensionless).
 pub type StrobeSample = (u64, f64, Vec<f64>);
@@ -54,55 +63,6 @@ impl Columns<'_> {
     }
 }
 
-/// A table of numbers: named columns with their units, as a run's CSV files hold them and the
-/// Python package hands them out (the same values: a file is its table's numbers written).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Table {
-    /// Column headers with units, e.g. `tau`, `y1g [b_c]`, `F1 [N]`.
-    pub headers: Vec<String>,
-    /// The columns, each aligned with the others.
-    pub columns: Vec<Vec<f64>>,
-}
-
-impl Table {
-    /// Number of rows.
-    #[must_use]
-    pub fn rows(&self) -> usize {
-        self.columns.first().map_or(0, Vec::len)
-    }
-
-    /// The table as CSV text: a header row, then the rows, each number in exponent form with
-    /// 11 significant digits.
-    #[must_use]
-    pub fn csv(&self) -> Vec<u8> {
-        csv_text(
-            &self.headers,
-            (0..self.rows()).map(|k| self.columns.iter().map(|c| c[k]).collect()),
-        )
-    }
-}
-
-/// A CSV table as text: a header row, then rows of numbers.
-#[must_use]
-pub fn csv_text(headers: &[String], rows: impl Iterator<Item = Vec<f64>>) -> Vec<u8> {
-    csv_rows(
-        headers,
-        rows.map(|row| row.iter().map(|v| format!("{v:.10e}")).collect()),
-    )
-}
-
-/// A CSV table as text: a header row, then rows of fields.
-#[must_use]
-pub fn csv_rows(headers: &[String], rows: impl Iterator<Item = Vec<String>>) -> Vec<u8> {
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    // Writing into a Vec cannot fail.
-    let _ = writer.write_record(headers);
-    for row in rows {
-        let _ = writer.write_record(row);
-    }
-    writer.into_inner().unwrap_or_default()
-}
-
 /// The history table (`history.csv`): τ (or t) and each observable of `columns` at every
 /// sample; `values[j]` is observable `j`'s column, aligned with `tau`.
 #[must_use]
@@ -111,12 +71,12 @@ pub fn history(columns: &Columns<'_>, tau: &[f64], values: &[&[f64]]) -> Table {
     let (mut headers, factors) = columns.headers();
     headers.insert(0, columns.scales.time_header(columns.units));
     let scaled = |column: &[f64], factor: f64| column.iter().map(|v| v * factor).collect();
-    Table {
+    Table::of_numbers(
         headers,
-        columns: std::iter::once(scaled(tau, time_factor))
+        std::iter::once(scaled(tau, time_factor))
             .chain(values.iter().zip(&factors).map(|(c, f)| scaled(c, *f)))
             .collect(),
-    }
+    )
 }
 
 /// `history.csv`: [`history`] as CSV.
@@ -138,19 +98,16 @@ pub fn poincare(columns: &Columns<'_>, strobes: &[StrobeSample], strobe_period: 
     .into_iter()
     .chain(observables)
     .collect();
-    let mut table = Table {
-        columns: vec![Vec::with_capacity(strobes.len()); headers.len()],
-        headers,
-    };
+    let mut columns = vec![Vec::with_capacity(strobes.len()); headers.len()];
     for (_, tau, row) in strobes {
         let values = [(tau / strobe_period).round(), tau * time_factor]
             .into_iter()
             .chain(row.iter().zip(&factors).map(|(v, f)| v * f));
-        for (column, v) in table.columns.iter_mut().zip(values) {
+        for (column, v) in columns.iter_mut().zip(values) {
             column.push(v);
         }
     }
-    table
+    Table::of_numbers(headers, columns)
 }
 
 /// `poincare.csv`: [`poincare`] as CSV.
@@ -178,14 +135,14 @@ pub fn spectrum(
         .unit(observable.quantity.dimension(), columns.units);
     let omega_n = columns.scales.omega_n;
     let omega = &spectrum.frequency;
-    Table {
-        headers: vec![
+    Table::of_numbers(
+        vec![
             "omega [omega_n]".to_string(),
             "frequency [Hz]".to_string(),
             "order [mesh 1]".to_string(),
             format!("{} amplitude [{unit}]", observable.key),
         ],
-        columns: vec![
+        vec![
             omega.clone(),
             omega
                 .iter()
@@ -194,7 +151,7 @@ pub fn spectrum(
             omega.iter().map(|w| w / speed).collect(),
             spectrum.amplitude.iter().map(|a| a * factor).collect(),
         ],
-    }
+    )
 }
 
 /// `spectrum.csv`: [`spectrum`] as CSV.
@@ -394,129 +351,6 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         warnings: report.warnings.clone(),
         elapsed_s: report.elapsed.as_secs_f64(),
     }
-}
-
-/// A sweep as CSV: one row per Poincaré point, with the frequency-response columns.
-#[must_use]
-pub fn sweep_csv(
-    key: &str,
-    observable: &str,
-    points: &[SweepPoint],
-    observable_unit: (f64, &str),
-    length: (f64, &str),
-) -> Vec<u8> {
-    let headers = vec![
-        key.to_string(),
-        "direction".to_string(),
-        "point".to_string(),
-        format!("{observable} [{}]", observable_unit.1),
-        format!("dte_rms [{}]", length.1),
-        format!("dte_peak_to_peak [{}]", length.1),
-        "diverged".to_string(),
-    ];
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    let _ = writer.write_record(&headers);
-    for p in points {
-        let direction = if p.downward { "down" } else { "up" };
-        let diverged = if p.diverged.is_some() {
-            "true"
-        } else {
-            "false"
-        };
-        let rows: Vec<Option<f64>> = if p.poincare.is_empty() {
-            vec![None]
-        } else {
-            p.poincare.iter().copied().map(Some).collect()
-        };
-        for (k, value) in rows.iter().enumerate() {
-            let number = |v: f64, factor: f64| format!("{:.10e}", v * factor);
-            let _ = writer.write_record([
-                format!("{:.10e}", p.value),
-                direction.to_string(),
-                k.to_string(),
-                value
-                    .map(|v| number(v, observable_unit.0))
-                    .unwrap_or_default(),
-                number(p.dte_rms, length.0),
-                number(p.dte_peak_to_peak, length.0),
-                diverged.to_string(),
-            ]);
-        }
-    }
-    writer.into_inner().unwrap_or_default()
-}
-
-/// A continuation as CSV (`geardyn continue`, the window's frequency response): one row per
-/// branch point: the parameter, the branch, period, stability, the largest and every
-/// multiplier, the Poincaré state (the columns of `poincare.csv`), the DTE, the contact regime
-/// of each mesh and the special point's name.
-#[must_use]
-pub fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<u8> {
-    let dim = branches
-        .iter()
-        .flat_map(|b| &b.points)
-        .map(|p| p.orbit.multipliers.len())
-        .max()
-        .unwrap_or(0);
-    let meshes = branches
-        .iter()
-        .flat_map(|b| &b.points)
-        .map(|p| p.sample.contact.len())
-        .max()
-        .unwrap_or(0);
-    let (length_factor, length_unit) = columns.scales.unit(Dimension::Length, columns.units);
-    let (state_headers, factors) = columns.headers();
-    let mut headers = vec![
-        key.to_string(),
-        "branch".to_string(),
-        "period".to_string(),
-        "stable".to_string(),
-        "max_multiplier".to_string(),
-    ];
-    for k in 1..=dim {
-        headers.push(format!("mu{k}_re"));
-        headers.push(format!("mu{k}_im"));
-    }
-    headers.extend(state_headers);
-    headers.push(format!("dte_rms [{length_unit}]"));
-    headers.push(format!("dte_peak_to_peak [{length_unit}]"));
-    for mesh in 1..=meshes {
-        headers.push(format!("contact{mesh}"));
-    }
-    headers.push("bifurcation".to_string());
-    let factors = &factors;
-    let rows = branches.iter().enumerate().flat_map(|(b, branch)| {
-        branch.points.iter().map(move |p| {
-            let number = |v: f64| format!("{v:.10e}");
-            let mut row = vec![
-                number(p.param),
-                b.to_string(),
-                p.orbit.period.to_string(),
-                p.orbit.stable().to_string(),
-                number(p.orbit.max_multiplier()),
-            ];
-            for k in 0..dim {
-                let mu = p.orbit.multipliers.get(k);
-                row.push(mu.map(|m| number(m.re)).unwrap_or_default());
-                row.push(mu.map(|m| number(m.im)).unwrap_or_default());
-            }
-            row.extend(p.observed.iter().zip(factors).map(|(v, f)| number(v * f)));
-            row.push(number(p.sample.dte_rms * length_factor));
-            row.push(number(p.sample.dte_peak_to_peak * length_factor));
-            for mesh in 0..meshes {
-                row.push(
-                    p.sample
-                        .contact
-                        .get(mesh)
-                        .map(|c| c.regime.label().to_string())
-                        .unwrap_or_default(),
-                );
-            }
-            row.push(p.special.map(|s| s.word().to_string()).unwrap_or_default());
-            row
-        })
-    });
-    csv_rows(&headers, rows)
 }
 
 /// An RGBA image (`width` × `height`, 8 bits a channel, rows top down) as a PNG with text

@@ -1,0 +1,216 @@
+//! The tables of the studies over one parameter: a sweep's frequency response and a
+//! continuation's branches (`geardyn sweep`, `geardyn continue`, the window's bifurcation
+//! panel and the Python package's `sweep` and `continue_orbits`).
+
+use crate::model::observables::{Dimension, Scales};
+use crate::model::{Coefficients, build};
+use crate::orbits::{Branch, BranchPoint};
+use crate::scenario::{Key, Scenario};
+use crate::schema::Choice;
+use crate::sweep::SweepPoint;
+
+use super::{Column, Columns, Table};
+
+/// A sweep's table: one row per Poincaré point (one row without a value for a parameter
+/// value that has none): the value of `key`, the direction, the point's number, `observable`
+/// at the point (`observable_unit`: factor and unit), the DTE's RMS and peak-to-peak
+/// (`length`: factor and unit) and whether the value diverged.
+#[must_use]
+pub fn sweep_table(
+    key: &str,
+    observable: &str,
+    points: &[SweepPoint],
+    observable_unit: (f64, &str),
+    length: (f64, &str),
+) -> Table {
+    let mut value = Vec::new();
+    let mut direction = Vec::new();
+    let mut point = Vec::new();
+    let mut observed = Vec::new();
+    let mut dte_rms = Vec::new();
+    let mut dte_peak_to_peak = Vec::new();
+    let mut diverged = Vec::new();
+    for p in points {
+        let rows: Vec<Option<f64>> = if p.poincare.is_empty() {
+            vec![None]
+        } else {
+            p.poincare.iter().copied().map(Some).collect()
+        };
+        for (k, v) in rows.into_iter().enumerate() {
+            value.push(p.value);
+            direction.push(if p.downward { "down" } else { "up" }.to_string());
+            point.push(k as i64);
+            observed.push(v.map(|v| v * observable_unit.0));
+            dte_rms.push(p.dte_rms * length.0);
+            dte_peak_to_peak.push(p.dte_peak_to_peak * length.0);
+            diverged.push(p.diverged.is_some());
+        }
+    }
+    Table {
+        headers: vec![
+            key.to_string(),
+            "direction".to_string(),
+            "point".to_string(),
+            format!("{observable} [{}]", observable_unit.1),
+            format!("dte_rms [{}]", length.1),
+            format!("dte_peak_to_peak [{}]", length.1),
+            "diverged".to_string(),
+        ],
+        columns: vec![
+            Column::Numbers(value),
+            Column::Words(direction),
+            Column::Integers(point),
+            Column::Gaps(observed),
+            Column::Numbers(dte_rms),
+            Column::Numbers(dte_peak_to_peak),
+            Column::Flags(diverged),
+        ],
+    }
+}
+
+/// The table of a sweep of `key` over `scenario` (the observable, units and scales of the
+/// scenario): what `geardyn sweep` writes.
+#[must_use]
+pub fn sweep_of(scenario: &Scenario, key: Key, points: &[SweepPoint]) -> Table {
+    let coefficients = Coefficients::new(&scenario.params);
+    let scales = Scales::new(&coefficients, &scenario.params);
+    let units = scenario.run.units;
+    let dimension = build(&coefficients)
+        .observable(scenario.run.observable)
+        .map_or(Dimension::Length, |o| o.quantity.dimension());
+    sweep_table(
+        key.name(),
+        scenario.run.observable.word(),
+        points,
+        scales.unit(dimension, units),
+        scales.unit(Dimension::Length, units),
+    )
+}
+
+/// A sweep as CSV: [`sweep_table`] written.
+#[must_use]
+pub fn sweep_csv(
+    key: &str,
+    observable: &str,
+    points: &[SweepPoint],
+    observable_unit: (f64, &str),
+    length: (f64, &str),
+) -> Vec<u8> {
+    sweep_table(key, observable, points, observable_unit, length).csv()
+}
+
+/// A continuation's table (`geardyn continue`, the window's frequency response): one row per
+/// branch point: the parameter, the branch, period, stability, the largest and every
+/// multiplier (re, im; empty where an orbit has fewer), the Poincaré state (the columns of
+/// `poincare.csv`), the DTE, the contact regime of each mesh and the special point's name
+/// (empty for none).
+#[must_use]
+pub fn branch_table(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Table {
+    let points: Vec<(usize, &BranchPoint)> = branches
+        .iter()
+        .enumerate()
+        .flat_map(|(b, branch)| branch.points.iter().map(move |p| (b, p)))
+        .collect();
+    let dim = points
+        .iter()
+        .map(|(_, p)| p.orbit.multipliers.len())
+        .max()
+        .unwrap_or(0);
+    let meshes = points
+        .iter()
+        .map(|(_, p)| p.sample.contact.len())
+        .max()
+        .unwrap_or(0);
+    let (length_factor, length_unit) = columns.scales.unit(Dimension::Length, columns.units);
+    let (state_headers, factors) = columns.headers();
+    let numbers = |f: &dyn Fn(&BranchPoint) -> f64| {
+        Column::Numbers(points.iter().map(|(_, p)| f(p)).collect())
+    };
+    let words = |f: &dyn Fn(&BranchPoint) -> String| {
+        Column::Words(points.iter().map(|(_, p)| f(p)).collect())
+    };
+    let mut headers = vec![
+        key.to_string(),
+        "branch".to_string(),
+        "period".to_string(),
+        "stable".to_string(),
+        "max_multiplier".to_string(),
+    ];
+    let mut table = vec![
+        numbers(&|p| p.param),
+        Column::Integers(points.iter().map(|(b, _)| *b as i64).collect()),
+        Column::Integers(
+            points
+                .iter()
+                .map(|(_, p)| i64::from(p.orbit.period))
+                .collect(),
+        ),
+        Column::Flags(points.iter().map(|(_, p)| p.orbit.stable()).collect()),
+        numbers(&|p| p.orbit.max_multiplier()),
+    ];
+    for k in 0..dim {
+        headers.push(format!("mu{}_re", k + 1));
+        headers.push(format!("mu{}_im", k + 1));
+        let part = |im: bool| {
+            Column::Gaps(
+                points
+                    .iter()
+                    .map(|(_, p)| {
+                        p.orbit
+                            .multipliers
+                            .get(k)
+                            .map(|m| if im { m.im } else { m.re })
+                    })
+                    .collect(),
+            )
+        };
+        table.push(part(false));
+        table.push(part(true));
+    }
+    for (j, (header, factor)) in state_headers.into_iter().zip(&factors).enumerate() {
+        headers.push(header);
+        table.push(numbers(&|p| p.observed[j] * factor));
+    }
+    headers.push(format!("dte_rms [{length_unit}]"));
+    table.push(numbers(&|p| p.sample.dte_rms * length_factor));
+    headers.push(format!("dte_peak_to_peak [{length_unit}]"));
+    table.push(numbers(&|p| p.sample.dte_peak_to_peak * length_factor));
+    for mesh in 0..meshes {
+        headers.push(format!("contact{}", mesh + 1));
+        table.push(words(&|p| {
+            p.sample
+                .contact
+                .get(mesh)
+                .map(|c| c.regime.label().to_string())
+                .unwrap_or_default()
+        }));
+    }
+    headers.push("bifurcation".to_string());
+    table.push(words(&|p| {
+        p.special.map(|s| s.word().to_string()).unwrap_or_default()
+    }));
+    Table {
+        headers,
+        columns: table,
+    }
+}
+
+/// The table of the branches of `key` continued from `base` (its model's observables, its
+/// units): what `geardyn continue` writes.
+#[must_use]
+pub fn branches_of(base: &Scenario, key: Key, branches: &[Branch]) -> Table {
+    let coefficients = Coefficients::new(&base.params);
+    let observables = build(&coefficients).observables();
+    let columns = Columns {
+        observables: &observables,
+        scales: Scales::new(&coefficients, &base.params),
+        units: base.run.units,
+    };
+    branch_table(key.name(), &columns, branches)
+}
+
+/// A continuation as CSV: [`branch_table`] written.
+#[must_use]
+pub fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<u8> {
+    branch_table(key, columns, branches).csv()
+}

@@ -1,0 +1,256 @@
+//! The JSON summaries of the studies (`FILE.json` beside a continuation's, a map's and a basin
+//! picture's CSV), which the Python package hands out as dicts.
+
+use serde::Serialize;
+
+use crate::maps::{self, BasinSpec, Cell, Grid, Label, MapSpec};
+use crate::orbits::{Branch, Special};
+use crate::scenario::Scenario;
+
+/// The most neutral directions (multipliers 1 of a free coordinate) an orbit of the branch has.
+#[must_use]
+pub fn neutral_directions(branch: &Branch) -> usize {
+    branch
+        .points
+        .iter()
+        .map(|p| p.orbit.neutral)
+        .max()
+        .unwrap_or(0)
+}
+
+/// A map's `FILE.json`: the plane, the counts of each classification and the scenario.
+#[derive(Debug, Serialize)]
+pub struct MapSummary {
+    /// The plane.
+    pub grid: Grid,
+    /// How each cell started (`equilibrium` or `continuation`).
+    pub start: String,
+    /// Number of cells.
+    pub cells: usize,
+    /// Cells per classification label (`period-1`, `chaotic`, …), largest first.
+    pub classifications: Vec<(String, usize)>,
+    /// Cells that diverged.
+    pub diverged: usize,
+    /// The geardyn version that made it.
+    pub version: &'static str,
+    /// The scenario (TOML) of the map's base.
+    pub scenario: String,
+}
+
+impl MapSummary {
+    /// The summary of the map `spec` over `base` with its `cells`.
+    #[must_use]
+    pub fn of(base: &Scenario, spec: &MapSpec, cells: &[Option<Cell>]) -> Self {
+        let mut counts: Vec<(String, usize)> = Vec::new();
+        for cell in cells.iter().flatten() {
+            let label = cell.classification.label();
+            match counts.iter_mut().find(|(l, _)| *l == label) {
+                Some((_, n)) => *n += 1,
+                None => counts.push((label, 1)),
+            }
+        }
+        counts.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+        Self {
+            grid: spec.grid.clone(),
+            start: spec.start.to_string(),
+            cells: cells.len(),
+            diverged: cells.iter().flatten().filter(|c| c.diverged()).count(),
+            classifications: counts,
+            version: env!("CARGO_PKG_VERSION"),
+            scenario: base.to_toml(),
+        }
+    }
+
+    /// "period-1 62 %, chaotic 20 %, …".
+    #[must_use]
+    pub fn shares(&self) -> String {
+        self.classifications
+            .iter()
+            .map(|(label, n)| format!("{label} {:.0} %", 100.0 * *n as f64 / self.cells as f64))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// A continuation's `FILE.json`: the scenario, and each branch's special points with their
+/// multipliers.
+#[derive(Debug, Serialize)]
+pub struct ContinuationSummary {
+    /// The continued key.
+    pub key: String,
+    /// The scenario (TOML).
+    pub scenario: String,
+    /// The branches, in the order of the table's `branch` column.
+    pub branches: Vec<BranchSummary>,
+}
+
+/// One branch of a continuation.
+#[derive(Debug, Serialize)]
+pub struct BranchSummary {
+    /// Period of its orbits, in excitation periods.
+    pub period: u32,
+    /// Number of points.
+    pub points: usize,
+    /// Why it ended.
+    pub end: String,
+    /// The most neutral directions (multipliers 1 of a free coordinate) of its orbits.
+    pub neutral_directions: usize,
+    /// Its special points.
+    pub special_points: Vec<SpecialPoint>,
+}
+
+/// A special point of a branch: a fold, a period doubling, a Neimark–Sacker point, a grazing.
+#[derive(Debug, Serialize)]
+pub struct SpecialPoint {
+    /// Its kind (`fold`, `period-doubling`, `neimark-sacker`, `grazing`).
+    pub kind: &'static str,
+    /// The mesh that grazes (1 or 2), for a grazing.
+    pub mesh: Option<usize>,
+    /// The key's value there.
+    pub value: f64,
+    /// Whether the orbit there is stable.
+    pub stable: bool,
+    /// Its Floquet multipliers, `[re, im]`.
+    pub multipliers: Vec<[f64; 2]>,
+    /// Its state on the Poincaré section (dimensionless).
+    pub state: Vec<f64>,
+}
+
+impl ContinuationSummary {
+    /// The summary of `branches` of `key` over `scenario`.
+    #[must_use]
+    pub fn of(scenario: &Scenario, key: &str, branches: &[Branch]) -> Self {
+        Self {
+            key: key.to_string(),
+            scenario: scenario.to_toml(),
+            branches: branches
+                .iter()
+                .map(|b| BranchSummary {
+                    period: b.points.first().map_or(0, |p| p.orbit.period),
+                    points: b.points.len(),
+                    end: b.end.clone(),
+                    neutral_directions: neutral_directions(b),
+                    special_points: b
+                        .points
+                        .iter()
+                        .filter_map(|p| {
+                            let kind = p.special?;
+                            Some(SpecialPoint {
+                                kind: kind.word(),
+                                mesh: match kind {
+                                    Special::Grazing { mesh } => Some(mesh + 1),
+                                    _ => None,
+                                },
+                                value: p.param,
+                                stable: p.orbit.stable(),
+                                multipliers: p
+                                    .orbit
+                                    .multipliers
+                                    .iter()
+                                    .map(|m| [m.re, m.im])
+                                    .collect(),
+                                state: p.orbit.state.clone(),
+                            })
+                        })
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// One attractor in a basin picture's `FILE.json`.
+#[derive(Debug, Serialize)]
+pub struct AttractorEntry {
+    /// Its number (the CSV's `attractor` column).
+    pub id: usize,
+    /// periodic, quasi-periodic, chaotic or aperiodic.
+    pub classification: String,
+    /// n, for a periodic attractor.
+    pub period: Option<usize>,
+    /// A Poincaré point on it: state coordinate → value (dimensionless).
+    pub point: serde_json::Map<String, serde_json::Value>,
+    /// Every Poincaré point of a periodic attractor (n of them), in the order of `point`'s keys.
+    pub points: Vec<Vec<f64>>,
+    /// Fraction of the cells that settle on it.
+    pub basin_fraction: f64,
+}
+
+/// A basin picture's `FILE.json`: the plane, the attractors and the scenario.
+#[derive(Debug, Serialize)]
+pub struct BasinsSummary {
+    /// The plane of initial conditions.
+    pub grid: Grid,
+    /// Number of cells.
+    pub cells: usize,
+    /// The attractors found.
+    pub attractors: Vec<AttractorEntry>,
+    /// Fraction of the cells that diverge.
+    pub diverged_fraction: f64,
+    /// Fraction of the cells on no attractor by the end of their stages.
+    pub unsettled_fraction: f64,
+    /// The geardyn version that made it.
+    pub version: &'static str,
+    /// The scenario (TOML) of the picture's base.
+    pub scenario: String,
+}
+
+impl BasinsSummary {
+    /// The summary of `basins` of `spec` over `base`.
+    #[must_use]
+    pub fn of(base: &Scenario, spec: &BasinSpec, basins: &maps::Basins) -> Self {
+        let names = maps::state_names(base);
+        Self {
+            grid: spec.grid.clone(),
+            cells: basins.labels.len(),
+            attractors: basins
+                .attractors
+                .iter()
+                .map(|a| AttractorEntry {
+                    id: a.id,
+                    classification: a.classification.name().to_string(),
+                    period: a.classification.period(),
+                    point: names
+                        .iter()
+                        .zip(a.points.first().into_iter().flatten())
+                        .map(|(n, v)| (n.clone(), serde_json::json!(v)))
+                        .collect(),
+                    points: a.points.clone(),
+                    basin_fraction: basins.fraction(Label::Attractor(a.id)),
+                })
+                .collect(),
+            diverged_fraction: basins.fraction(Label::Diverged),
+            unsettled_fraction: basins.fraction(Label::Unsettled),
+            version: env!("CARGO_PKG_VERSION"),
+            scenario: base.to_toml(),
+        }
+    }
+
+    /// "attractor 1 (period-1) 62 %, attractor 2 (period-1) 38 %".
+    #[must_use]
+    pub fn shares(&self) -> String {
+        let mut parts: Vec<String> = self
+            .attractors
+            .iter()
+            .map(|a| {
+                let kind = a
+                    .period
+                    .map_or(a.classification.clone(), |p| format!("period-{p}"));
+                format!(
+                    "attractor {} ({kind}) {:.1} %",
+                    a.id,
+                    100.0 * a.basin_fraction
+                )
+            })
+            .collect();
+        for (name, f) in [
+            ("diverged", self.diverged_fraction),
+            ("unsettled", self.unsettled_fraction),
+        ] {
+            if f > 0.0 {
+                parts.push(format!("{name} {:.1} %", 100.0 * f));
+            }
+        }
+        parts.join(", ")
+    }
+}
