@@ -1,18 +1,52 @@
 #!/usr/bin/env bash
-# The Python package tested as a user gets it: `pip install ./python` into a fresh virtual
-# environment (pip builds the wheel with maturin from PyPI and cargo), then pytest from outside
-# the source tree, against the command line's binary (cargo build --release makes it).
+# The Python package tested as a user gets it: its wheel built by pip (maturin from PyPI, the
+# engine compiled by cargo: one abi3 wheel for every CPython from 3.9 on), installed into a
+# fresh virtual environment, and pytest run from outside the source tree against the command
+# line's binary (cargo build --release makes it). When an older CPython is on the machine
+# (PYTHON_OLDEST, else python3.9 on the PATH or in pyenv's versions), the same wheel is installed into a fresh
+# environment of it and tested too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 python=${PYTHON:-python3}
+wheels="$root/target/python-wheels"
+rm -rf "$wheels"
+
+# A fresh environment of interpreter $1 in $2 with the wheel and the tests' packages.
+environment() {
+  rm -rf "$2"
+  "$1" -m venv "$2"
+  "$2/bin/pip" install --quiet --upgrade pip
+  "$2/bin/pip" install --quiet "$wheels"/geardyn-*.whl pytest pandas tqdm matplotlib
+}
+
+# pytest of python/tests with the environment $1, from a temporary directory.
+suite() {
+  (cd "$(mktemp -d)" && GEARDYN_CLI="$root/target/release/geardyn" \
+    "$1/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests")
+}
+
+# The wheel, built in an environment of its own (pip fetches maturin into an isolated one);
+# the build reuses the workspace's target directory (the engine's artifacts).
+build="$root/target/python-build-venv"
+rm -rf "$build"
+"$python" -m venv "$build"
+"$build/bin/pip" install --quiet --upgrade pip
+CARGO_TARGET_DIR="$root/target" "$build/bin/pip" wheel --quiet --no-deps -w "$wheels" "$root/python"
 venv="$root/target/python-test-venv"
-rm -rf "$venv"
-"$python" -m venv "$venv"
-"$venv/bin/pip" install --quiet --upgrade pip
-# The build reuses the workspace's target directory (the engine's artifacts).
-CARGO_TARGET_DIR="$root/target" "$venv/bin/pip" install --quiet "$root/python"
-"$venv/bin/pip" install --quiet pytest pandas tqdm matplotlib
+environment "$python" "$venv"
 cargo build --release --quiet
-cd "$(mktemp -d)"
-GEARDYN_CLI="$root/target/release/geardyn" "$venv/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests"
+suite "$venv"
+
+oldest=${PYTHON_OLDEST:-}
+for candidate in python3.9 "$(pyenv root 2>/dev/null)"/versions/3.9*/bin/python3.9; do
+  [ -n "$oldest" ] && break
+  "$candidate" -c '' 2>/dev/null && oldest=$candidate
+done
+if [ -n "$oldest" ] && "$oldest" -c 'import sys, venv; sys.exit(sys.version_info[:2] != (3, 9))' 2>/dev/null; then
+  echo "the same wheel on $("$oldest" --version):"
+  environment "$oldest" "$root/target/python-test-venv-3.9"
+  suite "$root/target/python-test-venv-3.9"
+else
+  echo "no CPython 3.9 on this machine (PYTHON_OLDEST): the wheel is tested on $("$python" --version) only"
+fi
