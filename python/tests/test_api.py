@@ -147,6 +147,21 @@ def test_progress_goes_through_the_stages_to_the_end():
     assert seen[-1][1] == 1.0
 
 
+def test_progress_true_shows_a_tqdm_bar_when_tqdm_is_installed(capsys):
+    pytest.importorskip("tqdm")
+    run = geardyn.run(preset="paper-fig3", progress=True, transient_periods=2000,
+                      record_periods=400, lyapunov_periods=0)
+    assert run.classification
+    shown = capsys.readouterr().err
+    assert "transient" in shown or "record" in shown, shown
+    assert "‰" in shown, shown
+
+
+def test_a_progress_that_is_not_callable_is_an_input_error():
+    with pytest.raises(geardyn.InputError, match="progress"):
+        geardyn.run(preset="paper-fig3", progress="yes", **SHORT)
+
+
 def test_a_progress_callback_that_raises_stops_the_run_with_its_exception():
     def fail(stage, fraction):
         raise RuntimeError("stop here")

@@ -7,6 +7,7 @@
 
 mod basins;
 mod continuation;
+mod docs;
 mod info;
 mod map;
 mod merge;
@@ -27,9 +28,12 @@ use geardyn::simulation::{Monitor, Stage};
 pub use out::Failure;
 use window::GuiArgs;
 
+/// `geardyn --version`: the version and the commit it was built from (build.rs).
+pub const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (", env!("GEARDYN_COMMIT"), ")");
+
 /// Nonlinear dynamics of an automated mechanical transmission's gears.
 #[derive(Debug, Parser)]
-#[command(name = "geardyn", version, about, long_about = None)]
+#[command(name = "geardyn", version = VERSION, long_about = None)]
 pub struct Cli {
     /// What to do (default: open the window).
     #[command(subcommand)]
@@ -119,6 +123,19 @@ pub enum Command {
     Presets,
     /// Open the window (the default without a subcommand).
     Gui(GuiArgs),
+    /// Print the shell completions for bash, zsh, fish, elvish or powershell (e.g. `geardyn
+    /// completions bash > ~/.local/share/bash-completion/completions/geardyn`).
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: docs::Shell,
+    },
+    /// Write the manual pages (geardyn.1 and one per subcommand) into DIR, or print geardyn.1.
+    Man {
+        /// Where to write them (default: print geardyn.1 on standard output).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 /// Where the scenario comes from.
@@ -229,5 +246,7 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             }
         }
         Some(Command::Presets) => info::presets(),
+        Some(Command::Completions { shell }) => docs::completions(shell),
+        Some(Command::Man { out }) => docs::man(out.as_deref()),
     }
 }

@@ -72,6 +72,19 @@ pub fn line(text: impl std::fmt::Display) -> Result<(), Failure> {
     writeln!(std::io::stdout().lock(), "{text}").map_err(|e| Failure::stdout(&e))
 }
 
+/// Prints `bytes` on standard output as they are; a closed pipe ends the command quietly.
+///
+/// # Errors
+/// [`Failure::ClosedPipe`], or another write error.
+pub fn print_bytes(bytes: &[u8]) -> Result<(), Failure> {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(bytes)
+        .and_then(|()| stdout.flush())
+        .map_err(|e| Failure::stdout(&e))
+}
+
 /// Creates the directory `dir` (and its parents) for output.
 ///
 /// # Errors

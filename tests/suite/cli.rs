@@ -366,3 +366,100 @@ fn a_misspelt_observable_is_exit_2_naming_the_choices() {
     );
     assert!(!out.exists(), "nothing written");
 }
+
+/// `geardyn --version` names the version and the commit the binary was built from (the
+/// checkout's HEAD, `-modified` when tracked files differed).
+#[test]
+fn the_version_names_the_commit_it_was_built_from() {
+    let o = geardyn(&["--version"]);
+    assert!(o.status.success());
+    let said = String::from_utf8_lossy(&o.stdout).trim().to_string();
+    let version = env!("CARGO_PKG_VERSION");
+    let commit = said
+        .strip_prefix(&format!("geardyn {version} ("))
+        .and_then(|rest| rest.strip_suffix(')'))
+        .unwrap_or_else(|| panic!("`{said}`: not `geardyn {version} (COMMIT)`"));
+    let head = Command::new("git")
+        .args(["rev-parse", "--short=10", "HEAD"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    match head {
+        Some(head) => assert_eq!(commit.trim_end_matches("-modified"), head, "{said}"),
+        None => assert_eq!(commit, "unknown", "{said}"),
+    }
+}
+
+/// What bash's completion of `words` offers, through the script `geardyn completions bash`
+/// prints (as bash-completion would call it).
+fn bash_completes(words: &[&str]) -> Vec<String> {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let script = dir.path().join("geardyn.bash");
+    let o = geardyn(&["completions", "bash"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(&script, &o.stdout).expect("written");
+    let line = words.join(" ");
+    let probe = format!(
+        "source {}; COMP_WORDS=({line}); COMP_CWORD={}; COMP_LINE='{line}'; COMP_POINT=${{#COMP_LINE}}; \
+         _geardyn geardyn '{}' '{}'; printf '%s\\n' \"${{COMPREPLY[@]}}\"",
+        script.display(),
+        words.len() - 1,
+        words[words.len() - 1],
+        words[words.len() - 2],
+    );
+    let o = Command::new("bash")
+        .args(["-c", &probe])
+        .output()
+        .expect("bash runs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    String::from_utf8_lossy(&o.stdout)
+        .split_whitespace()
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn bash_completes_subcommands_flags_and_preset_names() {
+    assert_eq!(bash_completes(&["geardyn", "ru"]), ["run"]);
+    assert!(bash_completes(&["geardyn", "sweep", "--dir"]).contains(&"--direction".to_string()));
+    let presets = bash_completes(&["geardyn", "run", "--preset", "paper-f"]);
+    let shipped: Vec<&str> = geardyn::scenario::PRESETS
+        .iter()
+        .map(|(name, _)| *name)
+        .filter(|name| name.starts_with("paper-f"))
+        .collect();
+    assert!(shipped.len() >= 2);
+    assert_eq!(presets, shipped);
+    // The preset that runs is checked by geardyn, as before: its own message, exit 2.
+    let o = geardyn(&["run", "--preset", "paper-fig5", "--out", "/nonexistent"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown preset"), "{}", stderr(&o));
+}
+
+#[test]
+fn the_manual_has_a_page_per_subcommand() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let o = geardyn(&["man", "--out", dir.path().to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for page in [
+        "geardyn",
+        "geardyn-run",
+        "geardyn-sweep",
+        "geardyn-map",
+        "geardyn-basins",
+    ] {
+        let text = std::fs::read_to_string(dir.path().join(format!("{page}.1"))).expect(page);
+        assert!(
+            text.contains(&format!(".TH {page} 1")),
+            "{page}: {}",
+            &text[..200]
+        );
+        assert!(text.contains(".SH OPTIONS") || page == "geardyn", "{page}");
+    }
+    let run = std::fs::read_to_string(dir.path().join("geardyn-run.1")).expect("run page");
+    assert!(run.contains("paper\\-fig4"), "the presets are listed");
+    let top = String::from_utf8_lossy(&geardyn(&["man"]).stdout).to_string();
+    assert!(top.contains(".SH SUBCOMMANDS") && top.contains("geardyn\\-sweep"));
+}
