@@ -8,13 +8,25 @@ here=$(cd "$(dirname "$0")" && pwd)
 prefix=${PREFIX:-$HOME/.local}
 manifest=$prefix/share/geardyn/installed-files
 
+# The desktop's caches: the scenario file type and the desktop entry's MIME type.
+refresh() {
+  if command -v update-mime-database > /dev/null && [ -d "$prefix/share/mime/packages" ]; then
+    update-mime-database "$prefix/share/mime" 2>/dev/null || true
+  fi
+  if command -v update-desktop-database > /dev/null && [ -d "$prefix/share/applications" ]; then
+    update-desktop-database "$prefix/share/applications" 2>/dev/null || true
+  fi
+}
+
 uninstall() {
   if [ ! -f "$manifest" ]; then
     echo "geardyn is not installed under $prefix (no $manifest)" >&2
     exit 2
   fi
+  made_mime=false
+  [ -f "$prefix/share/geardyn/made-mime-database" ] && made_mime=true
   list=$(mktemp)
-  { cat "$manifest"; echo share/geardyn/installed-files; } > "$list"
+  { cat "$manifest"; echo share/geardyn/installed-files; echo share/geardyn/made-mime-database; } > "$list"
   while IFS= read -r file; do
     rm -f "$prefix/$file"
     # Its directories, up to the prefix, where they are now empty.
@@ -24,6 +36,16 @@ uninstall() {
     done
   done < "$list"
   rm -f "$list"
+  if $made_mime && [ ! -d "$prefix/share/mime/packages" ]; then
+    rm -rf "$prefix/share/mime"
+  fi
+  refresh
+  # The desktop database made for geardyn alone.
+  if [ -d "$prefix/share/applications" ] && [ -z "$(ls "$prefix/share/applications" | grep -v '^mimeinfo.cache$')" ]; then
+    rm -f "$prefix/share/applications/mimeinfo.cache"
+    rmdir "$prefix/share/applications" 2>/dev/null || true
+  fi
+  rmdir "$prefix/share" "$prefix" 2>/dev/null || true
   echo "geardyn removed from $prefix"
 }
 
@@ -35,6 +57,8 @@ esac
 
 mkdir -p "$prefix/share/geardyn"
 : > "$manifest.new"
+# The MIME database under the prefix is generated: made by this install, it goes with it.
+[ -d "$prefix/share/mime" ] || touch "$prefix/share/geardyn/made-mime-database"
 put() { # put SOURCE DEST (DEST relative to the prefix) MODE
   mkdir -p "$prefix/$(dirname "$2")"
   cp "$here/$1" "$prefix/$2.new.$$" && chmod "$3" "$prefix/$2.new.$$" && mv "$prefix/$2.new.$$" "$prefix/$2"
@@ -48,6 +72,7 @@ put completions/geardyn.bash share/bash-completion/completions/geardyn 644
 put completions/_geardyn share/zsh/site-functions/_geardyn 644
 put completions/geardyn.fish share/fish/vendor_completions.d/geardyn.fish 644
 put share/applications/geardyn.desktop share/applications/geardyn.desktop 644
+put share/mime/packages/geardyn.xml share/mime/packages/geardyn.xml 644
 put share/metainfo/io.github.geardyn.geardyn.metainfo.xml share/metainfo/io.github.geardyn.geardyn.metainfo.xml 644
 put share/icons/hicolor/scalable/apps/geardyn.svg share/icons/hicolor/scalable/apps/geardyn.svg 644
 for icon in "$here"/share/icons/hicolor/*x*/apps/geardyn.png; do
@@ -58,6 +83,7 @@ for doc in README.md LICENSE-MIT LICENSE-APACHE; do
   put "doc/$doc" "share/doc/geardyn/$doc" 644
 done
 mv "$manifest.new" "$manifest"
+refresh
 echo "geardyn $("$prefix/bin/geardyn" --version | cut -d' ' -f2-) installed under $prefix"
 case ":$PATH:" in
   *":$prefix/bin:"*) ;;

@@ -11,7 +11,7 @@ cargo build --release --quiet -p geardyn-cli
 name=geardyn-$version-x86_64-linux
 stage=target/package/$name
 rm -rf "$stage" "target/package/$name.tar.gz"
-mkdir -p "$stage"/{bin,man,completions,doc,share/applications,share/metainfo,share/icons/hicolor/scalable/apps}
+mkdir -p "$stage"/{bin,man,completions,doc,share/applications,share/metainfo,share/mime/packages,share/icons/hicolor/scalable/apps}
 bin=target/release/geardyn
 cp "$bin" "$stage/bin/geardyn"
 strip "$stage/bin/geardyn" 2>/dev/null || true
@@ -20,6 +20,7 @@ strip "$stage/bin/geardyn" 2>/dev/null || true
 "$bin" completions zsh > "$stage/completions/_geardyn"
 "$bin" completions fish > "$stage/completions/geardyn.fish"
 cp packaging/geardyn.desktop "$stage/share/applications/"
+cp packaging/geardyn-mime.xml "$stage/share/mime/packages/geardyn.xml"
 cp packaging/geardyn.metainfo.xml "$stage/share/metainfo/io.github.geardyn.geardyn.metainfo.xml"
 cp packaging/geardyn.svg "$stage/share/icons/hicolor/scalable/apps/"
 for icon in packaging/icons/geardyn-*.png; do

@@ -3,7 +3,8 @@
 # it is unpacked into a fresh home, `install.sh` puts it under ~/.local, and from outside the
 # source tree the installed geardyn runs a study, opens its window under Xvfb for a screenshot
 # that is not blank, has its manual pages and bash completion (a subcommand, a preset name),
-# a desktop entry desktop-file-validate accepts and metainfo appstreamcli accepts, and needs no newer glibc than the README says;
+# a desktop entry desktop-file-validate accepts and metainfo appstreamcli accepts, the scenario
+# file type registered, and needs no newer glibc than the README says;
 # `install.sh --uninstall` then leaves none of its files. Exit 1 naming what failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,10 +27,11 @@ installed=$home/.local/bin/geardyn
   --set lyapunov_periods=50 --out "$home/fig4" > run.log
 grep -q '"classification"' "$home/fig4/summary.json" || fail "the installed run wrote no summary"
 
-# The installed window, under Xvfb when there is one: a screenshot that is not blank.
+# The installed window on the run's scenario file (as a double-click opens it), under Xvfb when
+# there is one: a screenshot that is not blank.
 if command -v xvfb-run > /dev/null; then
   env -i HOME="$home" PATH=/usr/bin:/bin xvfb-run -a -s "-screen 0 1280x820x24" \
-    "$installed" gui --screenshot "$home/window.png" --frames 30 > gui.log 2>&1 ||
+    "$installed" gui "$home/fig4/scenario.toml" --screenshot "$home/window.png" --frames 30 > gui.log 2>&1 ||
     fail "the installed window did not take its screenshot: $(tail -3 gui.log)"
   python3 - "$home/window.png" <<'PY' || fail "the installed window's screenshot is blank"
 import struct, sys, zlib
@@ -93,6 +95,17 @@ if command -v desktop-file-validate > /dev/null; then
   desktop-file-validate "$desktop" || fail "desktop-file-validate refuses the desktop entry"
 elif [ -n "${CI:-}" ]; then
   fail "CI must provide desktop-file-validate (desktop-file-utils, see .ci/run)"
+fi
+# The scenario file type, registered with the desktop (the shared MIME database and the
+# desktop entry's cache), so a double-click on a saved scenario opens the window on it.
+grep -q '^Exec=geardyn gui %f$' "$desktop" || fail "the desktop entry does not open a file"
+if command -v update-mime-database > /dev/null; then
+  [ -f "$home/.local/share/mime/application/x-geardyn-scenario.xml" ] ||
+    fail "the MIME database has no application/x-geardyn-scenario"
+  grep -q 'application/x-geardyn-scenario=geardyn.desktop' "$home/.local/share/applications/mimeinfo.cache" ||
+    fail "the desktop database does not open scenarios with geardyn"
+elif [ -n "${CI:-}" ]; then
+  fail "CI must provide update-mime-database (shared-mime-info, see .ci/run)"
 fi
 metainfo=$home/.local/share/metainfo/io.github.geardyn.geardyn.metainfo.xml
 [ -f "$metainfo" ] || fail "no AppStream metainfo"

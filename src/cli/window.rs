@@ -12,6 +12,9 @@ use super::Failure;
 #[cfg(feature = "gui")]
 #[derive(Debug, Args, Default, Clone)]
 pub struct GuiArgs {
+    /// A scenario file to open (a saved .toml, e.g. a run's scenario.toml).
+    #[arg(conflicts_with = "preset")]
+    pub file: Option<PathBuf>,
     /// Save a PNG of the window after `--frames` frames and exit.
     #[arg(long)]
     pub screenshot: Option<PathBuf>,
@@ -106,6 +109,7 @@ impl From<GuiArgs> for geardyn_gui::Launch {
     fn from(args: GuiArgs) -> Self {
         Self {
             preset: args.preset,
+            file: args.file,
             screenshot: args.screenshot,
             frames: args.frames,
             settings: args.settings,

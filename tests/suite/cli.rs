@@ -463,3 +463,20 @@ fn the_manual_has_a_page_per_subcommand() {
     let top = String::from_utf8_lossy(&geardyn(&["man"]).stdout).to_string();
     assert!(top.contains(".SH SUBCOMMANDS") && top.contains("geardyn\\-sweep"));
 }
+
+/// `geardyn gui FILE` reads the file before it looks for a display: a file that does not read
+/// is one line naming it (exit 2); a file and a preset at once are refused.
+#[test]
+fn the_window_is_given_a_scenario_file_that_must_read() {
+    if !cfg!(feature = "gui") {
+        return;
+    }
+    let o = geardyn(&["gui", "/no/such/scenario.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    let message = stderr(&o);
+    assert_eq!(message.trim_end().lines().count(), 1, "{message}");
+    assert!(message.contains("/no/such/scenario.toml"), "{message}");
+    let o = geardyn(&["gui", "/tmp/a.toml", "--preset", "paper-fig4"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("cannot be used with"), "{}", stderr(&o));
+}

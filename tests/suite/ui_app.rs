@@ -1413,3 +1413,23 @@ fn a_legend_takes_the_corner_its_data_leaves_empty_and_a_small_plot_has_none() {
         "no legend in a 160 × 110 plot"
     );
 }
+
+/// `geardyn gui FILE`: the window opens on the file's scenario, whatever the saved settings
+/// and without a preset's name.
+#[test]
+fn a_scenario_given_at_start_is_the_one_the_window_opens_on() {
+    let opened = preset("jump-phenomenon")
+        .expect("preset")
+        .with_assignments(&["speed=0.93".to_string(), "backlash=4e-5".to_string()])
+        .expect("valid");
+    let mut w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(settings_json(&quick("paper-fig4", &[]), Some(200.0))),
+        settings_file: None,
+        scenario: Some(opened.clone()),
+        autostart: false,
+        ..AppOptions::default()
+    });
+    w.h.step();
+    assert_eq!(w.app().scenario(), &opened);
+}

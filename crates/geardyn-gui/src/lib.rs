@@ -31,15 +31,17 @@ pub use command::{Command, PanelId};
 pub use dialog::{FileDialog, FileFilter, RfdDialog};
 pub use views::Snapshot;
 
-/// The one-line hint given when there is no display.
-pub const HEADLESS_HINT: &str =
-    "use the headless commands: geardyn run | sweep | continue | map | basins | info | presets";
+/// The one-line hint given when there is no display: an example, and where the list is (the
+/// command line's `--help`, which knows its subcommands; a list here would go stale).
+pub const HEADLESS_HINT: &str = "use the headless commands, e.g. `geardyn run --preset paper-fig4 --out DIR` (`geardyn --help` lists them)";
 
 /// How to open the window.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Launch {
     /// Preset to open with.
     pub preset: Option<String>,
+    /// A scenario file to open (a saved `.toml`), instead of a preset.
+    pub file: Option<PathBuf>,
     /// Save a PNG of the window after `frames` frames and exit.
     pub screenshot: Option<PathBuf>,
     /// Frames before the screenshot.
@@ -71,8 +73,15 @@ pub enum LaunchError {
 /// exits).
 ///
 /// # Errors
-/// No display: a one-line message naming the headless commands. An unknown preset.
+/// A scenario file that does not read; no display: a one-line message naming the headless
+/// commands; an unknown preset.
 pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
+    let opened = launch
+        .file
+        .as_deref()
+        .map(geardyn::scenario::Scenario::from_file)
+        .transpose()
+        .map_err(|e| LaunchError::Input(e.to_string()))?;
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
         return Err(LaunchError::Input(format!(
             "no display (neither DISPLAY nor WAYLAND_DISPLAY is set): {HEADLESS_HINT}"
@@ -114,6 +123,7 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
     };
     let app_options = AppOptions {
         preset: launch.preset.clone(),
+        scenario: opened,
         screenshot: launch.screenshot.clone(),
         screenshot_panel: launch.panel,
         frames: launch.frames,

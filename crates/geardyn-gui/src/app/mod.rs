@@ -61,6 +61,9 @@ pub struct AppOptions {
     pub settings_json: Option<String>,
     /// Preset to open with (overrides the saved scenario).
     pub preset: Option<String>,
+    /// A scenario to open with (a file the user opened: `geardyn gui FILE`); overrides the
+    /// saved scenario and a preset.
+    pub scenario: Option<Scenario>,
     /// Save a PNG here after `frames` frames, then close.
     pub screenshot: Option<PathBuf>,
     /// Capture only this panel's cell (else the whole window).
@@ -88,6 +91,7 @@ impl Default for AppOptions {
             settings_file: SettingsFile::user(),
             settings_json: None,
             preset: None,
+            scenario: None,
             screenshot: None,
             screenshot_panel: None,
             frames: 60,
@@ -174,6 +178,10 @@ impl App {
                     error: true,
                 }),
             }
+        }
+        if let Some(opened) = &options.scenario {
+            settings.scenario_toml = opened.to_toml();
+            settings.preset = None;
         }
         let scenario = Scenario::from_toml(&settings.scenario_toml, "settings").unwrap_or_default();
         let repaint = ctx.clone();
