@@ -117,6 +117,7 @@ impl From<GuiArgs> for geardyn_gui::Launch {
             size: args.size,
             presentation: args.presentation,
             lesson: args.lesson,
+            version: super::VERSION.to_string(),
         }
     }
 }

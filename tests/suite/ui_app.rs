@@ -1433,3 +1433,38 @@ fn a_scenario_given_at_start_is_the_one_the_window_opens_on() {
     w.h.step();
     assert_eq!(w.app().scenario(), &opened);
 }
+
+/// The help panel says which geardyn this is (the version with its commit, as `geardyn
+/// --version`), its licence, where its settings and exports go and where to report a problem.
+#[test]
+fn the_help_says_about_geardyn_where_its_files_go_and_where_to_report() {
+    let folder = tempfile::tempdir().expect("temp dir");
+    let mut w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(settings_json(&quick("paper-fig3", &[]), Some(200.0))),
+        settings_file: None,
+        export_folder: Some(folder.path().to_path_buf()),
+        version: "9.8.7 (0123456789)".to_string(),
+        autostart: false,
+        ..AppOptions::default()
+    });
+    w.h.step();
+    w.h.get_by_label("Help").click();
+    w.h.run_steps(3);
+    assert!(w.h.query_by_label_contains("About geardyn").is_some());
+    assert!(
+        w.h.query_by_label_contains("geardyn 9.8.7 (0123456789)")
+            .is_some()
+    );
+    assert!(w.h.query_by_label_contains("MIT or Apache-2.0").is_some());
+    assert!(
+        w.h.query_by_label_contains("Settings are not saved")
+            .is_some()
+    );
+    let exports = folder.path().display().to_string();
+    assert!(w.h.query_by_label_contains(&exports).is_some(), "{exports}");
+    assert!(
+        w.h.query_by_label_contains("github.com/geardyn/geardyn/issues")
+            .is_some()
+    );
+}

@@ -56,6 +56,8 @@ pub struct Launch {
     pub presentation: bool,
     /// Open with this shipped lesson.
     pub lesson: Option<String>,
+    /// The version the window names in its help (the command line's, with its commit).
+    pub version: String,
 }
 
 /// Why the window did not open or ended badly.
@@ -129,6 +131,7 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
         frames: launch.frames,
         presentation: launch.presentation,
         lesson: launch.lesson.clone(),
+        version: launch.version.clone(),
         outcome: outcome.clone(),
         settings_file,
         ..AppOptions::default()

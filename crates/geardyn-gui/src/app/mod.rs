@@ -6,6 +6,8 @@
 
 mod commands;
 mod export;
+
+use export::default_folder;
 mod layout;
 mod live;
 pub mod screenshot;
@@ -21,7 +23,7 @@ use geardyn::scenario::{self, Scenario};
 
 use super::controls::Controls;
 use super::dialog::{FileDialog, RfdDialog};
-use super::help::Help;
+use super::help::{About, Help};
 use super::lesson::LessonState;
 use super::panels::{PanelId, Panels};
 use super::perf::Perf;
@@ -82,6 +84,8 @@ pub struct AppOptions {
     pub presentation: bool,
     /// Open with this shipped lesson at its first step.
     pub lesson: Option<String>,
+    /// The version the help panel names (the command line's, with its commit).
+    pub version: String,
 }
 
 impl Default for AppOptions {
@@ -101,6 +105,7 @@ impl Default for AppOptions {
             export_folder: None,
             presentation: false,
             lesson: None,
+            version: env!("CARGO_PKG_VERSION").to_string(),
         }
     }
 }
@@ -197,11 +202,17 @@ impl App {
             panel: options.screenshot_panel,
             outcome: options.outcome.clone(),
         });
+        // The screenshot mode neither reads nor changes the user's settings.
+        let settings_file = options.settings_file.filter(|_| screenshot_mode.is_none());
+        let about = About {
+            version: options.version,
+            settings: settings_file.as_ref().map(|f| f.path().to_path_buf()),
+            exports: options.export_folder.clone().unwrap_or_else(default_folder),
+        };
         let mut app = Self {
             panels: Panels::new(&settings.views),
             settings,
-            // The screenshot mode neither reads nor changes the user's settings.
-            settings_file: options.settings_file.filter(|_| screenshot_mode.is_none()),
+            settings_file,
             scenario,
             worker,
             live: Streamed::default(),
@@ -209,7 +220,10 @@ impl App {
             dialog: options.dialog,
             export_folder: options.export_folder,
             lesson: None,
-            side: Side::default(),
+            side: Side {
+                help: Help { about },
+                ..Side::default()
+            },
             panel_rects: Vec::new(),
             capture: options
                 .screenshot
