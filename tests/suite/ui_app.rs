@@ -1468,3 +1468,38 @@ fn the_help_says_about_geardyn_where_its_files_go_and_where_to_report() {
             .is_some()
     );
 }
+
+/// A first launch (no settings saved yet) opens on the paper's Fig. 4 case with a line saying
+/// where to start; the help panel opens the shipped lessons.
+#[test]
+fn a_first_launch_opens_on_paper_fig4_with_a_hint_and_the_help_opens_the_lessons() {
+    let mut w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_file: None,
+        autostart: false,
+        ..AppOptions::default()
+    });
+    w.h.step();
+    assert_eq!(w.app().scenario(), &preset("paper-fig4").expect("preset"));
+    assert_eq!(w.app().settings().preset.as_deref(), Some("paper-fig4"));
+    let hint = w.app().messages().last().expect("a first-launch message");
+    assert!(!hint.error && hint.text.contains("Fig. 4"), "{}", hint.text);
+    assert!(w.h.query_by_label_contains("Move the speed slider").is_some());
+
+    w.h.get_by_label("Help").click();
+    w.h.run_steps(3);
+    assert!(w.h.query_by_label_contains("Open the lessons").is_some());
+    let (name, title) = &geardyn::lessons::shipped_titles()[0];
+    w.h.get_all_by_label(title)
+        .last()
+        .expect("the lesson's button in the help panel")
+        .click();
+    w.h.run_steps(3);
+    let lesson = w.app().lesson().expect("a lesson under way");
+    assert_eq!(&lesson.lesson.title, title, "{name}");
+    assert_eq!(lesson.step, 0);
+
+    // Saved settings mean it is not the first launch: no hint.
+    let again = Window::with(w.app().settings());
+    assert!(!again.app().messages().iter().any(|m| m.text.contains("Fig. 4")));
+}

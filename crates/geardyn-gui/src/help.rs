@@ -6,6 +6,7 @@ use egui::{RichText, Ui};
 
 use super::HEADLESS_HINT;
 use super::app::SHORTCUTS;
+use crate::command::Command;
 
 /// Where to report a problem.
 pub const ISSUES: &str = "https://github.com/geardyn/geardyn/issues";
@@ -29,8 +30,9 @@ pub struct Help {
 }
 
 impl Help {
-    /// Draws the panel's contents.
-    pub fn ui(&mut self, ui: &mut Ui) {
+    /// Draws the panel's contents; a click on a lesson starts it.
+    pub fn ui(&mut self, ui: &mut Ui) -> Command {
+        let mut command = Command::Nothing;
         ui.heading("About geardyn");
         let about = &self.about;
         ui.label(format!(
@@ -46,6 +48,14 @@ impl Help {
             about.exports.display()
         ));
         ui.label(format!("Report a problem: {ISSUES}"));
+        ui.add_space(8.0);
+        ui.heading("Open the lessons");
+        ui.label("Guided tours for a class: each step sets a scenario and points at a panel.");
+        for (name, title) in geardyn::lessons::shipped_titles() {
+            if ui.button(title).clicked() {
+                command = Command::OpenLesson((*name).to_string());
+            }
+        }
         ui.add_space(8.0);
         ui.heading("Keyboard shortcuts");
         egui::Grid::new("shortcuts").num_columns(2).show(ui, |ui| {
@@ -64,5 +74,6 @@ impl Help {
              continues the periodic orbits (stable solid, unstable dashed); click an orbit to \
              run from it. For batch runs and figures, {HEADLESS_HINT}."
         ));
+        command
     }
 }

@@ -77,10 +77,12 @@ impl App {
         }
         if settings.show_help {
             let mut open = true;
-            egui::Window::new("Help")
+            let clicked = egui::Window::new("Help")
                 .open(&mut open)
                 .default_width(420.0)
-                .show(ui.ctx(), |ui| side.help.ui(ui));
+                .show(ui.ctx(), |ui| side.help.ui(ui))
+                .and_then(|shown| shown.inner);
+            commands.extend(clicked);
             if !open {
                 commands.push(Command::ShowHelp(false));
             }

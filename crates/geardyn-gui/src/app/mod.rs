@@ -172,6 +172,14 @@ impl App {
         if let Some(text) = warning {
             messages.push(Message { text, error: true });
         }
+        let opens_something =
+            options.preset.is_some() || options.scenario.is_some() || options.lesson.is_some();
+        if stored.is_none() && !opens_something {
+            messages.push(Message {
+                text: settings::FIRST_LAUNCH_HINT.to_string(),
+                error: false,
+            });
+        }
         if let Some(name) = &options.preset {
             match scenario::preset(name) {
                 Ok(s) => {

@@ -15,6 +15,14 @@ use geardyn::scenario::{self, Scenario};
 /// Largest settings file read.
 const MAX_SETTINGS_BYTES: u64 = 1 << 20;
 
+/// The preset a first launch opens on (no settings saved yet): the paper's Fig. 4 case, a
+/// coupled run whose panels all have something to show.
+pub const FIRST_PRESET: &str = "paper-fig4";
+
+/// The status strip's line on a first launch: where to start.
+pub const FIRST_LAUNCH_HINT: &str = "Welcome: this is the paper's Fig. 4 case. Move the speed \
+     slider to change the regime, start a lesson from Lessons, or press F1 for help.";
+
 /// What is kept between launches.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -47,10 +55,10 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        let scenario = scenario::preset("paper-fig3").unwrap_or_default();
+        let scenario = scenario::preset(FIRST_PRESET).unwrap_or_default();
         Self {
             scenario_toml: scenario.to_toml(),
-            preset: Some("paper-fig3".into()),
+            preset: Some(FIRST_PRESET.into()),
             overlay: false,
             continue_on_change: false,
             units: UnitSystem::Physical,
