@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Builds the portable archive target/package/geardyn-VERSION-x86_64-linux.tar.gz: the release
-# binary, its shell completions and manual pages (made by the binary itself), the desktop
-# entry, the AppStream metainfo and the icons (packaging/), the README and the licences, and install.sh (installs under
-# ~/.local, `--uninstall` removes). The version is Cargo.toml's. Prints the archive's path.
+# Builds geardyn's two packages from one release build, with the version from Cargo.toml, and
+# prints their paths:
+# - the Debian package target/package/geardyn_VERSION-1_amd64.deb, by cargo-deb from
+#   Cargo.toml's [package.metadata.deb] (cargo-deb is compiled from crates.io into target/tools
+#   the first time, about two minutes);
+# - the portable archive target/package/geardyn-VERSION-x86_64-linux.tar.gz with install.sh
+#   (installs under ~/.local, `--uninstall` removes).
+# Both hold the binary, its shell completions and manual pages (made by the binary itself),
+# the desktop entry, the AppStream metainfo, the scenario file type and the icons (packaging/),
+# the README and the licences.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 version=$(cargo metadata --no-deps --format-version 1 |
@@ -13,12 +19,25 @@ stage=target/package/$name
 rm -rf "$stage" "target/package/$name.tar.gz"
 mkdir -p "$stage"/{bin,man,completions,doc,share/applications,share/metainfo,share/mime/packages,share/icons/hicolor/scalable/apps}
 bin=target/release/geardyn
+generated=target/package/generated
+rm -rf "$generated"
+mkdir -p "$generated/man" "$generated/completions"
+"$bin" man --out "$generated/man" >/dev/null
+"$bin" completions bash > "$generated/completions/geardyn.bash"
+"$bin" completions zsh > "$generated/completions/_geardyn"
+"$bin" completions fish > "$generated/completions/geardyn.fish"
+
+# The Debian package.
+deb_tool=target/tools/bin/cargo-deb
+[ -x "$deb_tool" ] || cargo install --quiet --locked --root target/tools cargo-deb@3.8.0
+rm -f target/package/geardyn_*.deb
+"$deb_tool" --no-build --quiet -p geardyn-cli --output target/package/ > /dev/null
+
+# The portable archive.
 cp "$bin" "$stage/bin/geardyn"
 strip "$stage/bin/geardyn" 2>/dev/null || true
-"$bin" man --out "$stage/man" >/dev/null
-"$bin" completions bash > "$stage/completions/geardyn.bash"
-"$bin" completions zsh > "$stage/completions/_geardyn"
-"$bin" completions fish > "$stage/completions/geardyn.fish"
+cp "$generated"/man/*.1 "$stage/man/"
+cp "$generated"/completions/* "$stage/completions/"
 cp packaging/geardyn.desktop "$stage/share/applications/"
 cp packaging/geardyn-mime.xml "$stage/share/mime/packages/geardyn.xml"
 cp packaging/geardyn.metainfo.xml "$stage/share/metainfo/io.github.geardyn.geardyn.metainfo.xml"
@@ -33,3 +52,4 @@ cp packaging/install.sh "$stage/install.sh"
 chmod 755 "$stage/install.sh"
 tar -C target/package -czf "target/package/$name.tar.gz" "$name"
 echo "target/package/$name.tar.gz"
+echo target/package/geardyn_"$version"-*_amd64.deb
