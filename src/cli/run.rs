@@ -30,14 +30,13 @@ pub fn run(scenario: &Scenario, dir: &Path) -> Result<(), Failure> {
     for warning in &report.warnings {
         eprintln!("warning: {warning}");
     }
-    let strobe_meshes = report.strobe_meshes();
-    let lambda = summary
-        .lyapunov_per_period
-        .zip(summary.lyapunov_error)
+    let floating = export::floating_mesh(report.contact().iter().map(|c| c.regime));
+    let lambda = report
+        .lyapunov_per_period()
         .map(|(l, e)| {
             format!(
-                ", λ = {l:.4} ± {e:.4} {}",
-                export::lyapunov_unit(strobe_meshes)
+                ", {}",
+                export::lyapunov_words(l, e, report.strobe_meshes(), floating)
             )
         })
         .unwrap_or_default();

@@ -12,6 +12,16 @@ fn geardyn(args: &[&str]) -> Output {
         .expect("runs")
 }
 
+/// `geardyn run --preset PRESET --set S... --out OUT`.
+fn run_preset(preset: &str, sets: &[&str], out: &Path) -> Output {
+    let mut args = vec!["run", "--preset", preset];
+    for set in sets {
+        args.extend(["--set", set]);
+    }
+    args.extend(["--out", out.to_str().expect("utf-8")]);
+    geardyn(&args)
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).to_string()
 }
@@ -29,15 +39,7 @@ fn header(path: &Path) -> String {
 fn run_writes_the_four_files_with_units_in_headers() {
     let dir = tempfile::tempdir().expect("temp dir");
     let out = dir.path().join("run");
-    let o = geardyn(&[
-        "run",
-        "--preset",
-        "paper-fig4",
-        "--set",
-        "record_periods=50",
-        "--out",
-        out.to_str().expect("utf-8"),
-    ]);
+    let o = run_preset("paper-fig4", &["record_periods=50"], &out);
     assert!(o.status.success(), "{}", stderr(&o));
     let history = header(&out.join("history.csv"));
     assert!(
@@ -70,17 +72,11 @@ fn run_writes_the_four_files_with_units_in_headers() {
 #[test]
 fn physical_units_are_labelled() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let o = geardyn(&[
-        "run",
-        "--preset",
+    let o = run_preset(
         "paper-fig4",
-        "--set",
-        "units=physical",
-        "--set",
-        "lyapunov_periods=0",
-        "--out",
-        dir.path().to_str().expect("utf-8"),
-    ]);
+        &["units=physical", "lyapunov_periods=0"],
+        dir.path(),
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let history = header(&dir.path().join("history.csv"));
     assert!(
@@ -479,4 +475,27 @@ fn the_window_is_given_a_scenario_file_that_must_read() {
     let o = geardyn(&["gui", "/tmp/a.toml", "--preset", "paper-fig4"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("cannot be used with"), "{}", stderr(&o));
+}
+
+/// λ reads as what it is: paper-fig3's coupled estimate is −2·10⁻⁶ (four decimals used to
+/// print it as "-0.0000 ± 0.0000"), and the idle gear floating in its backlash is why.
+#[test]
+fn a_zero_exponent_of_a_floating_gear_is_said_in_words_with_its_digits() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("run");
+    let o = run_preset("paper-fig3", &["record_periods=64"], &out);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let line = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(!line.contains("0.0000 ± 0.0000"), "{line}");
+    assert!(line.contains(")e-"), "a power of ten: {line}");
+    assert!(
+        line.contains("zero: mesh 2 never touches, its gear floats in the backlash"),
+        "{line}"
+    );
+    let o = run_preset("paper-fig4", &["record_periods=50"], &out);
+    let line = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(
+        line.contains("chaotic, λ = ") && !line.contains("floats"),
+        "{line}"
+    );
 }

@@ -1484,7 +1484,10 @@ fn a_first_launch_opens_on_paper_fig4_with_a_hint_and_the_help_opens_the_lessons
     assert_eq!(w.app().settings().preset.as_deref(), Some("paper-fig4"));
     let hint = w.app().messages().last().expect("a first-launch message");
     assert!(!hint.error && hint.text.contains("Fig. 4"), "{}", hint.text);
-    assert!(w.h.query_by_label_contains("Move the speed slider").is_some());
+    assert!(
+        w.h.query_by_label_contains("Move the speed slider")
+            .is_some()
+    );
 
     w.h.get_by_label("Help").click();
     w.h.run_steps(3);
@@ -1501,5 +1504,78 @@ fn a_first_launch_opens_on_paper_fig4_with_a_hint_and_the_help_opens_the_lessons
 
     // Saved settings mean it is not the first launch: no hint.
     let again = Window::with(w.app().settings());
-    assert!(!again.app().messages().iter().any(|m| m.text.contains("Fig. 4")));
+    assert!(
+        !again
+            .app()
+            .messages()
+            .iter()
+            .any(|m| m.text.contains("Fig. 4"))
+    );
+}
+
+/// With both models overlaid, the status strip gives each model its own line, no phrase runs
+/// past the window's edge or breaks in two, and the legends list the models in one order.
+#[test]
+fn overlaid_models_have_a_status_line_each_and_one_legend_order() {
+    let mut w = Window::with(&Settings {
+        scenario_toml: quick("paper-fig4", &["lyapunov_periods=20"]).to_toml(),
+        overlay: true,
+        ..Settings::default()
+    });
+    w.pump("both statuses", |app| {
+        app.runs().len() == 2
+            && app
+                .runs()
+                .iter()
+                .all(|r| r.status.is_some() && r.strobes.len() >= 50)
+    });
+    w.h.run_steps(3);
+    let labels: Vec<String> = w
+        .app()
+        .runs()
+        .iter()
+        .map(|r| r.info.label.clone())
+        .collect();
+    let names: Vec<egui::Rect> = labels
+        .iter()
+        .map(|l| w.h.get_by_label(&format!("{l}:")).rect())
+        .collect();
+    assert!(
+        names[1].min.y >= names[0].max.y,
+        "one line per model: {names:?}"
+    );
+    let right = 1280.0 + 8.0;
+    let lambdas: Vec<egui::Rect> =
+        w.h.get_all_by_label_contains("per strobe period")
+            .map(|n| n.rect())
+            .collect();
+    assert_eq!(lambdas.len(), 2, "one λ phrase per model");
+    let row = names[0].height();
+    for phrase in &lambdas {
+        assert!(
+            phrase.height() < 1.5 * row,
+            "a λ phrase broken over lines: {phrase:?}"
+        );
+    }
+    for phrase in w.h.get_all_by_label_contains(" · ") {
+        assert!(
+            phrase.rect().max.x <= right,
+            "{phrase:?} runs past the edge"
+        );
+    }
+    // The legends: coupled above uncoupled in every panel that has one.
+    for panel in ["Phase portrait", "Poincaré map"] {
+        let cell = w.h.get_by_label(panel).rect();
+        let entry = |label: &str| {
+            w.h.get_all_by_role_and_label(Role::CheckBox, label)
+                .map(|n| n.rect())
+                .find(|r| r.center().x > cell.min.x && r.center().x < cell.min.x + 300.0)
+                .unwrap_or_else(|| panic!("{panel}: no legend entry {label}"))
+        };
+        let (first, second) = (entry(&labels[0]), entry(&labels[1]));
+        assert!(
+            first.center().y < second.center().y,
+            "{panel}: {labels:?} in the run order"
+        );
+    }
 }

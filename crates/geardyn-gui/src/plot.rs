@@ -229,13 +229,10 @@ pub struct Survey {
     legend: Option<[f64; 2]>,
 }
 
-/// The legend's corners, in order of preference when they hold equally many points.
-const CORNERS: [egui_plot::Corner; 4] = [
-    egui_plot::Corner::RightTop,
-    egui_plot::Corner::LeftTop,
-    egui_plot::Corner::RightBottom,
-    egui_plot::Corner::LeftBottom,
-];
+/// The legend's corners, in order of preference when they hold equally many points: the top
+/// ones only, since egui_plot stacks a bottom corner's entries bottom-up, and the models would
+/// be listed in one order in one panel and the other order in the next.
+const CORNERS: [egui_plot::Corner; 2] = [egui_plot::Corner::RightTop, egui_plot::Corner::LeftTop];
 
 /// The largest part of a plot's width and of its height a legend may cover: a plot too small
 /// for its legend (a narrow cell, presentation mode's larger text) shows none.
@@ -448,6 +445,11 @@ pub fn per_run<'a, T>(
     })
 }
 
+/// `(start, full)` as egui's range.
+fn range((start, full): (f32, f32)) -> egui::Rangef {
+    egui::Rangef::new(start, full)
+}
+
 /// A plot with geardyn's axes: nested 1–5 grids, tick labels with the decimals their step needs, a
 /// legend, and axis labels (with units).
 #[must_use]
@@ -457,12 +459,16 @@ pub fn labelled_plot<'a>(
     y_label: impl Into<egui::WidgetText>,
 ) -> egui_plot::Plot<'a> {
     egui_plot::Plot::new(id)
-        // Grid lines at least 20 px apart (egui_plot's default is 8): the faintest lines barely
-        // show, and each costs a full-width feathered line on a software renderer.
-        .grid_spacing(20.0..=300.0)
+        .grid_spacing(GRID_SPACING..=300.0)
+        .custom_x_axes(vec![
+            egui_plot::AxisHints::new_x().label_spacing(range(LABEL_SPACING[0])),
+        ])
+        .custom_y_axes(vec![
+            egui_plot::AxisHints::new_y().label_spacing(range(LABEL_SPACING[1])),
+        ])
         .y_axis_min_width(44.0)
-        .x_grid_spacer(grid_1_5)
-        .y_grid_spacer(grid_1_5)
+        .x_grid_spacer(|input| nested_grid(input, LABEL_SPACING[0].0))
+        .y_grid_spacer(|input| nested_grid(input, LABEL_SPACING[1].0))
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
         .x_axis_label(x_label)
@@ -489,35 +495,50 @@ pub fn legend() -> egui_plot::Legend {
     egui_plot::Legend::default().follow_insertion_order(true)
 }
 
-/// Grid marks on a nested 1–5 sequence: the finest step is the first of 1 or 5 × 10^k at or
-/// above egui_plot's base step, and each coarser level is 5 or 2 times the one below (1, 5, 10,
-/// 50 or 5, 10, 50, 100). Coarser lines and their labels land on finer ones and never crowd
-/// them (a 2-level would put 0.6 next to 0.5), and a range such as ±90 µm still gets labels
-/// every 50 (egui_plot's default, powers of ten only, leaves it a single labelled tick).
+/// Closest grid lines, in points: egui_plot's default is 8, but the faintest lines barely show,
+/// and each costs a full-width feathered line on a software renderer.
+pub const GRID_SPACING: f32 = 20.0;
+
+/// Where tick labels start to show and where they are at full strength, in points between
+/// them, per axis (x, y). egui_plot skips a label that would not fit in its spacing, so these
+/// only say how dense labels may get: below egui_plot's defaults (60, 20), so that a small
+/// axis still has the three labels [`nested_grid`] gives it.
+pub const LABEL_SPACING: [(f32, f32); 2] = [(44.0, 60.0), (16.0, 24.0)];
+
+/// Fewest labelled ticks an axis gets where its length allows.
+pub const MIN_TICK_LABELS: i64 = 3;
+
+/// Grid marks on nested levels of 1, 2 or 5 × 10^k: each level is 2 or 5 times the one below
+/// and within a decade the intermediate step is 5 (1, 5, 10, 50), or 2 (1, 2, 10, 20) where
+/// that gives the axis [`MIN_TICK_LABELS`]: coarser lines and their labels land on finer ones
+/// and never crowd them (a mixed 1–2–5 would put 0.6 next to 0.5), a range such as ±90 µm gets
+/// labels every 50, and a ripple on a large mean (5 µm ± 0.03) three labels, not one.
+/// `label_min` is the axis's [`LABEL_SPACING`] start.
 #[must_use]
-pub fn grid_1_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+pub fn nested_grid(input: egui_plot::GridInput, label_min: f32) -> Vec<egui_plot::GridMark> {
     let (low, high) = input.bounds;
-    let smallest = input.base_step_size.max(f64::MIN_POSITIVE);
-    if !(high > low) || !smallest.is_finite() {
+    let base = input.base_step_size.max(f64::MIN_POSITIVE);
+    if !(high > low) || !base.is_finite() {
         return Vec::new();
     }
-    let mut decade = 10f64.powf(smallest.log10().floor());
-    let mut mantissa = [1.0, 5.0]
-        .into_iter()
-        .find(|m| m * decade >= smallest * (1.0 - 1e-9))
-        .unwrap_or_else(|| {
-            decade *= 10.0;
-            1.0
-        });
-    let finest = mantissa * decade;
+    let count = |step: f64| (high / step).floor() - (low / step).ceil() + 1.0;
+    // The finest step: the first of the chain at or above `base`, or, where that leaves fewer
+    // than three marks in view, the coarsest 1–2–5 step that gives three and still has room
+    // for its labels.
+    let mut chain = Chain::from(base);
+    if count(chain.step()) < MIN_TICK_LABELS as f64 {
+        // `base` is GRID_SPACING points: the step of `label_min` points.
+        let closest_labels = base * f64::from(label_min / GRID_SPACING);
+        if let Some(three) = Chain::largest_with(&count, high - low, closest_labels) {
+            chain = three;
+        }
+    }
+    let finest = chain.step();
     // Each level's step in units of the finest one.
     let mut ratios = vec![1_i64];
-    let mut step = finest;
-    while ratios.len() < 4 {
-        let factor = if mantissa == 5.0 { 2.0 } else { 5.0 };
-        mantissa = if mantissa == 5.0 { 1.0 } else { 5.0 };
-        step *= factor;
-        ratios.push((step / finest).round() as i64);
+    while ratios.len() < 5 {
+        chain.up();
+        ratios.push((chain.step() / finest).round() as i64);
     }
     let first = (low / finest).ceil() as i64;
     let last = (high / finest).floor() as i64;
@@ -540,10 +561,77 @@ pub fn grid_1_5(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
         .collect()
 }
 
-/// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5).
+/// A step of the nested chain: mantissa × 10^exponent, the mantissa 1, 2 or 5; from a 2 the
+/// chain goes on to 10, from a 5 to 10, from a 1 to 5 unless `twos` asks for 2 in that decade.
+#[derive(Debug, Clone, Copy)]
+struct Chain {
+    mantissa: u8,
+    exponent: i32,
+    /// The decade whose intermediate step is 2 (else 5).
+    twos: Option<i32>,
+}
+
+impl Chain {
+    fn step(self) -> f64 {
+        f64::from(self.mantissa) * 10f64.powi(self.exponent)
+    }
+
+    /// The first step of the 1–5 chain at or above `base`.
+    fn from(base: f64) -> Self {
+        let mut chain = Self {
+            mantissa: 1,
+            exponent: base.log10().floor() as i32,
+            twos: None,
+        };
+        while chain.step() < base * (1.0 - 1e-9) {
+            chain.up();
+        }
+        chain
+    }
+
+    /// The coarsest 1–2–5 step with [`MIN_TICK_LABELS`] marks in view (`count` of a step),
+    /// no finer than `finest` (the closest labels may be), as the start of a chain through it.
+    fn largest_with(count: &impl Fn(f64) -> f64, span: f64, finest: f64) -> Option<Self> {
+        let top = (span / 2.0).log10().floor() as i32;
+        (top - 3..=top)
+            .rev()
+            .flat_map(|e| [5u8, 2, 1].map(|m| (m, e)))
+            .map(|(mantissa, exponent)| Self {
+                mantissa,
+                exponent,
+                twos: (mantissa == 2).then_some(exponent),
+            })
+            .find(|c| count(c.step()) >= MIN_TICK_LABELS as f64)
+            .filter(|c| c.step() >= finest * (1.0 - 1e-9))
+    }
+
+    /// The next coarser step.
+    fn up(&mut self) {
+        match self.mantissa {
+            1 if self.twos == Some(self.exponent) => self.mantissa = 2,
+            1 => self.mantissa = 5,
+            _ => {
+                self.mantissa = 1;
+                self.exponent += 1;
+            }
+        }
+    }
+}
+
+/// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5),
+/// and no fewer than the finest step with three labels in `range` needs, so that the labels of
+/// one axis share their decimals ("4.98, 5.00, 5.02", not "4.98, 5.0, 5.02").
 #[must_use]
-pub fn tick_label(mark: egui_plot::GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
-    let decimals = (-mark.step_size.log10().floor()).clamp(0.0, 12.0) as usize;
+pub fn tick_label(mark: egui_plot::GridMark, range: &std::ops::RangeInclusive<f64>) -> String {
+    let decimals = |step: f64| (-step.log10().floor()).clamp(0.0, 12.0) as usize;
+    let (low, high) = (*range.start(), *range.end());
+    let count = |step: f64| (high / step).floor() - (low / step).ceil() + 1.0;
+    let shared = if high > low && (high - low).is_finite() {
+        Chain::largest_with(&count, high - low, 0.0).map_or(0, |c| decimals(c.step()))
+    } else {
+        0
+    };
+    let decimals = decimals(mark.step_size).max(shared);
     format!("{:.decimals$}", mark.value)
 }
 
@@ -552,10 +640,13 @@ mod tests {
     use super::*;
 
     fn marks(low: f64, high: f64, base: f64) -> Vec<egui_plot::GridMark> {
-        grid_1_5(egui_plot::GridInput {
-            bounds: (low, high),
-            base_step_size: base,
-        })
+        nested_grid(
+            egui_plot::GridInput {
+                bounds: (low, high),
+                base_step_size: base,
+            },
+            LABEL_SPACING[1].0,
+        )
     }
 
     #[test]
@@ -607,6 +698,34 @@ mod tests {
             checked = true;
         });
         assert!(checked);
+    }
+
+    /// paper-fig3-uncoupled's y1g, 5 µm ± 0.03 on a 120-point axis: three labels that share
+    /// their decimals (the 1–5 grid gave one mark, "5.0").
+    #[test]
+    fn a_ripple_on_a_large_mean_gets_three_labels_with_the_same_decimals() {
+        let (low, high, points) = (4.964, 5.036, 120.0);
+        let base = (high - low) / points * f64::from(GRID_SPACING);
+        let all = marks(low, high, base);
+        let labels: Vec<String> = all.iter().map(|m| tick_label(*m, &(low..=high))).collect();
+        assert_eq!(labels, ["4.98", "5.00", "5.02"]);
+        let closest = all
+            .windows(2)
+            .map(|w| w[1].value - w[0].value)
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            closest / base * f64::from(GRID_SPACING) >= f64::from(LABEL_SPACING[1].0),
+            "labels {closest} apart"
+        );
+        // Every axis of at least 120 points spanning a few decades of ranges: three labels.
+        for span in [0.013, 0.072, 0.9, 7.0, 45.0, 180.0, 3.3e4] {
+            for points in [120.0, 200.0, 400.0] {
+                let (low, high) = (1000.0 * span, 1000.0 * span + span);
+                let base = span / points * f64::from(GRID_SPACING);
+                let n = marks(low, high, base).len();
+                assert!(n >= 3, "span {span} over {points} points: {n} marks");
+            }
+        }
     }
 
     #[test]

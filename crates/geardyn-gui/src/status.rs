@@ -14,25 +14,35 @@ use crate::widgets::buttons;
 #[derive(Default)]
 pub struct StatusStrip;
 
-/// One run's status as text: "period-1 · λ = −0.012 ± 0.003 · mesh 1: no impact · p-p 3.2 µm".
+/// One run's status as phrases: "period-1", "λ = -0.0120 ± 0.0031 per strobe period (1 mesh
+/// period)", "mesh 1: no impact", "y1g p-p 3.2 µm" (λ worded as everywhere:
+/// [`lyapunov_words`]). The strip wraps between phrases, never inside one.
+///
+/// [`lyapunov_words`]: geardyn::export::lyapunov_words
 #[must_use]
-pub fn status_text(run: &crate::worker::RunHistory, units: geardyn::model::UnitSystem) -> String {
+pub fn status_phrases(
+    run: &crate::worker::RunHistory,
+    units: geardyn::model::UnitSystem,
+) -> Vec<String> {
     if let Some(message) = &run.diverged {
-        return format!("diverged: {message}");
+        return vec![format!("diverged: {message}")];
     }
     let Some(status) = &run.status else {
         let progress = run.progress;
-        return format!(
+        return vec![format!(
             "analysing: {} {:.0} %",
             progress.stage.name(),
             100.0 * progress.fraction
-        );
+        )];
     };
     let mut parts = vec![status.classification.label()];
     if let Some((lambda, error)) = status.lyapunov_per_period {
-        parts.push(format!(
-            "λ = {lambda:+.4} ± {error:.4} {}",
-            geardyn::export::lyapunov_unit(status.strobe_meshes)
+        let floating = geardyn::export::floating_mesh(status.contact.iter().copied());
+        parts.push(geardyn::export::lyapunov_words(
+            lambda,
+            error,
+            status.strobe_meshes,
+            floating,
         ));
     }
     for (i, regime) in status.contact.iter().enumerate() {
@@ -48,7 +58,7 @@ pub fn status_text(run: &crate::worker::RunHistory, units: geardyn::model::UnitS
             significant(status.amplitude * factor, 4)
         ));
     }
-    parts.join(" · ")
+    parts
 }
 
 /// `value` with `digits` significant digits (no exponent: amplitudes stay readable).
@@ -63,16 +73,22 @@ fn significant(value: f64, digits: i32) -> String {
 }
 
 impl StatusStrip {
-    /// Draws the strip.
+    /// Draws the strip: the run's buttons, then each run's status, one model per line when
+    /// two are overlaid, wrapping between phrases where a line does not fit.
     pub fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
         let mut command = Command::Nothing;
+        let overlaid = snap.runs.len() > 1;
         ui.horizontal_wrapped(|ui| {
             let pause = if snap.paused { "Resume" } else { "Pause" };
             command = buttons(
                 ui,
                 [
                     (pause, "Pause or resume (space)", Command::TogglePause),
-                    ("Reset", "Restart from the static equilibrium (r)", Command::Reset),
+                    (
+                        "Reset",
+                        "Restart from the static equilibrium (r)",
+                        Command::Reset,
+                    ),
                     (
                         "Continue",
                         "Restart from the current state with the current parameters",
@@ -80,30 +96,18 @@ impl StatusStrip {
                     ),
                 ],
             );
-            ui.separator();
-            for (k, run) in snap.runs.iter().enumerate() {
-                let color = match run.status.as_ref().map(|s| s.classification) {
-                    Some(Classification::Chaotic) => egui::Color32::from_rgb(200, 40, 40),
-                    Some(Classification::Diverged) => ui.visuals().error_fg_color,
-                    _ => ui.visuals().text_color(),
-                };
-                ui.label(RichText::new(format!("{}:", run.info.label)).color(run_color(k)));
-                ui.label(RichText::new(status_text(run, snap.units)).color(color))
-                    .on_hover_text(
-                        run.status
-                            .as_ref()
-                            .map(|s| {
-                                format!(
-                                    "analysis of the streamed run (transient, record, Lyapunov) done after {:.2} s{}",
-                                    s.elapsed.as_secs_f64(),
-                                    s.warnings.iter().map(|w| format!("\nwarning: {w}")).collect::<String>()
-                                )
-                            })
-                            .unwrap_or_default(),
-                    );
+            if !overlaid {
                 ui.separator();
+                if let Some(run) = snap.runs.first() {
+                    run_status(ui, snap, 0, run);
+                }
             }
         });
+        if overlaid {
+            for (k, run) in snap.runs.iter().enumerate() {
+                ui.horizontal_wrapped(|ui| run_status(ui, snap, k, run));
+            }
+        }
         if let Some(message) = snap.messages.last() {
             let color = if message.error {
                 ui.visuals().error_fg_color
@@ -113,5 +117,41 @@ impl StatusStrip {
             ui.label(RichText::new(&message.text).color(color));
         }
         command
+    }
+}
+
+/// Run `k`'s name and status phrases, each phrase whole (it moves to the next line rather than
+/// break), its analysis time on hover.
+fn run_status(ui: &mut Ui, snap: &Snapshot<'_>, k: usize, run: &crate::worker::RunHistory) {
+    let color = match run.status.as_ref().map(|s| s.classification) {
+        Some(Classification::Chaotic) => egui::Color32::from_rgb(200, 40, 40),
+        Some(Classification::Diverged) => ui.visuals().error_fg_color,
+        _ => ui.visuals().text_color(),
+    };
+    let hover = run
+        .status
+        .as_ref()
+        .map(|s| {
+            format!(
+                "analysis of the streamed run (transient, record, Lyapunov) done after {:.2} s{}",
+                s.elapsed.as_secs_f64(),
+                s.warnings
+                    .iter()
+                    .map(|w| format!("\nwarning: {w}"))
+                    .collect::<String>()
+            )
+        })
+        .unwrap_or_default();
+    ui.label(RichText::new(format!("{}:", run.info.label)).color(run_color(k)));
+    let phrases = status_phrases(run, snap.units);
+    let last = phrases.len().saturating_sub(1);
+    for (i, phrase) in phrases.into_iter().enumerate() {
+        let text = if i < last {
+            format!("{phrase} ·")
+        } else {
+            phrase
+        };
+        ui.add(egui::Label::new(RichText::new(text).color(color)).extend())
+            .on_hover_text(&hover);
     }
 }

@@ -525,23 +525,17 @@ fn describe(
             None => lines.push("not computed yet".into()),
             Some(cell) => {
                 lines.push(cell.classification.label());
-                if let Some((lambda, error)) = cell.lyapunov {
-                    // The same words as the status strip and `geardyn run`: which period.
-                    let unit = map.scenario.as_ref().map_or_else(
-                        || "per strobe period".to_string(),
-                        |s| {
-                            let coefficients = geardyn::model::Coefficients::new(&s.params);
-                            let steps = geardyn::simulation::strobe_steps(
-                                &coefficients,
-                                &s.run,
-                                s.run.strobe,
-                            );
-                            geardyn::export::lyapunov_unit(
-                                (steps / u64::from(s.run.steps_per_period)) as u32,
-                            )
-                        },
-                    );
-                    lines.push(format!("λ = {lambda:.3} ± {error:.3} {unit}"));
+                if let (Some((lambda, error)), Some(s)) = (cell.lyapunov, &map.scenario) {
+                    // The same words as the status strip and `geardyn run`.
+                    let coefficients = geardyn::model::Coefficients::new(&s.params);
+                    let steps =
+                        geardyn::simulation::strobe_steps(&coefficients, &s.run, s.run.strobe);
+                    lines.push(geardyn::export::lyapunov_words(
+                        lambda,
+                        error,
+                        (steps / u64::from(s.run.steps_per_period)) as u32,
+                        geardyn::export::floating_mesh(cell.contact.iter().copied()),
+                    ));
                 }
                 for (mesh, regime) in cell.contact.iter().enumerate() {
                     if let Some(regime) = regime {

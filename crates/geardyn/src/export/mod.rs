@@ -15,6 +15,7 @@ use crate::simulation::RunReport;
 mod studies;
 mod summaries;
 mod table;
+mod words;
 
 pub use studies::{branch_csv, branch_table, branches_of, sweep_csv, sweep_of, sweep_table};
 pub use summaries::{
@@ -22,6 +23,7 @@ pub use summaries::{
     neutral_directions,
 };
 pub use table::{Column, Table, csv_rows, number};
+pub use words::{floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words};
 
 /// One strobe sample: grid index, τ and every observable (dimensionless).
 pub type StrobeSample = (u64, f64, Vec<f64>);
@@ -272,15 +274,6 @@ pub struct Summary {
     pub warnings: Vec<String>,
     /// Wall time, s.
     pub elapsed_s: f64,
-}
-
-/// The unit of λ as every output words it: "per strobe period (8 mesh periods)".
-#[must_use]
-pub fn lyapunov_unit(strobe_meshes: u32) -> String {
-    match strobe_meshes {
-        1 => "per strobe period (1 mesh period)".to_string(),
-        n => format!("per strobe period ({n} mesh periods)"),
-    }
 }
 
 /// How every λ is computed (docs/model.md §8).

@@ -1,0 +1,135 @@
+//! How every output words a Lyapunov exponent: the window's status strip and map tooltips,
+//! `geardyn run`'s line and the docs say the same.
+
+use crate::analysis::ContactRegime;
+
+/// The unit of λ as every output words it: "per strobe period (8 mesh periods)".
+#[must_use]
+pub fn lyapunov_unit(strobe_meshes: u32) -> String {
+    match strobe_meshes {
+        1 => "per strobe period (1 mesh period)".to_string(),
+        n => format!("per strobe period ({n} mesh periods)"),
+    }
+}
+
+/// Largest count of decimals before an estimate goes over to a power of ten.
+const MAX_DECIMALS: i32 = 4;
+
+/// λ ± its standard error, the error to two significant digits and λ to the same decimal place
+/// ("3.74 ± 0.13", "-0.0421 ± 0.0032"); an error below 10⁻³ puts both over a shared power of
+/// ten ("(-2.3 ± 1.5)e-6"), so a small exponent never reads as zero. Without an error (0):
+/// four significant digits.
+#[must_use]
+pub fn lyapunov_estimate(lambda: f64, error: f64) -> String {
+    if !lambda.is_finite() || !error.is_finite() {
+        return format!("{lambda} ± {error}");
+    }
+    let leading = |x: f64| x.abs().log10().floor() as i32;
+    if error <= 0.0 {
+        return if lambda == 0.0 {
+            "0".to_string()
+        } else {
+            let decimals = (3 - leading(lambda)).clamp(0, MAX_DECIMALS) as usize;
+            format!("{lambda:.decimals$}")
+        };
+    }
+    let decimals = 1 - leading(error);
+    if decimals <= MAX_DECIMALS {
+        let decimals = decimals.max(0) as usize;
+        return format!("{lambda:.decimals$} ± {error:.decimals$}");
+    }
+    let exponent = leading(lambda.abs().max(error));
+    let scale = 10f64.powi(exponent);
+    let decimals = (1 - leading(error / scale)).max(0) as usize;
+    format!(
+        "({:.decimals$} ± {:.decimals$})e{exponent}",
+        lambda / scale,
+        error / scale
+    )
+}
+
+/// The mesh (1-based) that never touches, if one does: its gear floats in the backlash and
+/// the orbit has a neutral direction (docs/model.md, "Neutral directions"). `contact` has an entry per mesh, `None` where a mesh is not known (an uncoupled map cell).
+#[must_use]
+pub fn floating_mesh(
+    contact: impl IntoIterator<Item = impl Into<Option<ContactRegime>>>,
+) -> Option<usize> {
+    contact
+        .into_iter()
+        .position(|r| r.into() == Some(ContactRegime::NoContact))
+        .map(|i| i + 1)
+}
+
+/// "λ = 3.74 ± 0.13 per strobe period (8 mesh periods)"; when a mesh floats (`floating`,
+/// from [`floating_mesh`]) and the estimate is zero within three errors, it says why: the
+/// exponent of the free gear's neutral direction is exactly zero.
+#[must_use]
+pub fn lyapunov_words(
+    lambda: f64,
+    error: f64,
+    strobe_meshes: u32,
+    floating: Option<usize>,
+) -> String {
+    let mut words = format!(
+        "λ = {} {}",
+        lyapunov_estimate(lambda, error),
+        lyapunov_unit(strobe_meshes)
+    );
+    if let Some(mesh) = floating.filter(|_| lambda.abs() <= 3.0 * error + 1e-4) {
+        words.push_str(&format!(
+            ", zero: mesh {mesh} never touches, its gear floats in the backlash (a neutral direction)"
+        ));
+    }
+    words
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_error_has_two_significant_digits_and_lambda_its_decimal_place() {
+        assert_eq!(lyapunov_estimate(3.7376, 0.1262), "3.74 ± 0.13");
+        assert_eq!(lyapunov_estimate(-0.0421, 0.0032), "-0.0421 ± 0.0032");
+        assert_eq!(lyapunov_estimate(341.2, 12.0), "341 ± 12");
+        assert_eq!(lyapunov_estimate(0.5, 0.0), "0.5000");
+    }
+
+    #[test]
+    fn a_small_exponent_goes_over_to_a_power_of_ten_and_never_reads_as_zero() {
+        // paper-fig3 coupled: −2.3·10⁻⁶ ± 1.5·10⁻⁶ (the status strip used to say -0.0000).
+        assert_eq!(
+            lyapunov_estimate(-2.3074869978041736e-06, 1.53700114862925e-06),
+            "(-2.3 ± 1.5)e-6"
+        );
+        assert_eq!(lyapunov_estimate(-4.0e-3, 2.0e-4), "(-4.00 ± 0.20)e-3");
+    }
+
+    #[test]
+    fn a_floating_mesh_is_said_in_words_only_where_lambda_is_zero() {
+        let contact = [ContactRegime::NoImpact, ContactRegime::NoContact];
+        let floating = floating_mesh(contact);
+        assert_eq!(floating, Some(2));
+        let zero = lyapunov_words(-2.3e-6, 1.5e-6, 8, floating);
+        assert!(
+            zero.ends_with(
+                "mesh 2 never touches, its gear floats in the backlash (a neutral direction)"
+            ),
+            "{zero}"
+        );
+        assert!(
+            zero.starts_with("λ = (-2.3 ± 1.5)e-6 per strobe period (8 mesh periods)"),
+            "{zero}"
+        );
+        let chaotic = lyapunov_words(0.3241, 0.02, 1, floating);
+        assert_eq!(
+            chaotic,
+            "λ = 0.324 ± 0.020 per strobe period (1 mesh period)"
+        );
+        assert_eq!(floating_mesh([ContactRegime::NoImpact]), None);
+        assert_eq!(
+            floating_mesh([None, Some(ContactRegime::NoContact)]),
+            Some(2)
+        );
+    }
+}
