@@ -23,6 +23,7 @@ mod slurm;
 #[cfg(feature = "gui")]
 mod software_renderer;
 mod solver_accuracy;
+mod spectrum;
 #[cfg(feature = "gui")]
 mod ui_app;
 #[cfg(feature = "gui")]

@@ -501,8 +501,9 @@ pub const GRID_SPACING: f32 = 20.0;
 
 /// Where tick labels start to show and where they are at full strength, in points between
 /// them, per axis (x, y). egui_plot skips a label that would not fit in its spacing, so these
-/// only say how dense labels may get: below egui_plot's defaults (60, 20), so that a small
-/// axis still has the three labels [`nested_grid`] gives it.
+/// only say how dense labels may get: closer than egui_plot's defaults (60 and 20 points, the
+/// labels between fading in as egui_plot's do), so that a narrow or short axis still has the
+/// three labels [`nested_grid`] gives it.
 pub const LABEL_SPACING: [(f32, f32); 2] = [(44.0, 60.0), (16.0, 24.0)];
 
 /// Fewest labelled ticks an axis gets where its length allows.
@@ -522,16 +523,19 @@ pub fn nested_grid(input: egui_plot::GridInput, label_min: f32) -> Vec<egui_plot
         return Vec::new();
     }
     let count = |step: f64| (high / step).floor() - (low / step).ceil() + 1.0;
-    // The finest step: the first of the chain at or above `base`, or, where that leaves fewer
-    // than three marks in view, the coarsest 1–2–5 step that gives three and still has room
-    // for its labels.
-    let mut chain = Chain::from(base);
-    if count(chain.step()) < MIN_TICK_LABELS as f64 {
-        // `base` is GRID_SPACING points: the step of `label_min` points.
-        let closest_labels = base * f64::from(label_min / GRID_SPACING);
-        if let Some(three) = Chain::largest_with(&count, high - low, closest_labels) {
-            chain = three;
-        }
+    // The chain from `base`; where its first level with room for labels (`label_min` points
+    // apart: `base` is GRID_SPACING points) has fewer than three marks in view, the chain
+    // through the coarsest 1–2–5 step that has three and that room.
+    let closest_labels = base * f64::from(label_min / GRID_SPACING);
+    let mut chain = Chain::from(base, None);
+    let mut labelled = chain;
+    while labelled.step() < closest_labels * (1.0 - 1e-9) {
+        labelled.up();
+    }
+    if count(labelled.step()) < MIN_TICK_LABELS as f64
+        && let Some(three) = Chain::largest_with(&count, high - low, closest_labels)
+    {
+        chain = Chain::from(base.min(three.step()), three.twos);
     }
     let finest = chain.step();
     // Each level's step in units of the finest one.
@@ -576,12 +580,13 @@ impl Chain {
         f64::from(self.mantissa) * 10f64.powi(self.exponent)
     }
 
-    /// The first step of the 1–5 chain at or above `base`.
-    fn from(base: f64) -> Self {
+    /// The first step at or above `base` of the chain whose intermediate step is 2 in the
+    /// decade `twos` (5 elsewhere).
+    fn from(base: f64, twos: Option<i32>) -> Self {
         let mut chain = Self {
             mantissa: 1,
             exponent: base.log10().floor() as i32,
-            twos: None,
+            twos,
         };
         while chain.step() < base * (1.0 - 1e-9) {
             chain.up();
@@ -616,6 +621,18 @@ impl Chain {
             }
         }
     }
+}
+
+/// `value` with `digits` significant digits (no exponent: amplitudes stay readable).
+#[must_use]
+pub fn significant(value: f64, digits: i32) -> String {
+    let magnitude = if value == 0.0 || !value.is_finite() {
+        0
+    } else {
+        value.abs().log10().floor() as i32
+    };
+    let decimals = (digits - 1 - magnitude).clamp(0, 12) as usize;
+    format!("{value:.decimals$}")
 }
 
 /// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5),
@@ -717,6 +734,24 @@ mod tests {
             closest / base * f64::from(GRID_SPACING) >= f64::from(LABEL_SPACING[1].0),
             "labels {closest} apart"
         );
+        // The phase portrait's x axis, 250 points wide over 4.97 to 5.055 µm: three marks far
+        // enough apart for x labels (the chain from the base labelled only 5.00 and 5.05).
+        let (low, high, points) = (4.97, 5.055, 250.0);
+        let base = (high - low) / points * f64::from(GRID_SPACING);
+        let x = nested_grid(
+            egui_plot::GridInput {
+                bounds: (low, high),
+                base_step_size: base,
+            },
+            LABEL_SPACING[0].0,
+        );
+        let labelled = x
+            .iter()
+            .filter(|m| {
+                m.step_size / base * f64::from(GRID_SPACING) >= f64::from(LABEL_SPACING[0].0)
+            })
+            .count();
+        assert!(labelled >= 3, "{labelled} labelled x ticks: {x:?}");
         // Every axis of at least 120 points spanning a few decades of ranges: three labels.
         for span in [0.013, 0.072, 0.9, 7.0, 45.0, 180.0, 3.3e4] {
             for points in [120.0, 200.0, 400.0] {

@@ -55,21 +55,10 @@ pub fn status_phrases(
         parts.push(format!(
             "{} p-p {} {unit}",
             status.observable,
-            significant(status.amplitude * factor, 4)
+            crate::plot::significant(status.amplitude * factor, 4)
         ));
     }
     parts
-}
-
-/// `value` with `digits` significant digits (no exponent: amplitudes stay readable).
-fn significant(value: f64, digits: i32) -> String {
-    let magnitude = if value == 0.0 || !value.is_finite() {
-        0
-    } else {
-        value.abs().log10().floor() as i32
-    };
-    let decimals = (digits - 1 - magnitude).clamp(0, 12) as usize;
-    format!("{value:.decimals$}")
 }
 
 impl StatusStrip {

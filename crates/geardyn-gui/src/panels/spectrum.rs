@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::command::Command;
 use crate::plot::{Survey, axis_label, value_unit};
 use crate::views::Snapshot;
+use geardyn::analysis::{ROUND_OFF_FLOOR, Spectrum, Window};
 use geardyn::export;
 
 use super::{CsvFile, Panel, PanelId, per_run_files};
@@ -109,12 +110,32 @@ impl Panel for SpectrumPanel {
             .observable_index(key)
             .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).1)
             .unwrap_or("-");
+        if let Some(spectrum) = snap.spectra.first().filter(|s| s.frequency.len() > 1) {
+            ui.label(describe(
+                spectrum,
+                frequency_factor,
+                snap.units,
+                *log_amplitude,
+            ))
+            .on_hover_text(
+                "A periodic response is transformed over whole periods with no window, so \
+                     each line is one bin wide; anything else over the record with the \
+                     scenario's window (the `window` key) against leakage",
+            );
+        }
         lines.clear();
         let limit = *max_order * speed;
         for (run, spectrum) in snap.runs.iter().zip(snap.spectra) {
             let factor = run.info.observable_index(key).map_or(1.0, |i| {
                 value_unit(&scales, run.info.observables[i].quantity, snap.units).0
             });
+            let floor = ROUND_OFF_FLOOR
+                * spectrum
+                    .amplitude
+                    .iter()
+                    .skip(1)
+                    .fold(0.0, |a: f64, b| a.max(*b))
+                * factor;
             lines.push(
                 spectrum
                     .frequency
@@ -125,7 +146,7 @@ impl Panel for SpectrumPanel {
                     .map(|(w, a)| {
                         let a = a * factor;
                         let y = if *log_amplitude {
-                            a.max(1e-12).log10()
+                            a.max(floor).max(f64::MIN_POSITIVE).log10()
                         } else {
                             a
                         };
@@ -171,4 +192,29 @@ impl Panel for SpectrumPanel {
         });
         command
     }
+}
+
+/// The spectrum's bin width, its window and, on a log axis, its floor, as the panel's line:
+/// "bin 4.77 Hz · whole periods, no window · floor 1e-12 of the largest line (round-off)".
+fn describe(
+    spectrum: &Spectrum,
+    frequency_factor: f64,
+    units: geardyn::model::UnitSystem,
+    log: bool,
+) -> String {
+    let bin = crate::plot::significant(spectrum.resolution() * frequency_factor, 3);
+    let bin = match units {
+        geardyn::model::UnitSystem::Physical => format!("{bin} Hz"),
+        geardyn::model::UnitSystem::Dimensionless => format!("Δω = {bin} ω_n"),
+    };
+    let window = match spectrum.window {
+        Window::Rectangular => "whole periods, no window".to_string(),
+        other => format!("{} window", geardyn::schema::Choice::label(other)),
+    };
+    let floor = if log {
+        " · floor 1e-12 of the largest line (round-off)"
+    } else {
+        ""
+    };
+    format!("bin {bin} · {window}{floor}")
 }

@@ -17,9 +17,7 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
-use geardyn::analysis::{
-    Classification, ContactRegime, RunningStats, Spectrum, amplitude_spectrum,
-};
+use geardyn::analysis::{Classification, ContactRegime, RunningStats, Spectrum, record_spectrum};
 use geardyn::export::StrobeSample;
 use geardyn::model::observables::{Quantity, Scales};
 use geardyn::model::{Coefficients, Observable, ObservableName};
@@ -455,23 +453,36 @@ impl RunHistory {
         }
     }
 
-    /// Amplitude spectrum of observable `index` over the newest `max_len` samples (rounded
-    /// down to a power of two), with the scenario's window.
+    /// Amplitude spectrum of observable `index` over the newest `max_len` samples: once the
+    /// analysis has found the response periodic, over whole periods (at least four where the
+    /// history holds them) with no window, each line one bin wide; before that, or when it is
+    /// not periodic, over a power of two of them with the scenario's window
+    /// ([`record_spectrum`], as `geardyn run`).
     #[must_use]
     pub fn spectrum(&self, index: usize, max_len: usize) -> Spectrum {
         let column = self.column(index);
-        let len = column.len().min(max_len);
-        let len = if len < 2 {
-            len
-        } else {
-            1 << (usize::BITS - 1 - len.leading_zeros())
+        let run = &self.info.scenario.run;
+        let period = self.status.as_ref().and_then(|s| {
+            geardyn::simulation::response_period_samples(
+                &self.info.coefficients,
+                run,
+                s.classification,
+                self.info.stride,
+            )
+        });
+        let len = match period {
+            // At least four periods where the history has them (a period of the common
+            // strobe may be as long as `max_len`).
+            Some(p) => column.len().min(max_len.max(4 * p)),
+            None if column.len().min(max_len) < 2 => column.len(),
+            None => 1 << (usize::BITS - 1 - column.len().min(max_len).leading_zeros()),
         };
         let signal = &column[column.len() - len..];
-        amplitude_spectrum(
+        record_spectrum(
             signal,
             self.info.step * self.info.stride as f64,
-            self.info.scenario.run.window,
-            true,
+            period,
+            run.window,
         )
     }
 }

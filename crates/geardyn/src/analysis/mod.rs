@@ -14,5 +14,5 @@ pub use classify::{ChaosCriterion, Classification, classify};
 pub use contact::{ContactCounter, ContactRegime, ContactState, ContactSummary};
 pub use lyapunov::{LyapunovEstimate, LyapunovSettings, largest_lyapunov};
 pub use poincare::{Strobe, detect_period};
-pub use spectrum::{Peak, Spectrum, Window, amplitude_spectrum};
+pub use spectrum::{Peak, ROUND_OFF_FLOOR, Spectrum, Window, amplitude_spectrum, record_spectrum};
 pub use stats::RunningStats;

@@ -41,7 +41,14 @@ pub struct Spectrum {
     pub frequency: Vec<f64>,
     /// Amplitude of each bin (unit sine → 1).
     pub amplitude: Vec<f64>,
+    /// The window it was taken with.
+    pub window: Window,
 }
+
+/// Amplitudes below this part of the largest are round-off, not signal: what plots draw as
+/// their floor (a line of a periodic record's spectrum is exact to about 10⁻¹⁵ of the largest;
+/// Hann's side lobes of a windowed one fall below it within a few dozen bins).
+pub const ROUND_OFF_FLOOR: f64 = 1e-12;
 
 /// A spectral peak.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -90,10 +97,39 @@ pub fn amplitude_spectrum(signal: &[f64], dt: f64, window: Window, detrend: bool
     Spectrum {
         frequency: (0..bins).map(|k| k as f64 * resolution).collect(),
         amplitude,
+        window,
+    }
+}
+
+/// The spectrum of a record of a motion that may be periodic, with `period` its period in
+/// samples when it is periodic and that is a whole number. Periodic: over the longest stretch
+/// of whole periods at the record's end with no window, so each harmonic and combination of
+/// the motion falls on a bin and is one bin wide (a record that is not a whole number of
+/// periods leaks a line into its neighbours). Otherwise over the whole record, with `window`
+/// against the leakage of a record that does not repeat. The mean is removed either way.
+#[must_use]
+pub fn record_spectrum(signal: &[f64], dt: f64, period: Option<usize>, window: Window) -> Spectrum {
+    match period.filter(|&p| p > 0 && signal.len() >= p) {
+        Some(p) => {
+            let whole = signal.len() / p * p;
+            amplitude_spectrum(
+                &signal[signal.len() - whole..],
+                dt,
+                Window::Rectangular,
+                true,
+            )
+        }
+        None => amplitude_spectrum(signal, dt, window, true),
     }
 }
 
 impl Spectrum {
+    /// The bin width (angular frequency, signal time units), 0 without bins.
+    #[must_use]
+    pub fn resolution(&self) -> f64 {
+        self.frequency.get(1).copied().unwrap_or(0.0)
+    }
+
     /// The `count` largest local maxima (excluding DC), largest first.
     #[must_use]
     pub fn peaks(&self, count: usize) -> Vec<Peak> {
@@ -140,6 +176,44 @@ mod tests {
             );
             assert!((peak.frequency - frequency).abs() < 1e-12);
         }
+    }
+
+    /// A periodic record of 3.5 periods: the whole periods at its end, unwindowed, put each
+    /// harmonic on one bin with its exact amplitude and nothing elsewhere; the whole record
+    /// with no window leaks every line into its neighbours.
+    #[test]
+    fn a_periodic_record_over_whole_periods_has_lines_one_bin_wide() {
+        let (period, dt) = (64usize, 0.05);
+        let omega = std::f64::consts::TAU / (period as f64 * dt);
+        let signal: Vec<f64> = (0..(7 * period / 2))
+            .map(|n| {
+                let t = n as f64 * dt;
+                0.7 * (omega * t).sin() + 0.2 * (3.0 * omega * t + 0.4).cos()
+            })
+            .collect();
+        let s = record_spectrum(&signal, dt, Some(period), Window::Hann);
+        assert_eq!(s.window, Window::Rectangular);
+        assert!(
+            (s.resolution() - omega / 3.0).abs() < 1e-12,
+            "three periods"
+        );
+        for (k, a) in s.amplitude.iter().enumerate() {
+            let want = match k {
+                3 => 0.7,
+                9 => 0.2,
+                _ => 0.0,
+            };
+            assert!((a - want).abs() < 1e-12, "bin {k}: {a}");
+        }
+        let leaky = amplitude_spectrum(&signal, dt, Window::Rectangular, true);
+        let beside = leaky.amplitude.iter().filter(|a| **a > 1e-3).count();
+        assert!(beside > 10, "{beside} bins above 1e-3");
+        // Not periodic: the whole record, windowed.
+        let windowed = record_spectrum(&signal, dt, None, Window::Hann);
+        assert_eq!(
+            (windowed.window, windowed.frequency.len()),
+            (Window::Hann, signal.len() / 2 + 1)
+        );
     }
 
     #[test]

@@ -256,6 +256,11 @@ pub struct Summary {
     pub amplitude: serde_json::Map<String, serde_json::Value>,
     /// Largest spectral peaks of the analysed observable.
     pub dominant_frequencies: Vec<FrequencySummary>,
+    /// The spectrum's window: `rectangular` over whole periods of a periodic response (each
+    /// line one bin wide), else the scenario's `window` over the whole record.
+    pub spectrum_window: &'static str,
+    /// The spectrum's bin width, Hz.
+    pub spectrum_resolution_hz: f64,
     /// The analysed observable.
     pub observable: String,
     /// Units of amplitudes.
@@ -340,6 +345,8 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         speed: c.speed,
         paper_speed: c.speed / speed_from_paper(1.0, report.scenario.params.teeth_1g, c.omega_n),
         mesh_frequency_hz: c.speed * c.omega_n / std::f64::consts::TAU,
+        spectrum_window: crate::schema::Choice::word(report.spectrum.window),
+        spectrum_resolution_hz: report.spectrum.resolution() * c.omega_n / std::f64::consts::TAU,
         diverged: outcome.diverged.as_ref().map(ToString::to_string),
         warnings: report.warnings.clone(),
         elapsed_s: report.elapsed.as_secs_f64(),

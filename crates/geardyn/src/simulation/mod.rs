@@ -16,13 +16,15 @@ pub mod window;
 use std::time::{Duration, Instant};
 
 use crate::analysis::{Classification, ContactSummary};
-use crate::analysis::{LyapunovEstimate, Peak, RunningStats, Spectrum, amplitude_spectrum};
+use crate::analysis::{LyapunovEstimate, Peak, RunningStats, Spectrum, record_spectrum};
 use crate::model::{Coefficients, Observable};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::solver::SolverError;
 
 pub use integration::{Integration, grid_step, grid_steps};
-pub use session::{Session, observable_index, strobe_steps, train_strobe_steps};
+pub use session::{
+    Session, observable_index, response_period_samples, strobe_steps, train_strobe_steps,
+};
 pub use stages::{
     Members, Outcome, Plan, Samples, Settled, Stage, Staged, Tallying, Watch, classify_window,
     conclude, settle, settle_watching,
@@ -213,11 +215,18 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         .get(observable)
         .map(Vec::as_slice)
         .unwrap_or_default();
-    let spectrum = amplitude_spectrum(
+    // Over whole periods of a periodic response, where its period is whole in samples.
+    let period = response_period_samples(
+        session.coefficients(),
+        settings,
+        outcome.classification,
+        stride,
+    );
+    let spectrum = record_spectrum(
         signal,
         stride as f64 * session.step_size(),
+        period,
         settings.window,
-        true,
     );
     Ok(RunReport {
         scenario: scenario.clone(),

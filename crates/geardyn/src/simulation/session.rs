@@ -5,7 +5,7 @@
 //! of the live window; it keeps its record window ([`Tally`], strobes, amplitudes) itself.
 
 use crate::analysis::lyapunov::Renormaliser;
-use crate::analysis::{LyapunovEstimate, RunningStats, Strobe};
+use crate::analysis::{Classification, LyapunovEstimate, RunningStats, Strobe};
 use crate::model::{Coefficients, GearTrain, Model, Observable, ObservableName, build};
 use crate::scenario::{RunSettings, Scenario};
 use crate::solver::SolverError;
@@ -222,6 +222,38 @@ pub fn observable_index(
 #[must_use]
 pub fn strobe_steps(coefficients: &Coefficients, run: &RunSettings, strobe: Strobe) -> u64 {
     strobe_grid_steps(coefficients.common_period_meshes, run, strobe)
+}
+
+/// Samples (every `stride` grid steps) in one period of a periodic response
+/// (`classification` period-n), or `None` when it is not periodic or its period is not a whole
+/// number of samples. The period is n strobes made whole with the excitation's common period:
+/// a motion that repeats at the mesh strobe repeats in full only when both meshes' excitation
+/// does too (their least common multiple). The spectrum is taken over whole such periods.
+#[must_use]
+pub fn response_period_samples(
+    coefficients: &Coefficients,
+    run: &RunSettings,
+    classification: Classification,
+    stride: u64,
+) -> Option<usize> {
+    let Classification::Periodic { period } = classification else {
+        return None;
+    };
+    let strobes = period as u64 * strobe_steps(coefficients, run, run.strobe);
+    let common = strobe_steps(coefficients, run, Strobe::Common);
+    let gcd = |mut a: u64, mut b: u64| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    if strobes == 0 || common == 0 || stride == 0 {
+        return None;
+    }
+    let steps = strobes / gcd(strobes, common) * common;
+    steps
+        .is_multiple_of(stride)
+        .then(|| (steps / stride) as usize)
 }
 
 /// [`strobe_steps`] of a train's scenario.
