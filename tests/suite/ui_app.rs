@@ -1237,25 +1237,39 @@ fn header_overlaps(h: &Harness<'static, Hosted>) -> Vec<String> {
 
 /// With the teaching panel open, no panel title and no header button overlap, at the
 /// default 1280 × 820 and on a 1920 × 1080 projector in presentation mode (issue 12, point 3).
+/// The window sizes a class sees the teaching panel at: the laptop's, and the projector's in
+/// presentation mode.
+const TEACHING_SIZES: [([f32; 2], bool); 2] = [([1280.0, 820.0], false), ([1920.0, 1080.0], true)];
+
+/// paper-fig4 at `size` with the teaching and bifurcation panels open, four frames in.
+fn with_teaching(
+    size: [f32; 2],
+    presentation: bool,
+    builder: egui_kittest::HarnessBuilder<Hosted>,
+) -> Harness<'static, Hosted> {
+    let settings = Settings {
+        scenario_toml: quick("paper-fig4", &[]).to_toml(),
+        show_teaching: true,
+        show_bifurcation: true,
+        presentation,
+        ..Settings::default()
+    };
+    let options = AppOptions {
+        dialog: Box::new(FixedDialog::default()),
+        settings_json: Some(serde_json::to_string(&settings).expect("settings")),
+        settings_file: None,
+        ..AppOptions::default()
+    };
+    let mut h = hosted_at(size, builder, options);
+    h.run_steps(4);
+    h
+}
+
 #[test]
 fn with_the_teaching_panel_open_no_header_overlaps() {
-    for (size, presentation) in [([1280.0, 820.0], false), ([1920.0, 1080.0], true)] {
-        let settings = Settings {
-            scenario_toml: quick("paper-fig4", &[]).to_toml(),
-            show_teaching: true,
-            show_bifurcation: true,
-            presentation,
-            ..Settings::default()
-        };
-        let options = AppOptions {
-            dialog: Box::new(FixedDialog::default()),
-            settings_json: Some(serde_json::to_string(&settings).expect("settings")),
-            settings_file: None,
-            ..AppOptions::default()
-        };
+    for (size, presentation) in TEACHING_SIZES {
         let builder = Harness::<Hosted>::builder().renderer(SoftwareRenderer::default());
-        let mut h = hosted_at(size, builder, options);
-        h.run_steps(4);
+        let mut h = with_teaching(size, presentation, builder);
         if let Ok(path) = std::env::var("GEARDYN_LAYOUT_PNG") {
             let _ = h
                 .render()
@@ -1577,5 +1591,32 @@ fn overlaid_models_have_a_status_line_each_and_one_legend_order() {
             first.center().y < second.center().y,
             "{panel}: {labels:?} in the run order"
         );
+    }
+}
+
+/// The teaching panel's equations are readable in full at 1280 × 820 and in presentation mode
+/// at 1920 × 1080: the first and last words of every equation line are on rows that end inside
+/// the window (a row too wide is broken at its clauses or operators, not clipped).
+#[test]
+fn every_equation_of_the_teaching_panel_fits_the_panel() {
+    for (size, presentation) in TEACHING_SIZES {
+        let h = with_teaching(size, presentation, Harness::<Hosted>::builder());
+        let right = size[0] + 8.0;
+        let left = h.get_by_label("The model").rect().min.x - 1.0;
+        let lines = geardyn_gui::teaching::EQUATIONS
+            .lines()
+            .filter(|l| !l.trim().is_empty());
+        for line in lines {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            for word in [words[0], words[words.len() - 1]] {
+                let inside = h
+                    .query_all_by_label_contains(word)
+                    .any(|n| n.rect().max.x <= right && n.rect().min.x >= left);
+                assert!(
+                    inside,
+                    "{size:?}: '{word}' of '{line}' is not inside the window"
+                );
+            }
+        }
     }
 }

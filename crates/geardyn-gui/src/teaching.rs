@@ -26,6 +26,100 @@ Coupled (Lagrange form), 4 DOF:
 Dimensionless: τ = ω_n t, lengths in b_c, forces in k_m b_c,
 ω_n = sqrt(k_m / m_e), Ω = ω_h1 / ω_n (pair 1's mesh frequency).";
 
+/// Indent of an equation's continuation lines, in characters beyond its own.
+const CONTINUATION_INDENT: usize = 4;
+
+/// [`EQUATIONS`], a label per row, each row no wider than the panel: a row that does not fit
+/// is broken between its clauses (at two spaces or a comma), and a clause that does not fit alone before
+/// an operator (=, +, −), the rest indented beneath it.
+fn equations(ui: &mut Ui) {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let width = ui.available_width();
+    let painter = ui.painter().clone();
+    let fits = |text: &str| {
+        painter
+            .layout_no_wrap(text.to_string(), font.clone(), egui::Color32::WHITE)
+            .size()
+            .x
+            <= width
+    };
+    let rows: Vec<String> = EQUATIONS
+        .lines()
+        .flat_map(|line| fit_rows(line, fits))
+        .collect();
+    ui.spacing_mut().item_spacing.y = 0.0;
+    for row in rows {
+        ui.add(egui::Label::new(RichText::new(row).monospace()).extend());
+    }
+}
+
+/// Where a row may break, most preferred first: between clauses (after two spaces or a
+/// comma), before an operator, before a parenthesis, between words. A separator marked `true`
+/// starts the piece after the break.
+const BREAKS: [(&str, bool); 7] = [
+    ("  ", false),
+    (", ", false),
+    (" = ", true),
+    (" + ", true),
+    (" − ", true),
+    (" (", true),
+    (" ", false),
+];
+
+/// `line` as rows that each `fits`: whole where it fits; else cut at the most preferred
+/// [`BREAKS`] that make each piece fit and packed greedily, rows after the first indented by
+/// [`CONTINUATION_INDENT`] beyond the line's own indent. A word that fits nowhere still gets a
+/// row of its own.
+#[must_use]
+pub fn fit_rows(line: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
+    if fits(line) {
+        return vec![line.to_string()];
+    }
+    let indent = line.len() - line.trim_start().len();
+    let continuation = " ".repeat(indent + CONTINUATION_INDENT);
+    let pieces = pieces(line, &BREAKS, &|p: &str| {
+        fits(&format!("{continuation}{}", p.trim_start()))
+    });
+    let mut rows: Vec<String> = Vec::new();
+    for piece in pieces {
+        match rows.last_mut() {
+            Some(row) if fits(&format!("{row}{piece}")) => row.push_str(&piece),
+            Some(_) => rows.push(format!("{continuation}{}", piece.trim_start())),
+            None => rows.push(piece),
+        }
+    }
+    rows
+}
+
+/// `text` cut at the first of `breaks` and each piece that does not `fit` cut again at the
+/// next.
+fn pieces(text: &str, breaks: &[(&str, bool)], fits: &dyn Fn(&str) -> bool) -> Vec<String> {
+    match breaks.split_first() {
+        Some(((separator, before), rest)) if !fits(text) => split_keeping(text, separator, *before)
+            .iter()
+            .flat_map(|p| pieces(p, rest, fits))
+            .collect(),
+        _ => vec![text.to_string()],
+    }
+}
+
+/// `text` cut at each `separator`, which stays with the piece before it, or with the piece
+/// after it (`before`: the cut is before the separator).
+fn split_keeping(text: &str, separator: &str, before: bool) -> Vec<String> {
+    let mut pieces = Vec::new();
+    let mut start = 0;
+    for (at, _) in text.match_indices(separator) {
+        let cut = if before { at } else { at + separator.len() };
+        if cut > start {
+            pieces.push(text[start..cut].to_string());
+            start = cut;
+        }
+    }
+    pieces.push(text[start..].to_string());
+    pieces.retain(|p| !p.is_empty());
+    pieces
+}
+
 /// The teaching panel.
 #[derive(Default)]
 pub struct Teaching;
@@ -43,9 +137,7 @@ impl Teaching {
                  makes the response jump, double its period and turn chaotic.",
             );
             ui.add_space(6.0);
-            egui::ScrollArea::horizontal()
-                .id_salt("equations")
-                .show(ui, |ui| ui.add(egui::Label::new(RichText::new(EQUATIONS).monospace()).extend()));
+            equations(ui);
             ui.add_space(6.0);
             ui.heading("Parameters");
             // A key to a paragraph (the name, its key and unit, then what it means, wrapped to
@@ -90,5 +182,51 @@ impl Teaching {
                  branch to run from that orbit.",
             );
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A character-count width, for the tests.
+    fn narrower_than(chars: usize) -> impl Fn(&str) -> bool {
+        move |t: &str| t.chars().count() <= chars
+    }
+
+    #[test]
+    fn a_row_that_fits_stays_whole_and_one_that_does_not_breaks_between_clauses() {
+        let line = "Backlash   f_b(x) = x − b  (x > b),  0  (|x| ≤ b),  x + b  (x < −b)";
+        assert_eq!(fit_rows(line, narrower_than(80)), [line]);
+        let rows = fit_rows(line, narrower_than(40));
+        assert!(rows.len() > 1, "{rows:?}");
+        assert!(rows.iter().all(|r| r.chars().count() <= 40), "{rows:?}");
+        assert!(
+            rows[1].starts_with("    ") && !rows[1].starts_with("     "),
+            "{rows:?}"
+        );
+        // Nothing lost or added but the breaks' indents.
+        let joined: String = rows
+            .iter()
+            .map(|r| r.trim_start())
+            .collect::<Vec<_>>()
+            .join("");
+        assert_eq!(joined.replace(' ', ""), line.replace(' ', ""));
+    }
+
+    #[test]
+    fn a_clause_too_wide_alone_breaks_before_its_operators() {
+        let line = "  M_z [z1'', z2'']^T = [F̃ − F1, −F2]^T";
+        let rows = fit_rows(line, narrower_than(24));
+        assert_eq!(rows, ["  M_z [z1'', z2'']^T", "      = [F̃ − F1, −F2]^T"]);
+    }
+
+    #[test]
+    fn every_equation_row_fits_a_narrow_panel() {
+        for line in EQUATIONS.lines() {
+            for row in fit_rows(line, narrower_than(38)) {
+                assert!(row.chars().count() <= 38, "{row:?}");
+            }
+        }
     }
 }

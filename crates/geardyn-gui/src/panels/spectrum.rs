@@ -111,16 +111,12 @@ impl Panel for SpectrumPanel {
             .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).1)
             .unwrap_or("-");
         if let Some(spectrum) = snap.spectra.first().filter(|s| s.frequency.len() > 1) {
-            ui.label(describe(
-                spectrum,
-                frequency_factor,
-                snap.units,
-                *log_amplitude,
-            ))
-            .on_hover_text(
-                "A periodic response is transformed over whole periods with no window, so \
-                     each line is one bin wide; anything else over the record with the \
-                     scenario's window (the `window` key) against leakage",
+            let line = describe(spectrum, frequency_factor, snap.units, *log_amplitude);
+            ui.add(egui::Label::new(line).truncate()).on_hover_text(
+                "A periodic response is transformed over whole periods with no window, so each \
+                 line is one bin wide; anything else over the record with the scenario's window \
+                 (the `window` key) against leakage. On the log axis, amplitudes below 1e-12 of \
+                 the largest are round-off and drawn at that floor.",
             );
         }
         lines.clear();
@@ -195,7 +191,8 @@ impl Panel for SpectrumPanel {
 }
 
 /// The spectrum's bin width, its window and, on a log axis, its floor, as the panel's line:
-/// "bin 4.77 Hz · whole periods, no window · floor 1e-12 of the largest line (round-off)".
+/// "bin 4.77 Hz · whole periods, no window · floor 1e-12 × largest (round-off)" (cut short in
+/// a narrow cell, whole on hover).
 fn describe(
     spectrum: &Spectrum,
     frequency_factor: f64,
@@ -212,7 +209,7 @@ fn describe(
         other => format!("{} window", geardyn::schema::Choice::label(other)),
     };
     let floor = if log {
-        " · floor 1e-12 of the largest line (round-off)"
+        " · floor 1e-12 × largest (round-off)"
     } else {
         ""
     };
