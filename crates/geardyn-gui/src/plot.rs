@@ -467,8 +467,8 @@ pub fn labelled_plot<'a>(
             egui_plot::AxisHints::new_y().label_spacing(range(LABEL_SPACING[1])),
         ])
         .y_axis_min_width(44.0)
-        .x_grid_spacer(|input| nested_grid(input, LABEL_SPACING[0].0))
-        .y_grid_spacer(|input| nested_grid(input, LABEL_SPACING[1].0))
+        .x_grid_spacer(|input| nested_grid(input, Spacing::of(0)))
+        .y_grid_spacer(|input| nested_grid(input, Spacing::of(1)))
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
         .x_axis_label(x_label)
@@ -500,42 +500,62 @@ pub fn legend() -> egui_plot::Legend {
 pub const GRID_SPACING: f32 = 20.0;
 
 /// Where tick labels start to show and where they are at full strength, in points between
-/// them, per axis (x, y). egui_plot skips a label that would not fit in its spacing, so these
-/// only say how dense labels may get: closer than egui_plot's defaults (60 and 20 points, the
-/// labels between fading in as egui_plot's do), so that a narrow or short axis still has the
-/// three labels [`nested_grid`] gives it.
-pub const LABEL_SPACING: [(f32, f32); 2] = [(44.0, 60.0), (16.0, 24.0)];
+/// them, per axis (x, y): closer than egui_plot's defaults (60 and 20 points), for the three
+/// labels [`nested_grid`] gives a narrow or short axis. egui_plot skips a label that would
+/// not fit in its spacing.
+pub const LABEL_SPACING: [(f32, f32); 2] = [(44.0, 48.0), (16.0, 18.0)];
+
+/// The closest grid lines (and so labels) of an axis that has room for three labels at this
+/// spacing, in points, per axis (x, y): labels a tick label's width or two line heights
+/// apart, and no lines too faint to see between them.
+pub const LINE_SPACING: [f32; 2] = [60.0, 30.0];
 
 /// Fewest labelled ticks an axis gets where its length allows.
 pub const MIN_TICK_LABELS: i64 = 3;
+
+/// An axis's spacings: its [`LABEL_SPACING`] start and its [`LINE_SPACING`], in points.
+#[derive(Debug, Clone, Copy)]
+pub struct Spacing {
+    /// The closest labels.
+    pub labels: f32,
+    /// The closest lines where the axis has room.
+    pub lines: f32,
+}
+
+impl Spacing {
+    /// Of axis 0 (x) or 1 (y).
+    #[must_use]
+    pub const fn of(axis: usize) -> Self {
+        Self {
+            labels: LABEL_SPACING[axis].0,
+            lines: LINE_SPACING[axis],
+        }
+    }
+}
 
 /// Grid marks on nested levels of 1, 2 or 5 × 10^k: each level is 2 or 5 times the one below
 /// and within a decade the intermediate step is 5 (1, 5, 10, 50), or 2 (1, 2, 10, 20) where
 /// that gives the axis [`MIN_TICK_LABELS`]: coarser lines and their labels land on finer ones
 /// and never crowd them (a mixed 1–2–5 would put 0.6 next to 0.5), a range such as ±90 µm gets
-/// labels every 50, and a ripple on a large mean (5 µm ± 0.03) three labels, not one.
-/// `label_min` is the axis's [`LABEL_SPACING`] start.
+/// labels every 50, and a ripple on a large mean (5 µm ± 0.03) three labels, not one. Every
+/// level is labelled (egui_plot labels lines at least [`LABEL_SPACING`] apart).
 #[must_use]
-pub fn nested_grid(input: egui_plot::GridInput, label_min: f32) -> Vec<egui_plot::GridMark> {
+pub fn nested_grid(input: egui_plot::GridInput, spacing: Spacing) -> Vec<egui_plot::GridMark> {
     let (low, high) = input.bounds;
     let base = input.base_step_size.max(f64::MIN_POSITIVE);
     if !(high > low) || !base.is_finite() {
         return Vec::new();
     }
     let count = |step: f64| (high / step).floor() - (low / step).ceil() + 1.0;
-    // The chain from `base`; where its first level with room for labels (`label_min` points
-    // apart: `base` is GRID_SPACING points) has fewer than three marks in view, the chain
-    // through the coarsest 1–2–5 step that has three and that room.
-    let closest_labels = base * f64::from(label_min / GRID_SPACING);
-    let mut chain = Chain::from(base, None);
-    let mut labelled = chain;
-    while labelled.step() < closest_labels * (1.0 - 1e-9) {
-        labelled.up();
-    }
-    if count(labelled.step()) < MIN_TICK_LABELS as f64
-        && let Some(three) = Chain::largest_with(&count, high - low, closest_labels)
+    // `base` is GRID_SPACING points: the step of `points` points.
+    let at = |points: f32| base * f64::from(points / GRID_SPACING);
+    // The chain from the line spacing; where that leaves fewer than three marks in view, the
+    // chain from the coarsest 1–2–5 step that has three and room for their labels.
+    let mut chain = Chain::from(at(spacing.lines), None);
+    if count(chain.step()) < MIN_TICK_LABELS as f64
+        && let Some(three) = Chain::largest_with(&count, high - low, at(spacing.labels))
     {
-        chain = Chain::from(base.min(three.step()), three.twos);
+        chain = Chain::from(three.step(), three.twos);
     }
     let finest = chain.step();
     // Each level's step in units of the finest one.
@@ -662,7 +682,7 @@ mod tests {
                 bounds: (low, high),
                 base_step_size: base,
             },
-            LABEL_SPACING[1].0,
+            Spacing::of(1),
         )
     }
 
@@ -743,7 +763,7 @@ mod tests {
                 bounds: (low, high),
                 base_step_size: base,
             },
-            LABEL_SPACING[0].0,
+            Spacing::of(0),
         );
         let labelled = x
             .iter()
