@@ -70,6 +70,8 @@ class Run:
         self.spectrum = Table(*raw["spectrum"])
         self.summary: dict[str, Any] = json.loads(raw["summary"])
         self.scenario: str = raw["scenario"]
+        #: The run in one line, as ``geardyn run`` prints it: the model, the response and λ.
+        self.headline: str = raw["headline"]
         #: Whether the run was stopped before its end.
         self.cancelled: bool = raw["cancelled"]
 
@@ -80,11 +82,7 @@ class Run:
         return str(self.summary["classification"])
 
     def __repr__(self) -> str:
-        s = self.summary
-        return (
-            f"Run({s['model']}: {s['classification']}, period {s['period']}, "
-            f"λ = {s['lyapunov_per_period']} per strobe period)"
-        )
+        return f"Run({self.headline})"
 
 
 def presets() -> dict[str, str]:

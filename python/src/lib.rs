@@ -114,7 +114,7 @@ fn info<'py>(
 /// classification. Returns a dict: `history`, `poincare`, `spectrum` (each `(headers,
 /// columns)`, the columns NumPy arrays of the numbers `history.csv`, … hold, in the
 /// scenario's units), `summary` (the text of `summary.json`), `scenario` (the TOML text of
-/// `scenario.toml`), `cancelled`. `progress(stage, fraction)` is called from the calling
+/// `scenario.toml`), `headline` (the line `geardyn run` prints), `cancelled`. `progress(stage, fraction)` is called from the calling
 /// thread as the run goes on.
 #[pyfunction]
 #[pyo3(signature = (preset=None, params=None, assignments=Vec::new(), progress=None))]
@@ -142,6 +142,7 @@ fn run<'py>(
         serde_json::to_string(&summary).map_err(scenario::internal_error)?,
     )?;
     out.set_item("scenario", scenario.to_toml())?;
+    out.set_item("headline", export::run_headline(&report))?;
     out.set_item("cancelled", report.cancelled)?;
     Ok(out)
 }

@@ -72,8 +72,12 @@ def test_a_run_is_the_command_lines_run_number_for_number(tmp_path, geardyn_cli,
     keys = {**SHORT, **extra}
     mine = geardyn.run(preset=preset, **keys)
     out = tmp_path / "run"
-    geardyn_cli("run", "--preset", preset, *sum((["--set", f"{k}={v}"] for k, v in keys.items()), []),
-                "--out", str(out))
+    printed = geardyn_cli("run", "--preset", preset,
+                          *sum((["--set", f"{k}={v}"] for k, v in keys.items()), []),
+                          "--out", str(out)).stdout
+    # The same line as the command line's, λ in the same words.
+    assert printed.startswith(mine.headline + "; files in "), (printed, mine.headline)
+    assert repr(mine) == f"Run({mine.headline})"
     assert_table_is_the_files(mine.history, out / "history.csv")
     assert_table_is_the_files(mine.poincare, out / "poincare.csv")
     assert_table_is_the_files(mine.spectrum, out / "spectrum.csv")

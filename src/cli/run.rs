@@ -30,20 +30,9 @@ pub fn run(scenario: &Scenario, dir: &Path) -> Result<(), Failure> {
     for warning in &report.warnings {
         eprintln!("warning: {warning}");
     }
-    let floating = export::floating_mesh(report.contact().iter().map(|c| c.regime));
-    let lambda = report
-        .lyapunov_per_period()
-        .map(|(l, e)| {
-            format!(
-                ", {}",
-                export::lyapunov_words(l, e, report.strobe_meshes(), floating)
-            )
-        })
-        .unwrap_or_default();
     out::line(format_args!(
-        "{}: {}{lambda}; files in {} ({:.2} s)",
-        summary.model,
-        report.classification().label(),
+        "{}; files in {} ({:.2} s)",
+        export::run_headline(&report),
         dir.display(),
         summary.elapsed_s
     ))?;

@@ -23,7 +23,7 @@ pub use summaries::{
     neutral_directions,
 };
 pub use table::{Column, Table, csv_rows, number};
-pub use words::{floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words};
+pub use words::{floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words, run_headline};
 
 /// One strobe sample: grid index, τ and every observable (dimensionless).
 pub type StrobeSample = (u64, f64, Vec<f64>);

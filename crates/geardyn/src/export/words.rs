@@ -2,6 +2,7 @@
 //! `geardyn run`'s line and the docs say the same.
 
 use crate::analysis::ContactRegime;
+use crate::simulation::RunReport;
 
 /// The unit of λ as every output words it: "per strobe period (8 mesh periods)".
 #[must_use]
@@ -81,6 +82,28 @@ pub fn lyapunov_words(
         ));
     }
     words
+}
+
+/// A run in one line, as `geardyn run` prints it and the Python package's `Run` shows itself:
+/// "coupled (Lagrange), elastic supports: chaotic, λ = 3.74 ± 0.13 per strobe period (8 mesh
+/// periods)".
+#[must_use]
+pub fn run_headline(report: &RunReport) -> String {
+    let floating = floating_mesh(report.contact().iter().map(|c| c.regime));
+    let lambda = report
+        .lyapunov_per_period()
+        .map(|(l, e)| {
+            format!(
+                ", {}",
+                lyapunov_words(l, e, report.strobe_meshes(), floating)
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "{}: {}{lambda}",
+        report.coefficients.model.describe(),
+        report.classification().label()
+    )
 }
 
 #[cfg(test)]
