@@ -445,11 +445,6 @@ pub fn per_run<'a, T>(
     })
 }
 
-/// `(start, full)` as egui's range.
-fn range((start, full): (f32, f32)) -> egui::Rangef {
-    egui::Rangef::new(start, full)
-}
-
 /// A plot with geardyn's axes: nested 1–5 grids, tick labels with the decimals their step needs, a
 /// legend, and axis labels (with units).
 #[must_use]
@@ -461,14 +456,16 @@ pub fn labelled_plot<'a>(
     egui_plot::Plot::new(id)
         .grid_spacing(GRID_SPACING..=300.0)
         .custom_x_axes(vec![
-            egui_plot::AxisHints::new_x().label_spacing(range(LABEL_SPACING[0])),
+            egui_plot::AxisHints::new_x()
+                .label_spacing(AXIS_SPACING[0].labels.0..=AXIS_SPACING[0].labels.1),
         ])
         .custom_y_axes(vec![
-            egui_plot::AxisHints::new_y().label_spacing(range(LABEL_SPACING[1])),
+            egui_plot::AxisHints::new_y()
+                .label_spacing(AXIS_SPACING[1].labels.0..=AXIS_SPACING[1].labels.1),
         ])
         .y_axis_min_width(44.0)
-        .x_grid_spacer(|input| nested_grid(input, Spacing::of(0)))
-        .y_grid_spacer(|input| nested_grid(input, Spacing::of(1)))
+        .x_grid_spacer(|input| nested_grid(input, AXIS_SPACING[0]))
+        .y_grid_spacer(|input| nested_grid(input, AXIS_SPACING[1]))
         .x_axis_formatter(tick_label)
         .y_axis_formatter(tick_label)
         .x_axis_label(x_label)
@@ -499,38 +496,37 @@ pub fn legend() -> egui_plot::Legend {
 /// and each costs a full-width feathered line on a software renderer.
 pub const GRID_SPACING: f32 = 20.0;
 
-/// Where tick labels start to show and where they are at full strength, in points between
-/// them, per axis (x, y): closer than egui_plot's defaults (60 and 20 points), for the three
-/// labels [`nested_grid`] gives a narrow or short axis. egui_plot skips a label that would
-/// not fit in its spacing.
-pub const LABEL_SPACING: [(f32, f32); 2] = [(44.0, 48.0), (16.0, 18.0)];
-
-/// The closest grid lines (and so labels) of an axis that has room for three labels at this
-/// spacing, in points, per axis (x, y): labels a tick label's width or two line heights
-/// apart, and no lines too faint to see between them.
-pub const LINE_SPACING: [f32; 2] = [60.0, 30.0];
-
 /// Fewest labelled ticks an axis gets where its length allows.
 pub const MIN_TICK_LABELS: i64 = 3;
 
-/// An axis's spacings: its [`LABEL_SPACING`] start and its [`LINE_SPACING`], in points.
+/// How close an axis's labels and lines may be, in points.
 #[derive(Debug, Clone, Copy)]
 pub struct Spacing {
-    /// The closest labels.
-    pub labels: f32,
-    /// The closest lines where the axis has room.
+    /// Where tick labels start to show and where they are at full strength: closer than
+    /// egui_plot's defaults (60 and 20 points), for the three labels [`nested_grid`] gives a
+    /// narrow or short axis (egui_plot skips a label that would not fit in its spacing).
+    pub labels: (f32, f32),
+    /// The closest grid lines (and so labels) of an axis that has room for three labels at
+    /// this spacing: a tick label's width or two line heights apart, and no lines too faint
+    /// to see between them.
     pub lines: f32,
 }
 
-impl Spacing {
-    /// Of axis 0 (x) or 1 (y).
-    #[must_use]
-    pub const fn of(axis: usize) -> Self {
-        Self {
-            labels: LABEL_SPACING[axis].0,
-            lines: LINE_SPACING[axis],
-        }
-    }
+/// [`Spacing`] of the x axis and of the y axis.
+pub const AXIS_SPACING: [Spacing; 2] = [
+    Spacing {
+        labels: (44.0, 48.0),
+        lines: 60.0,
+    },
+    Spacing {
+        labels: (16.0, 18.0),
+        lines: 30.0,
+    },
+];
+
+/// How many multiples of `step` lie in `[low, high]`.
+fn marks_in(low: f64, high: f64, step: f64) -> f64 {
+    (high / step).floor() - (low / step).ceil() + 1.0
 }
 
 /// Grid marks on nested levels of 1, 2 or 5 × 10^k: each level is 2 or 5 times the one below
@@ -538,7 +534,7 @@ impl Spacing {
 /// that gives the axis [`MIN_TICK_LABELS`]: coarser lines and their labels land on finer ones
 /// and never crowd them (a mixed 1–2–5 would put 0.6 next to 0.5), a range such as ±90 µm gets
 /// labels every 50, and a ripple on a large mean (5 µm ± 0.03) three labels, not one. Every
-/// level is labelled (egui_plot labels lines at least [`LABEL_SPACING`] apart).
+/// level is labelled (egui_plot labels lines at least [`Spacing::labels`] apart).
 #[must_use]
 pub fn nested_grid(input: egui_plot::GridInput, spacing: Spacing) -> Vec<egui_plot::GridMark> {
     let (low, high) = input.bounds;
@@ -546,14 +542,14 @@ pub fn nested_grid(input: egui_plot::GridInput, spacing: Spacing) -> Vec<egui_pl
     if !(high > low) || !base.is_finite() {
         return Vec::new();
     }
-    let count = |step: f64| (high / step).floor() - (low / step).ceil() + 1.0;
+    let count = |step: f64| marks_in(low, high, step);
     // `base` is GRID_SPACING points: the step of `points` points.
     let at = |points: f32| base * f64::from(points / GRID_SPACING);
     // The chain from the line spacing; where that leaves fewer than three marks in view, the
     // chain from the coarsest 1–2–5 step that has three and room for their labels.
     let mut chain = Chain::from(at(spacing.lines), None);
     if count(chain.step()) < MIN_TICK_LABELS as f64
-        && let Some(three) = Chain::largest_with(&count, high - low, at(spacing.labels))
+        && let Some(three) = Chain::largest_with(&count, high - low, at(spacing.labels.0))
     {
         chain = Chain::from(three.step(), three.twos);
     }
@@ -662,7 +658,7 @@ pub fn significant(value: f64, digits: i32) -> String {
 pub fn tick_label(mark: egui_plot::GridMark, range: &std::ops::RangeInclusive<f64>) -> String {
     let decimals = |step: f64| (-step.log10().floor()).clamp(0.0, 12.0) as usize;
     let (low, high) = (*range.start(), *range.end());
-    let count = |step: f64| (high / step).floor() - (low / step).ceil() + 1.0;
+    let count = |step: f64| marks_in(low, high, step);
     let shared = if high > low && (high - low).is_finite() {
         Chain::largest_with(&count, high - low, 0.0).map_or(0, |c| decimals(c.step()))
     } else {
@@ -682,7 +678,7 @@ mod tests {
                 bounds: (low, high),
                 base_step_size: base,
             },
-            Spacing::of(1),
+            AXIS_SPACING[1],
         )
     }
 
@@ -751,7 +747,7 @@ mod tests {
             .map(|w| w[1].value - w[0].value)
             .fold(f64::INFINITY, f64::min);
         assert!(
-            closest / base * f64::from(GRID_SPACING) >= f64::from(LABEL_SPACING[1].0),
+            closest / base * f64::from(GRID_SPACING) >= f64::from(AXIS_SPACING[1].labels.0),
             "labels {closest} apart"
         );
         // The phase portrait's x axis, 250 points wide over 4.97 to 5.055 µm: three marks far
@@ -763,12 +759,12 @@ mod tests {
                 bounds: (low, high),
                 base_step_size: base,
             },
-            Spacing::of(0),
+            AXIS_SPACING[0],
         );
         let labelled = x
             .iter()
             .filter(|m| {
-                m.step_size / base * f64::from(GRID_SPACING) >= f64::from(LABEL_SPACING[0].0)
+                m.step_size / base * f64::from(GRID_SPACING) >= f64::from(AXIS_SPACING[0].labels.0)
             })
             .count();
         assert!(labelled >= 3, "{labelled} labelled x ticks: {x:?}");

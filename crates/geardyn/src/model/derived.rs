@@ -203,7 +203,9 @@ impl ModelKind {
     }
 }
 
-fn gcd(a: u32, b: u32) -> u32 {
+/// Greatest common divisor (Euclid).
+#[must_use]
+pub fn gcd(a: u64, b: u64) -> u64 {
     if b == 0 { a } else { gcd(b, a % b) }
 }
 
@@ -309,7 +311,7 @@ impl Coefficients {
             });
         }
         let common_period_meshes = if p.coupled && p.coupling_form == CouplingForm::Lagrange {
-            p.teeth_1g / gcd(p.teeth_1g, p.teeth_2g)
+            p.teeth_1g / gcd(p.teeth_1g.into(), p.teeth_2g.into()) as u32
         } else {
             1
         };

@@ -11,7 +11,7 @@ pub mod observables;
 pub mod params;
 pub mod train;
 
-pub use derived::{Coefficients, Geometry, MeshCoefficients, ModelKind};
+pub use derived::{Coefficients, Geometry, MeshCoefficients, ModelKind, gcd};
 pub use observables::{Observable, ObservableName, Quantity, UnitSystem};
 pub use params::{CouplingForm, Pair2, Params, Supports};
 pub use train::{Entry, GearTrain, Mesh, MeshForcing, Structure, backlash};

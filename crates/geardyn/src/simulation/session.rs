@@ -241,16 +241,10 @@ pub fn response_period_samples(
     };
     let strobes = period as u64 * strobe_steps(coefficients, run, run.strobe);
     let common = strobe_steps(coefficients, run, Strobe::Common);
-    let gcd = |mut a: u64, mut b: u64| {
-        while b != 0 {
-            (a, b) = (b, a % b);
-        }
-        a
-    };
     if strobes == 0 || common == 0 || stride == 0 {
         return None;
     }
-    let steps = strobes / gcd(strobes, common) * common;
+    let steps = strobes / crate::model::gcd(strobes, common) * common;
     steps
         .is_multiple_of(stride)
         .then(|| (steps / stride) as usize)
