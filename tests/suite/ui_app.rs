@@ -1,6 +1,7 @@
 //! The explorer window driven headless through egui_kittest (no display needed): the real
 //! `App`, a fake file dialog, short integration windows. Tests wait for the worker on a
-//! doorbell it rings after every event, never by sleeping.
+//! doorbell it rings after every event (the map panel's cost probe, a helper thread of the
+//! panel, by polling the frames until it shows), never by sleeping a fixed time.
 
 use std::path::PathBuf;
 use std::sync::{Arc, Condvar, Mutex};
@@ -173,11 +174,16 @@ impl Window {
 
     /// Steps frames until `done` holds, waiting for the worker's next event in between.
     fn pump(&mut self, what: &str, done: impl Fn(&App) -> bool) {
+        self.pump_window(what, |h| done(h.state().app()));
+    }
+
+    /// Steps frames until `done` holds of what the window shows.
+    fn pump_window(&mut self, what: &str, done: impl Fn(&Harness<'static, Hosted>) -> bool) {
         let deadline = Instant::now() + Duration::from_secs(90);
         loop {
             let seen = self.bell.rings();
             self.h.step();
-            if done(self.app()) {
+            if done(&self.h) {
                 return;
             }
             assert!(Instant::now() < deadline, "timed out waiting for {what}");
@@ -579,6 +585,14 @@ fn main_window_snapshot() {
     h.step();
     inject_engine_run(&mut h, &scenario);
     h.run_steps(6);
+    // The map panel's λ decided by the cost it measures on a helper thread.
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while h.query_by_label_contains("λ auto…").is_some() {
+        assert!(Instant::now() < deadline, "the map's cost measured");
+        std::thread::sleep(Duration::from_millis(10));
+        h.step();
+    }
+    h.run_steps(2);
     h.snapshot_options(
         "main_window",
         &SnapshotOptions::new().threshold(1.0).max_failed_pixels(50),
@@ -826,6 +840,35 @@ fn the_map_panel_computes_the_cli_map_and_exports_it() {
         "{text}"
     );
     assert_eq!(text.lines().count(), 1 + 48);
+}
+
+#[test]
+fn the_map_panel_computes_lambda_where_the_plane_is_quick_and_says_what_it_costs() {
+    // The regime-map preset's plane, 40 × 30 cells of 300 + 32 periods, takes seconds with λ
+    // here; 400 × 400 cells of 20 000 periods would take hours: no λ, and the panel says why.
+    for ((nx, ny, transient), (brief, words, periods)) in [
+        ((40, 30, 300), ("λ on", "λ on, under 60 s", 300)),
+        ((400, 400, 20_000), ("no λ", "λ off, over 60 s", 0)),
+    ] {
+        let mut w = map_window(nx, ny, transient);
+        let plane = format!("plane: speed × input_torque · {brief}");
+        w.pump_window("the cost measured", |h| {
+            h.query_by_label_contains(&plane).is_some()
+        });
+        w.h.get_by_label_contains(&plane).click();
+        w.h.run_steps(2);
+        let cost = format!("with it (measured here): {words}");
+        assert!(w.h.query_by_label_contains(&cost).is_some(), "{cost}");
+        w.h.key_press(egui::Key::Escape);
+        w.h.run_steps(2);
+        w.h.get_by_role_and_label(Role::Button, "Compute map")
+            .click();
+        w.h.run_steps(2);
+        let scenario = w.app().map().scenario.clone().expect("its scenario");
+        assert_eq!(scenario.run.lyapunov_periods, periods, "{brief}");
+        w.h.get_by_role_and_label(Role::Button, "Cancel map")
+            .click();
+    }
 }
 
 #[test]

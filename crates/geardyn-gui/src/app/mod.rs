@@ -258,7 +258,9 @@ impl App {
                 // The map of the scenario's plane, when it has one.
                 if app.scenario.run.plane_x.is_some() {
                     app.panels.map.settings.adopt(&app.scenario);
-                    if let Ok((study, lengths)) = app.panels.map.settings.study(&app.scenario) {
+                    if let Ok((study, lengths)) =
+                        app.panels.map.settings.study_measured(&app.scenario)
+                    {
                         app.apply(ctx, Command::ComputeMap { study, lengths });
                     }
                 }

@@ -11,8 +11,11 @@ use serde::{Deserialize, Serialize};
 use crate::command::Command;
 use crate::views::{MapView, Snapshot};
 use crate::widgets::choice_combo;
+use crate::worker::cost::CostProbe;
 use crate::worker::{MapStudy, StudyKind};
-use geardyn::maps::{self, Axis, BasinSpec, Colouring, Grid, Label, Legend, MapSpec, Rgb, Table};
+use geardyn::maps::{
+    self, Axis, BasinSpec, CellCost, Colouring, Grid, Label, Legend, MapSpec, Rgb, Table,
+};
 use geardyn::model::{Coefficients, build};
 use geardyn::scenario::{Key, PlaneAxis, Scenario};
 use geardyn::schema::{Shape, Value, short_number};
@@ -31,6 +34,23 @@ geardyn::choice! {
         Basins = "basins" / "basins of attraction",
     }
 }
+
+geardyn::choice! {
+    /// When each cell of a map also computes its Lyapunov exponent (λ tells chaos from
+    /// quasi-periodic motion where a cell is not periodic; it costs several plain periods).
+    pub enum LyapunovWhen {
+        /// Where the map with λ is measured to take at most [`AUTO_LYAPUNOV_SECONDS`].
+        #[default]
+        Auto = "auto" / "λ: auto (if under a minute)",
+        /// In every map.
+        Always = "always" / "λ: always",
+        /// In no map: a cell that is not periodic cannot be told chaotic.
+        Never = "never" / "λ: never",
+    }
+}
+
+/// Longest map, in seconds on this machine, for which [`LyapunovWhen::Auto`] computes λ.
+pub const AUTO_LYAPUNOV_SECONDS: f64 = 60.0;
 
 /// One axis of the next map: what varies (a key or a state coordinate), its range (in the
 /// key's SI unit, or b_c and b_c per unit τ) and its number of values.
@@ -83,8 +103,10 @@ pub struct MapSettings {
     pub transient: u32,
     /// Recorded mesh periods per cell.
     pub record: u32,
-    /// Mesh periods of the Lyapunov stretch per cell (0: none).
-    pub lyapunov: u32,
+    /// When a cell computes λ.
+    pub lyapunov_when: LyapunovWhen,
+    /// Mesh periods of the Lyapunov stretch per cell, when it computes λ.
+    pub lyapunov_periods: u32,
     /// Regime map: cells from the equilibrium, or each row walked from its left neighbour.
     pub start: Start,
     /// Regime map: what the colours show.
@@ -105,7 +127,8 @@ impl Default for MapSettings {
             ],
             transient: 300,
             record: 64,
-            lyapunov: 0,
+            lyapunov_when: LyapunovWhen::Auto,
+            lyapunov_periods: 300,
             start: Start::Equilibrium,
             colouring: Colouring::Period,
         }
@@ -120,25 +143,26 @@ impl MapSettings {
         }
     }
 
-    /// The study these settings describe over `scenario`, with the stage lengths per cell.
+    fn axes_ref(&self) -> &[AxisSettings; 2] {
+        match self.kind {
+            MapKind::Regime => &self.regime,
+            MapKind::Basins => &self.basins,
+        }
+    }
+
+    /// The study these settings describe over `scenario`, with the stage lengths per cell
+    /// (the Lyapunov stretch when `lyapunov`).
     ///
     /// # Errors
     /// A bad plane (same axis twice, an empty range, a key out of its range, a name that is
     /// not a state coordinate), in words.
-    pub fn study(&self, scenario: &Scenario) -> Result<(MapStudy, Vec<(Key, Value)>), String> {
-        let axes = match self.kind {
-            MapKind::Regime => &self.regime,
-            MapKind::Basins => &self.basins,
-        };
+    pub fn study(
+        &self,
+        scenario: &Scenario,
+        lyapunov: bool,
+    ) -> Result<(MapStudy, Vec<(Key, Value)>), String> {
+        let axes = self.axes_ref();
         let grid = Grid::new(axes[0].axis(), axes[1].axis()).map_err(|e| e.to_string())?;
-        let lengths = [
-            (Key::TRANSIENT_PERIODS, self.transient),
-            (Key::RECORD_PERIODS, self.record),
-            (Key::LYAPUNOV_PERIODS, self.lyapunov),
-        ]
-        .into_iter()
-        .map(|(key, n)| (key, Value::Integer(n.into())))
-        .collect();
         let study = match self.kind {
             MapKind::Regime => {
                 let spec = MapSpec {
@@ -154,7 +178,60 @@ impl MapSettings {
                 MapStudy::Basins(BasinSpec::new(scenario, grid).map_err(|e| e.to_string())?)
             }
         };
-        Ok((study, lengths))
+        Ok((study, self.lengths(lyapunov)))
+    }
+
+    /// Each cell's stage lengths, with the Lyapunov stretch or without.
+    fn lengths(&self, lyapunov: bool) -> Vec<(Key, Value)> {
+        [
+            (Key::TRANSIENT_PERIODS, self.transient),
+            (Key::RECORD_PERIODS, self.record),
+            (
+                Key::LYAPUNOV_PERIODS,
+                if lyapunov { self.lyapunov_periods } else { 0 },
+            ),
+        ]
+        .into_iter()
+        .map(|(key, n)| (key, Value::Integer(n.into())))
+        .collect()
+    }
+
+    /// The study and lengths of the next map over `scenario`, λ decided by a cost measured
+    /// here and now where it needs one (a scripted start: the screenshot mode).
+    ///
+    /// # Errors
+    /// As [`MapSettings::study`].
+    pub fn study_measured(
+        &self,
+        scenario: &Scenario,
+    ) -> Result<(MapStudy, Vec<(Key, Value)>), String> {
+        let (study, _) = self.study(scenario, false)?;
+        let cost = match self.lyapunov_when {
+            LyapunovWhen::Auto => crate::worker::cost::measure(scenario, &study).ok(),
+            LyapunovWhen::Always | LyapunovWhen::Never => None,
+        };
+        let lyapunov = self.lyapunov_plan(scenario, cost.as_ref()).on;
+        Ok((study, self.lengths(lyapunov)))
+    }
+
+    /// Whether the next map over `scenario` computes λ, and what it would take without and
+    /// with it (seconds on this machine's threads) once `cost` is measured.
+    #[must_use]
+    pub fn lyapunov_plan(&self, scenario: &Scenario, cost: Option<&CellCost>) -> LyapunovPlan {
+        let cells = self.axes_ref().iter().map(|a| a.steps).product::<usize>();
+        let seconds = cost.and_then(|cost| {
+            let time = |lyapunov| {
+                let run = scenario.with(&self.lengths(lyapunov)).ok()?.run;
+                Some(cost.seconds(cells, &run))
+            };
+            Some((time(false)?, time(true)?))
+        });
+        let on = match self.lyapunov_when {
+            LyapunovWhen::Always => true,
+            LyapunovWhen::Never => false,
+            LyapunovWhen::Auto => seconds.is_some_and(|(_, with)| with <= AUTO_LYAPUNOV_SECONDS),
+        };
+        LyapunovPlan { on, seconds }
     }
 
     /// Takes the plane a scenario carries (`plane_x`, …), if it has one: a regime map's when
@@ -188,6 +265,40 @@ impl MapSettings {
     }
 }
 
+/// Whether the next map computes λ, and its measured cost.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LyapunovPlan {
+    /// λ in every cell.
+    pub on: bool,
+    /// Seconds the map takes without λ and with it, once measured.
+    pub seconds: Option<(f64, f64)>,
+}
+
+impl LyapunovPlan {
+    /// In a word or two, for the plane button: "λ on", "no λ", or "λ auto…" while the cost
+    /// that decides is not known yet (what it is, is in the menu).
+    fn brief(&self, when: LyapunovWhen) -> &'static str {
+        match (when, self.seconds, self.on) {
+            (LyapunovWhen::Auto, None, _) => "λ auto…",
+            (_, _, true) => "λ on",
+            (_, _, false) => "no λ",
+        }
+    }
+}
+
+/// A duration of seconds, rounded as an estimate is: "0.4 s", "17 s", "3 min", "5 h".
+fn seconds_words(seconds: f64) -> String {
+    if seconds < 1.0 {
+        format!("{seconds:.1} s")
+    } else if seconds < 120.0 {
+        format!("{seconds:.0} s")
+    } else if seconds < 7200.0 {
+        format!("{:.0} min", seconds / 60.0)
+    } else {
+        format!("{:.0} h", seconds / 3600.0)
+    }
+}
+
 /// The map plot's id (one per window): its memory holds where it was drawn.
 #[must_use]
 pub fn plot_id() -> egui::Id {
@@ -211,6 +322,8 @@ pub struct MapPanel {
     error: Option<String>,
     /// The preset whose plane the settings last took.
     adopted: Option<String>,
+    /// What a cell costs here, for the λ option.
+    cost: Option<CostProbe>,
 }
 
 impl MapPanel {
@@ -222,6 +335,7 @@ impl MapPanel {
             picture: None,
             error: None,
             adopted: None,
+            cost: None,
         }
     }
 }
@@ -284,7 +398,31 @@ fn shown(name: &str, scenario: &Scenario) -> (f64, &'static str) {
 }
 
 impl MapPanel {
+    /// The measured cost of a cell of the next map, measuring it first where nothing
+    /// measured fits; otherwise why there is none (under way, a bad plane, a failure).
+    fn cost(&mut self, ctx: &egui::Context, scenario: &Scenario) -> Result<CellCost, String> {
+        let (study, _) = self
+            .settings
+            .study(scenario, false)
+            .map_err(|_| "The cost is not known: the plane is not valid.".to_string())?;
+        let probe = match self.cost.take() {
+            Some(probe) if probe.fits(scenario, &study) => probe,
+            _ => {
+                let ctx = ctx.clone();
+                CostProbe::start(scenario, &study, move || ctx.request_repaint())
+            }
+        };
+        let cost = match probe.cost() {
+            None => Err("Measuring what a cell costs here…".to_string()),
+            Some(Ok(cost)) => Ok(*cost),
+            Some(Err(e)) => Err(format!("The cost is not known: {e}")),
+        };
+        self.cost = Some(probe);
+        cost
+    }
+
     fn controls(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
+        let cost = self.cost(ui.ctx(), snap.scenario);
         let settings = &mut self.settings;
         choice_combo(
             ui,
@@ -300,12 +438,19 @@ impl MapPanel {
                 "What the colours show",
             );
         }
-        let [x, y] = &settings.axes();
-        ui.menu_button(format!("plane: {} × {}", x.name, y.name), |ui| {
-            plane_controls(ui, settings, snap.scenario);
+        let plan = settings.lyapunov_plan(snap.scenario, cost.as_ref().ok());
+        let [x, y] = settings.axes_ref();
+        let title = format!(
+            "plane: {} × {} · {}",
+            x.name,
+            y.name,
+            plan.brief(settings.lyapunov_when)
+        );
+        ui.menu_button(title, |ui| {
+            plane_controls(ui, settings, snap.scenario, (plan, cost.as_ref().err()));
         })
         .response
-        .on_hover_text("The plane, its resolution and each cell's run");
+        .on_hover_text("The plane, its resolution and each cell's run (λ and what it costs)");
         let mut refused = None;
         let command = study_button(
             ui,
@@ -315,7 +460,7 @@ impl MapPanel {
                 "Compute map",
                 "Compute the picture in the background, coarse to fine",
             ),
-            || match settings.study(snap.scenario) {
+            || match settings.study(snap.scenario, plan.on) {
                 Ok((study, lengths)) => Some(Command::ComputeMap { study, lengths }),
                 Err(e) => {
                     refused = Some(e);
@@ -587,8 +732,14 @@ fn start_from(study: &MapStudy, scenario: &Scenario, index: usize) -> Command {
     }
 }
 
-/// The plane's axes and each cell's stage lengths (in the settings menu).
-fn plane_controls(ui: &mut Ui, settings: &mut MapSettings, scenario: &Scenario) {
+/// The plane's axes and each cell's stage lengths (in the settings menu), with λ's option
+/// and its measured cost beside it.
+fn plane_controls(
+    ui: &mut Ui,
+    settings: &mut MapSettings,
+    scenario: &Scenario,
+    (plan, unknown): (LyapunovPlan, Option<&String>),
+) {
     let names: Vec<String> = match settings.kind {
         MapKind::Regime => real_keys().into_iter().map(String::from).collect(),
         MapKind::Basins => maps::state_names(scenario),
@@ -609,13 +760,20 @@ fn plane_controls(ui: &mut Ui, settings: &mut MapSettings, scenario: &Scenario) 
         ui.add(egui::DragValue::new(&mut settings.record).range(1..=100_000))
             .labelled_by(label.id)
             .on_hover_text("Mesh periods recorded at each cell");
-        let label = ui.label("λ periods");
-        ui.add(egui::DragValue::new(&mut settings.lyapunov).range(0..=100_000))
-            .labelled_by(label.id)
-            .on_hover_text(
-                "Mesh periods of the Lyapunov stretch per cell (0: none; then a cell that is not periodic cannot be told chaotic)",
-            );
     });
+    ui.horizontal(|ui| {
+        choice_combo(
+            ui,
+            "map_lyapunov",
+            &mut settings.lyapunov_when,
+            "Each cell's Lyapunov exponent tells chaos from quasi-periodic motion where the cell is not periodic; without it such a cell is only \"aperiodic\"",
+        );
+        let label = ui.label("λ periods");
+        ui.add(egui::DragValue::new(&mut settings.lyapunov_periods).range(1..=100_000))
+            .labelled_by(label.id)
+            .on_hover_text("Mesh periods of the Lyapunov stretch per cell, when it computes λ");
+    });
+    ui.label(cost_words(plan, unknown, settings.lyapunov_when));
     if settings.kind == MapKind::Regime {
         let mut walk = settings.start == Start::Continuation;
         if ui
@@ -625,6 +783,25 @@ fn plane_controls(ui: &mut Ui, settings: &mut MapSettings, scenario: &Scenario) 
         {
             settings.start = if walk { Start::Continuation } else { Start::Equilibrium };
         }
+    }
+}
+
+/// What the next map costs, in words: "This plane: ≈ 2 s without λ, ≈ 17 s with it
+/// (measured here): λ on, under 60 s"; or why it is not known.
+fn cost_words(plan: LyapunovPlan, unknown: Option<&String>, when: LyapunovWhen) -> String {
+    let Some((without, with)) = plan.seconds else {
+        return unknown.cloned().unwrap_or_default();
+    };
+    let cost = format!(
+        "This plane: ≈ {} without λ, ≈ {} with it (measured here)",
+        seconds_words(without),
+        seconds_words(with)
+    );
+    let limit = seconds_words(AUTO_LYAPUNOV_SECONDS);
+    match (when, plan.on) {
+        (LyapunovWhen::Auto, true) => format!("{cost}: λ on, under {limit}"),
+        (LyapunovWhen::Auto, false) => format!("{cost}: λ off, over {limit}"),
+        _ => cost,
     }
 }
 

@@ -19,6 +19,7 @@
 //! continuation of periodic orbits: [`study`]) run on helper threads, each cancelled by the
 //! next of its kind.
 
+pub mod cost;
 pub mod history;
 pub mod study;
 

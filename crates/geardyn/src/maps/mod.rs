@@ -9,6 +9,7 @@
 mod basins;
 mod cell;
 mod colour;
+mod cost;
 mod driver;
 mod grid;
 mod journal;
@@ -22,6 +23,7 @@ pub use basins::{
 };
 pub use cell::{Cell, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
+pub use cost::CellCost;
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
 pub use journal::{Journal, JournalError};
 pub use picture::{legend_text, png};

@@ -70,22 +70,7 @@ pub fn map(
     let grid = &spec.grid;
     let left = (0..grid.len()).filter(|&c| !done(c)).count();
     let mut tracker = Tracker::new(monitor, grid.len() - left, grid.len());
-    // From the equilibrium, cells run [`LANES`] at a time in one ensemble.
-    let lanes = |cells: &Vec<usize>| -> Result<Vec<(usize, Cell)>, RunError> {
-        let scenarios = cells
-            .iter()
-            .map(|&index| spec.scenario(base, index))
-            .collect::<Result<Vec<_>, _>>()?;
-        let settled = settle_batch(Settle {
-            monitor,
-            ..Settle::new(&scenarios)
-        })?;
-        Ok(cells
-            .iter()
-            .zip(settled.iter().zip(&scenarios))
-            .map(|(&index, (s, scenario))| (index, Cell::of(&s.outcome, scenario)))
-            .collect())
-    };
+    let lanes = |cells: &Vec<usize>| in_lanes(base, spec, cells, monitor);
     let levels = match spec.start {
         Start::Equilibrium => grid.coarse_to_fine(),
         Start::Continuation => grid.rows_coarse_to_fine(),
@@ -119,10 +104,32 @@ pub fn map(
     Ok(true)
 }
 
+/// Cells `cells` (at most [`LANES`]) of the map from the equilibrium, run in one ensemble.
+pub(super) fn in_lanes(
+    base: &Scenario,
+    spec: &MapSpec,
+    cells: &[usize],
+    monitor: &dyn Monitor,
+) -> Result<Vec<(usize, Cell)>, RunError> {
+    let scenarios = cells
+        .iter()
+        .map(|&index| spec.scenario(base, index))
+        .collect::<Result<Vec<_>, _>>()?;
+    let settled = settle_batch(Settle {
+        monitor,
+        ..Settle::new(&scenarios)
+    })?;
+    Ok(cells
+        .iter()
+        .zip(settled.iter().zip(&scenarios))
+        .map(|(&index, (s, scenario))| (index, Cell::of(&s.outcome, scenario)))
+        .collect())
+}
+
 /// Row `j` walked along x, each cell from its left neighbour's end state (the first, and any
 /// after a divergence, from the equilibrium); cut short when `monitor` cancels (the driver
 /// then drops it).
-fn row(
+pub(super) fn row(
     base: &Scenario,
     spec: &MapSpec,
     j: usize,

@@ -124,7 +124,9 @@ pub struct CellLengths {
     #[cfg_attr(feature = "clap", arg(long))]
     pub record: Option<u32>,
     /// Mesh periods of the Lyapunov stretch per cell (0: not computed, and a cell that is not
-    /// periodic cannot be told chaotic: "aperiodic" in a map, "unsettled" in basins; it costs).
+    /// periodic cannot be told chaotic: "aperiodic" in a map, "unsettled" in basins). It
+    /// costs: a λ period takes about seven plain ones where cells run in SIMD lanes, about one
+    /// on the scalar path of `--start continuation`.
     #[cfg_attr(feature = "clap", arg(long, default_value_t = 0))]
     pub lyapunov: u32,
 }
