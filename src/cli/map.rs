@@ -13,6 +13,9 @@ use geardyn::scenario::Scenario;
 use geardyn::shard::{self, Merged, Part};
 use geardyn::sweep::Start;
 
+use geardyn_figure::Page;
+use geardyn_figure::kinds::{RegimeMap, regime_map};
+
 use super::{Failure, Progress, out};
 
 /// What the command line asks a map for.
@@ -24,9 +27,10 @@ pub struct Request {
     /// Also write the map as a PNG (what it shows is in its text chunks).
     #[arg(long)]
     pub png: Option<PathBuf>,
-    /// What the PNG's colours show.
-    #[arg(long, default_value = "period", value_parser = out::choice::<Colouring>())]
-    pub color: Colouring,
+    /// What the PNG's colours show (default: the period; where no cell is periodic, λ if
+    /// computed, else the DTE amplitude).
+    #[arg(long, value_parser = out::choice::<Colouring>())]
+    pub color: Option<Colouring>,
     /// Resume from the journal an interrupted map left beside FILE (FILE.journal).
     #[arg(long)]
     pub resume: bool,
@@ -43,7 +47,7 @@ struct ShardRequest {
     y: Axis,
     start: Start,
     png: Option<PathBuf>,
-    color: Colouring,
+    color: Option<Colouring>,
 }
 
 /// Runs the map (or its shard) and writes `path`, its `.json` and the PNG if asked.
@@ -194,20 +198,37 @@ fn write_map(
     cells: &[Option<Cell>],
     path: &Path,
     png: Option<&Path>,
-    color: Colouring,
+    color: Option<Colouring>,
 ) -> Result<MapSummary, Failure> {
     let summary = MapSummary::of(base, spec, cells);
     write_csv_and_json(path, |out| table.write(cells, out), &summary)?;
     if let Some(png_path) = png {
-        let title = format!(
-            "geardyn map: {} × {} coloured by {}",
-            spec.grid.x.name, spec.grid.y.name, color
-        );
-        let picture = maps::paint(cells, color, table.length_unit);
-        write_png(png_path, base, &spec.grid, picture, title)?;
+        let map = RegimeMap {
+            scenario: base,
+            grid: &spec.grid,
+            cells,
+            colouring: color,
+        };
+        let command: Vec<String> = std::env::args().collect();
+        let figure = regime_map(&map, MAP_PAGE, &command.join(" "));
+        let bytes = geardyn_figure::png(&figure, MAP_DPI).map_err(anyhow::Error::from)?;
+        if let Some(parent) = png_path.parent().filter(|p| !p.as_os_str().is_empty()) {
+            out::create_dir(parent)?;
+        }
+        out::write(png_path, &bytes)?;
     }
     Ok(summary)
 }
+
+/// The page of `--png`'s figure: 160 × 120 mm, 9 pt text.
+const MAP_PAGE: Page = Page {
+    size_mm: (160.0, 120.0),
+    font_pt: 9.0,
+    style: geardyn_figure::Style::Colour,
+};
+
+/// `--png`'s resolution (945 × 709 pixels).
+const MAP_DPI: f64 = 150.0;
 
 /// Writes the whole map of the shards `merged` to `path` (and its JSON and PNG), as the map
 /// without shards writes it.

@@ -12,6 +12,7 @@ mod info;
 mod map;
 mod merge;
 mod out;
+mod plot;
 mod run;
 mod slurm;
 pub mod sweep;
@@ -91,6 +92,8 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// A figure for a report from the files geardyn wrote: SVG, PDF or PNG at a size in mm.
+    Plot(plot::Request),
     /// Put the shards of a map, sweep or basin picture together (`--shard I/N` runs):
     /// byte for byte the files of the same run without shards.
     Merge {
@@ -236,6 +239,7 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             request,
             out,
         }) => basins::run(&input.scenario()?, &request, &out),
+        Some(Command::Plot(request)) => plot::run(&request),
         Some(Command::Merge { files, out }) => merge::run(&files, &out),
         Some(Command::Slurm { study }) => slurm::run(&study),
         Some(Command::Info { input, json, keys }) => {

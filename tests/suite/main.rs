@@ -8,6 +8,7 @@ mod cli;
 mod command;
 mod edges;
 mod ensemble;
+mod figures;
 mod lessons;
 mod linear;
 mod lyapunov;

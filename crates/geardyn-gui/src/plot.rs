@@ -4,6 +4,7 @@
 
 use egui::Color32;
 use egui_plot::PlotPoint;
+use geardyn_figure::ticks;
 
 use crate::views::Snapshot;
 use crate::worker::RunHistory;
@@ -207,10 +208,7 @@ impl PhaseAxes {
     }
 }
 
-/// Least span of an automatic range, as a fraction of the physical scale: 0.1 % of the backlash
-/// (b_c) for a length, of b_c per unit τ for a rate. Round-off is 10⁻¹¹ of it; the smallest real
-/// motion worth a plot (a period-1 orbit far below resonance) is a few per cent.
-pub const RANGE_FLOOR: f64 = 1e-3;
+pub use geardyn_figure::range::RANGE_FLOOR;
 
 /// A frame's points as a plot sees them, in one pass: their extent (for the floor of the
 /// automatic range, [`with_range_floor`]) and how many lie in each corner of the plot's bounds
@@ -298,9 +296,7 @@ impl Survey {
             return None;
         }
         Some(std::array::from_fn(|k| {
-            let floor = (RANGE_FLOOR * scale[k]?.abs()).max(1e-3 * low[k].abs().max(high[k].abs()));
-            let centre = 0.5 * (low[k] + high[k]);
-            (high[k] - low[k] < floor).then_some((centre - 0.5 * floor, centre + 0.5 * floor))
+            geardyn_figure::range::floor(low[k], high[k], Some(scale[k]?))
         }))
     }
 
@@ -496,8 +492,7 @@ pub fn legend() -> egui_plot::Legend {
 /// and each costs a full-width feathered line on a software renderer.
 pub const GRID_SPACING: f32 = 20.0;
 
-/// Fewest labelled ticks an axis gets where its length allows.
-pub const MIN_TICK_LABELS: i64 = 3;
+pub use geardyn_figure::ticks::MIN_TICK_LABELS;
 
 /// How close an axis's labels and lines may be, in points.
 #[derive(Debug, Clone, Copy)]
@@ -524,119 +519,25 @@ pub const AXIS_SPACING: [Spacing; 2] = [
     },
 ];
 
-/// How many multiples of `step` lie in `[low, high]`.
-fn marks_in(low: f64, high: f64, step: f64) -> f64 {
-    (high / step).floor() - (low / step).ceil() + 1.0
-}
-
-/// Grid marks on nested levels of 1, 2 or 5 × 10^k: each level is 2 or 5 times the one below
-/// and within a decade the intermediate step is 5 (1, 5, 10, 50), or 2 (1, 2, 10, 20) where
-/// that gives the axis [`MIN_TICK_LABELS`]: coarser lines and their labels land on finer ones
-/// and never crowd them (a mixed 1–2–5 would put 0.6 next to 0.5), a range such as ±90 µm gets
-/// labels every 50, and a ripple on a large mean (5 µm ± 0.03) three labels, not one. Every
-/// level is labelled (egui_plot labels lines at least [`Spacing::labels`] apart).
+/// The grid of an axis: [`geardyn_figure::ticks::nested`] marks (the figures' too), the
+/// lines no closer than `spacing.lines` points, labels no closer than `spacing.labels.0`
+/// (egui_plot labels every level whose lines are at least that far apart).
 #[must_use]
 pub fn nested_grid(input: egui_plot::GridInput, spacing: Spacing) -> Vec<egui_plot::GridMark> {
     let (low, high) = input.bounds;
     let base = input.base_step_size.max(f64::MIN_POSITIVE);
-    if !(high > low) || !base.is_finite() {
+    if !base.is_finite() {
         return Vec::new();
     }
-    let count = |step: f64| marks_in(low, high, step);
     // `base` is GRID_SPACING points: the step of `points` points.
     let at = |points: f32| base * f64::from(points / GRID_SPACING);
-    // The chain from the line spacing; where that leaves fewer than three marks in view, the
-    // chain from the coarsest 1–2–5 step that has three and room for their labels.
-    let mut chain = Chain::from(at(spacing.lines), None);
-    if count(chain.step()) < MIN_TICK_LABELS as f64
-        && let Some(three) = Chain::largest_with(&count, high - low, at(spacing.labels.0))
-    {
-        chain = Chain::from(three.step(), three.twos);
-    }
-    let finest = chain.step();
-    // Each level's step in units of the finest one.
-    let mut ratios = vec![1_i64];
-    while ratios.len() < 5 {
-        chain.up();
-        ratios.push((chain.step() / finest).round() as i64);
-    }
-    let first = (low / finest).ceil() as i64;
-    let last = (high / finest).floor() as i64;
-    if last - first > 2000 {
-        return Vec::new();
-    }
-    (first..=last)
-        .map(|k| {
-            let ratio = ratios
-                .iter()
-                .rev()
-                .find(|r| k % **r == 0)
-                .copied()
-                .unwrap_or(1);
-            egui_plot::GridMark {
-                value: k as f64 * finest,
-                step_size: ratio as f64 * finest,
-            }
+    ticks::nested(low, high, at(spacing.lines), at(spacing.labels.0))
+        .into_iter()
+        .map(|m| egui_plot::GridMark {
+            value: m.value,
+            step_size: m.step,
         })
         .collect()
-}
-
-/// A step of the nested chain: mantissa × 10^exponent, the mantissa 1, 2 or 5; from a 2 the
-/// chain goes on to 10, from a 5 to 10, from a 1 to 5 unless `twos` asks for 2 in that decade.
-#[derive(Debug, Clone, Copy)]
-struct Chain {
-    mantissa: u8,
-    exponent: i32,
-    /// The decade whose intermediate step is 2 (else 5).
-    twos: Option<i32>,
-}
-
-impl Chain {
-    fn step(self) -> f64 {
-        f64::from(self.mantissa) * 10f64.powi(self.exponent)
-    }
-
-    /// The first step at or above `base` of the chain whose intermediate step is 2 in the
-    /// decade `twos` (5 elsewhere).
-    fn from(base: f64, twos: Option<i32>) -> Self {
-        let mut chain = Self {
-            mantissa: 1,
-            exponent: base.log10().floor() as i32,
-            twos,
-        };
-        while chain.step() < base * (1.0 - 1e-9) {
-            chain.up();
-        }
-        chain
-    }
-
-    /// The coarsest 1–2–5 step with [`MIN_TICK_LABELS`] marks in view (`count` of a step),
-    /// no finer than `finest` (the closest labels may be), as the start of a chain through it.
-    fn largest_with(count: &impl Fn(f64) -> f64, span: f64, finest: f64) -> Option<Self> {
-        let top = (span / 2.0).log10().floor() as i32;
-        (top - 3..=top)
-            .rev()
-            .flat_map(|e| [5u8, 2, 1].map(|m| (m, e)))
-            .map(|(mantissa, exponent)| Self {
-                mantissa,
-                exponent,
-                twos: (mantissa == 2).then_some(exponent),
-            })
-            .find(|c| count(c.step()) >= MIN_TICK_LABELS as f64)
-            .filter(|c| c.step() >= finest * (1.0 - 1e-9))
-    }
-
-    /// The next coarser step.
-    fn up(&mut self) {
-        match self.mantissa {
-            1 if self.twos == Some(self.exponent) => self.mantissa = 2,
-            1 => self.mantissa = 5,
-            _ => {
-                self.mantissa = 1;
-                self.exponent += 1;
-            }
-        }
-    }
 }
 
 /// `value` with `digits` significant digits (no exponent: amplitudes stay readable).
@@ -651,21 +552,15 @@ pub fn significant(value: f64, digits: i32) -> String {
     format!("{value:.decimals$}")
 }
 
-/// A tick label with as many decimals as its grid step needs (so 0.5 ms steps read 12992.5),
-/// and no fewer than the finest step with three labels in `range` needs, so that the labels of
-/// one axis share their decimals ("4.98, 5.00, 5.02", not "4.98, 5.0, 5.02").
+/// A tick label with the decimals [`ticks::decimals`] gives its level on an axis over
+/// `range` (the labels of one axis share their decimals: "4.98, 5.00, 5.02").
 #[must_use]
 pub fn tick_label(mark: egui_plot::GridMark, range: &std::ops::RangeInclusive<f64>) -> String {
-    let decimals = |step: f64| (-step.log10().floor()).clamp(0.0, 12.0) as usize;
-    let (low, high) = (*range.start(), *range.end());
-    let count = |step: f64| marks_in(low, high, step);
-    let shared = if high > low && (high - low).is_finite() {
-        Chain::largest_with(&count, high - low, 0.0).map_or(0, |c| decimals(c.step()))
-    } else {
-        0
+    let mark = ticks::Mark {
+        value: mark.value,
+        step: mark.step_size,
     };
-    let decimals = decimals(mark.step_size).max(shared);
-    format!("{:.decimals$}", mark.value)
+    ticks::label(mark, *range.start(), *range.end())
 }
 
 #[cfg(test)]

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The README's figures for reports, made again from data alone: a paper-fig4 run and the
+# regime-map preset's map (with λ), then `geardyn plot` of each as the README shows them.
+#
+#   bash examples/figures.sh [DATA_DIR] [FIGURE_DIR]
+#
+# DATA_DIR (default target/figures-data) gets the run and the map, FIGURE_DIR (default
+# assets/figures) the figures. GEARDYN names the binary (default target/release/geardyn).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+geardyn=${GEARDYN:-target/release/geardyn}
+data=${1:-target/figures-data}
+figures=${2:-assets/figures}
+mkdir -p "$data" "$figures"
+"$geardyn" run --preset paper-fig4 --out "$data/fig4"
+"$geardyn" map --preset regime-map --lyapunov 200 --out "$data/regime-map.csv"
+"$geardyn" plot poincare --from "$data/fig4" --out "$figures/fig4-poincare.svg"
+"$geardyn" plot spectrum --from "$data/fig4" --out "$figures/fig4-spectrum.svg"
+"$geardyn" plot history --from "$data/fig4" --out "$figures/fig4-history.pdf" --size 170x60
+"$geardyn" plot map --from "$data/regime-map.csv" --out "$figures/regime-map.svg" --size 120x85
+"$geardyn" plot map --from "$data/regime-map.csv" --out "$figures/regime-map.png" --size 120x85 --dpi 150
