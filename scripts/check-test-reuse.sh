@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Holds the quick start's promise that the second command does not build the window again:
 # after `cargo build --release`, `cargo test --release --no-run` must reuse the release build's
-# winit, egui, eframe and egui_plot (compile only the test targets and the dev-dependencies'
-# own crates). A feature that a dev-dependency switches on in a shared crate breaks it (see the
-# build-unification dependencies in Cargo.toml). Exit 1 naming the crates it compiled again.
+# winit, egui, eframe and egui_plot, nalgebra and the figure stack (compile only the test
+# targets and the dev-dependencies' own crates). A feature that a dev-dependency switches on
+# in a shared crate breaks it (see the build-unification dependencies in Cargo.toml). Exit 1
+# naming the crates it compiled again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
-shared='^(winit|egui|eframe|egui_plot|egui-winit|egui_glow|epaint|nalgebra)$'
+shared='^(winit|egui|eframe|egui_plot|egui-winit|egui_glow|epaint|nalgebra|typenum|usvg|resvg|svg2pdf|rustybuzz|write-fonts)$'
 rebuilt=$(cargo test --release --no-run --message-format=json 2>/dev/null |
   python3 -c '
 import json, re, sys
