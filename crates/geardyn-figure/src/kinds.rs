@@ -483,11 +483,13 @@ pub fn regime_map(map: &RegimeMap<'_>, page: Page, description: &str) -> Figure 
 }
 
 /// Shown value per stored value of a map axis and the shown unit (µm for metres).
-fn shown(name: &str, scenario: &Scenario) -> (f64, &'static str) {
+/// (A state coordinate of a basin plane: 1 and b_c.) The window's map panel draws its axes so.
+#[must_use]
+pub fn shown(name: &str, scenario: &Scenario) -> (f64, &'static str) {
     ScenarioKey::named(name)
         .ok()
         .filter(|k| k.shape() == ValueShape::Real)
-        .map_or((1.0, ""), |k| (k.shown_factor(scenario), k.shown_unit()))
+        .map_or((1.0, "b_c"), |k| (k.shown_factor(scenario), k.shown_unit()))
 }
 
 /// What shows structure where nothing is periodic: the period where a cell is, else λ where

@@ -64,6 +64,21 @@ impl Transform {
         }
     }
 
+    /// Where the shown value `v` of the x axis is, page points.
+    fn x_at(&self, v: f64) -> f64 {
+        self.plot.left + (v - self.x.0) / (self.x.1 - self.x.0) * self.plot.width()
+    }
+
+    /// Where the shown value `v` of the y axis is, page points.
+    fn y_at(&self, v: f64) -> f64 {
+        self.plot.bottom - (v - self.y.0) / (self.y.1 - self.y.0) * self.plot.height()
+    }
+
+    /// A page point from the plot's top left (an image of the plot's pixels).
+    fn local(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (x - self.plot.left, y - self.plot.top)
+    }
+
     fn point(&self, [x, y]: [f64; 2]) -> Option<(f64, f64)> {
         let (x, y) = (shown(x, self.log.0)?, shown(y, self.log.1)?);
         let p = &self.plot;
@@ -72,6 +87,16 @@ impl Transform {
             p.bottom - (y - self.y.0) / (self.y.1 - self.y.0) * p.height(),
         ))
     }
+}
+
+/// The axes' ranges as an image's extent: an image of the whole plot.
+fn extent(figure: &Figure) -> [f64; 4] {
+    [
+        figure.x.range.0,
+        figure.x.range.1,
+        figure.y.range.0,
+        figure.y.range.1,
+    ]
 }
 
 /// A value as drawn: itself, or its log10 on a log axis (`None` where not finite or ≤ 0).
@@ -309,7 +334,7 @@ fn grid(out: &mut String, t: &Transform, x: &[(Mark, String)], y: &[(Mark, Strin
     let p = t.plot;
     let _ = write!(out, r#"<g stroke="{}" stroke-width="0.5">"#, hex(GRID));
     for (m, _) in x {
-        let px = p.left + (m.value - t.x.0) / (t.x.1 - t.x.0) * p.width();
+        let px = t.x_at(m.value);
         let _ = write!(
             out,
             r#"<line x1="{px:.2}" y1="{:.2}" x2="{px:.2}" y2="{:.2}"/>"#,
@@ -317,7 +342,7 @@ fn grid(out: &mut String, t: &Transform, x: &[(Mark, String)], y: &[(Mark, Strin
         );
     }
     for (m, _) in y {
-        let py = p.bottom - (m.value - t.y.0) / (t.y.1 - t.y.0) * p.height();
+        let py = t.y_at(m.value);
         let _ = write!(
             out,
             r#"<line x1="{:.2}" y1="{py:.2}" x2="{:.2}" y2="{py:.2}"/>"#,
@@ -356,18 +381,13 @@ fn layers(out: &mut String, figure: &Figure, t: &Transform) {
                     Shape::Band { upper } => band(out, t, points, upper, colour),
                     Shape::Points(_, size) if points.len() > DENSE_POINTS => {
                         let image = raster::markers(
-                            points.iter().filter_map(|&point| {
-                                t.point(point).map(|(x, y)| (x - p.left, y - p.top))
-                            }),
+                            points
+                                .iter()
+                                .filter_map(|&point| t.point(point).map(|q| t.local(q))),
                             (p.width(), p.height()),
                             (RASTER_DPI / 72.0, *size),
                             colour,
-                            [
-                                figure.x.range.0,
-                                figure.x.range.1,
-                                figure.y.range.0,
-                                figure.y.range.1,
-                            ],
+                            extent(figure),
                         );
                         embed_image(out, t, &image);
                     }
@@ -405,21 +425,14 @@ fn line(
     }
     if kept.len() > DENSE_VERTICES && dash == Dash::Solid {
         let p = t.plot;
-        let local: Vec<Option<(f64, f64)>> = kept
-            .iter()
-            .map(|point| point.map(|(x, y)| (x - p.left, y - p.top)))
-            .collect();
+        let local: Vec<Option<(f64, f64)>> =
+            kept.iter().map(|point| point.map(|q| t.local(q))).collect();
         let image = raster::polyline(
             &local,
             (p.width(), p.height()),
             (RASTER_DPI / 72.0, LINE_WIDTH),
             colour,
-            [
-                figure.x.range.0,
-                figure.x.range.1,
-                figure.y.range.0,
-                figure.y.range.1,
-            ],
+            extent(figure),
         );
         embed_image(out, t, &image);
     } else {
@@ -559,7 +572,7 @@ fn frame_and_labels(
     );
     let _ = write!(out, r#"<g stroke="{}" stroke-width="0.7">"#, hex(FRAME));
     for (m, _) in x {
-        let px = p.left + (m.value - t.x.0) / (t.x.1 - t.x.0) * p.width();
+        let px = t.x_at(m.value);
         let _ = write!(
             out,
             r#"<line x1="{px:.2}" y1="{:.2}" x2="{px:.2}" y2="{:.2}"/>"#,
@@ -568,7 +581,7 @@ fn frame_and_labels(
         );
     }
     for (m, _) in y {
-        let py = p.bottom - (m.value - t.y.0) / (t.y.1 - t.y.0) * p.height();
+        let py = t.y_at(m.value);
         let _ = write!(
             out,
             r#"<line x1="{:.2}" y1="{py:.2}" x2="{:.2}" y2="{py:.2}"/>"#,
@@ -579,7 +592,7 @@ fn frame_and_labels(
     out.push_str("</g>\n");
     let page_width = figure.page.size_mm.0 * PT_PER_MM;
     for (m, label) in x {
-        let px = p.left + (m.value - t.x.0) / (t.x.1 - t.x.0) * p.width();
+        let px = t.x_at(m.value);
         // A label at the right edge ends on the page.
         let half = fonts::width(label, f) / 2.0;
         let (px, anchor) = if px + half > page_width - 0.3 * f {
@@ -595,7 +608,7 @@ fn frame_and_labels(
         );
     }
     for (m, label) in y {
-        let py = p.bottom - (m.value - t.y.0) / (t.y.1 - t.y.0) * p.height();
+        let py = t.y_at(m.value);
         let _ = writeln!(
             out,
             r#"<text x="{:.2}" y="{:.2}" text-anchor="end">{}</text>"#,

@@ -15,12 +15,8 @@ use geardyn::model::{ObservableName, UnitSystem};
 /// Colour of run `k` (coupled blue, uncoupled orange).
 #[must_use]
 pub fn run_color(k: usize) -> Color32 {
-    const COLORS: [Color32; 3] = [
-        Color32::from_rgb(31, 119, 200),
-        Color32::from_rgb(230, 110, 20),
-        Color32::from_rgb(40, 160, 60),
-    ];
-    COLORS[k % COLORS.len()]
+    let [r, g, b] = geardyn_figure::kinds::series_colour(k);
+    Color32::from_rgb(r, g, b)
 }
 
 /// Factor and label of an observable's values in `units`.

@@ -34,7 +34,10 @@ use egui_plot::{
 const MAX_SIDE: usize = 4096;
 
 /// Opacity of a marker pixel covered by 1, 2–3, 4–7 and 8 or more disks.
-pub const DENSITY_LEVELS: [f32; 4] = [0.6, 0.75, 0.9, 1.0];
+pub const DENSITY_LEVELS: [f32; 4] = {
+    let l = geardyn_figure::raster::DENSITY_LEVELS;
+    [l[0] as f32, l[1] as f32, l[2] as f32, l[3] as f32]
+};
 
 /// Most opacity of a series drawn over another (the overlay's second model).
 pub const LATER_SERIES_OPACITY: f32 = 0.5;

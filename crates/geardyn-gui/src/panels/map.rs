@@ -391,10 +391,7 @@ fn real_keys() -> Vec<&'static str> {
 /// Shown value per stored value of an axis: a key's display factor (µm for metres, ζ for a
 /// damping), 1 for a state coordinate; and the shown unit.
 fn shown(name: &str, scenario: &Scenario) -> (f64, &'static str) {
-    Key::named(name)
-        .ok()
-        .filter(|k| k.shape() == Shape::Real)
-        .map_or((1.0, "b_c"), |k| (k.shown_factor(scenario), k.shown_unit()))
+    geardyn_figure::kinds::shown(name, scenario)
 }
 
 impl MapPanel {
