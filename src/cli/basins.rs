@@ -12,7 +12,9 @@ use geardyn::shard::{self, Merged, Part};
 
 use geardyn::request::BasinsRequest;
 
-use super::map::{write_csv_and_json, write_png, written};
+use geardyn_figure::kinds::{BasinPicture, basin_picture};
+
+use super::map::{MAP_PAGE, write_csv_and_json, write_png, written};
 use super::{Failure, Progress, out};
 
 /// What the command line asks a basin picture for.
@@ -128,12 +130,15 @@ fn write_basins(
     };
     write_csv_and_json(path, csv, &summary)?;
     if let Some(png_path) = png {
-        let title = format!(
-            "geardyn basins: {} × {} on the Poincaré section",
-            spec.grid.x.name, spec.grid.y.name
-        );
-        let picture = maps::paint_basins(&basins.labels, &basins.attractors);
-        write_png(png_path, base, &spec.grid, picture, title)?;
+        let picture = BasinPicture {
+            scenario: base,
+            grid: &spec.grid,
+            labels: &basins.labels,
+            attractors: &basins.attractors,
+        };
+        let command: Vec<String> = std::env::args().collect();
+        let figure = basin_picture(&picture, MAP_PAGE, &command.join(" "));
+        write_png(png_path, &figure)?;
     }
     Ok(summary)
 }

@@ -211,17 +211,13 @@ fn write_map(
         };
         let command: Vec<String> = std::env::args().collect();
         let figure = regime_map(&map, MAP_PAGE, &command.join(" "));
-        let bytes = geardyn_figure::png(&figure, MAP_DPI).map_err(anyhow::Error::from)?;
-        if let Some(parent) = png_path.parent().filter(|p| !p.as_os_str().is_empty()) {
-            out::create_dir(parent)?;
-        }
-        out::write(png_path, &bytes)?;
+        write_png(png_path, &figure)?;
     }
     Ok(summary)
 }
 
-/// The page of `--png`'s figure: 160 × 120 mm, 9 pt text.
-const MAP_PAGE: Page = Page {
+/// The page of a map's or a basin picture's `--png` figure: 160 × 120 mm, 9 pt text.
+pub(super) const MAP_PAGE: Page = Page {
     size_mm: (160.0, 120.0),
     font_pt: 9.0,
     style: geardyn_figure::Style::Colour,
@@ -313,22 +309,9 @@ fn identity(base: &Scenario, spec: &MapSpec, table: &Table) -> u64 {
     )
 }
 
-/// Writes a picture of `grid` (`colours`, `legend`) as a PNG titled `title`, with the
-/// scenario in its text.
-pub(super) fn write_png(
-    path: &Path,
-    base: &Scenario,
-    grid: &Grid,
-    (colours, legend): (Vec<Option<maps::Rgb>>, maps::Legend),
-    title: String,
-) -> Result<(), Failure> {
-    let bytes = maps::png(
-        grid,
-        &colours,
-        &legend,
-        &[("Title", title), ("Scenario", base.to_toml())],
-    )
-    .map_err(anyhow::Error::from)?;
+/// Writes a map's or a basin picture's `--png`: `figure` at [`MAP_DPI`], whole or not at all.
+pub(super) fn write_png(path: &Path, figure: &geardyn_figure::Figure) -> Result<(), Failure> {
+    let bytes = geardyn_figure::png(figure, MAP_DPI).map_err(anyhow::Error::from)?;
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }

@@ -22,10 +22,12 @@ pub struct Request {
     /// What to draw.
     #[arg(value_parser = out::choice::<Kind>())]
     pub kind: Kind,
-    /// The data: a `geardyn run --out` directory (history, phase, poincare, spectrum), or a
-    /// `geardyn map` CSV with its JSON beside it (map).
-    #[arg(long)]
-    pub from: PathBuf,
+    /// The data: a `geardyn run --out` directory (history, phase, poincare, spectrum); a
+    /// `geardyn sweep` CSV (bifurcation, response); a `geardyn continue` CSV (response: give
+    /// --from twice to draw the branches over a sweep); a `geardyn map` or `geardyn basins`
+    /// CSV (map, basins). A study's JSON beside its CSV gives the scenario.
+    #[arg(long, required = true)]
+    pub from: Vec<PathBuf>,
     /// The figure, by its extension: .svg, .pdf or .png.
     #[arg(long)]
     pub out: PathBuf,
@@ -48,6 +50,9 @@ pub struct Request {
     /// The observable (default: the scenario's).
     #[arg(long)]
     pub observable: Option<String>,
+    /// The y of a phase portrait or a Poincaré map (default: the observable's rate).
+    #[arg(long)]
+    pub y_observable: Option<String>,
     /// A map's colours (default: the period; where no cell is periodic, λ if computed, else
     /// the DTE amplitude).
     #[arg(long, value_parser = out::choice::<Colouring>())]
@@ -137,6 +142,8 @@ pub fn run(request: &Request) -> Result<(), Failure> {
         x_range: range("x-range", request.x_range.as_deref())?,
         y_range: range("y-range", request.y_range.as_deref())?,
         observable: request.observable.clone(),
+        y_observable: request.y_observable.clone(),
+        log_y: None,
         colouring: request.color,
     };
     let figure = kinds::figure(&plot).map_err(Failure::input)?;

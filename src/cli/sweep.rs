@@ -1,15 +1,16 @@
-//! `geardyn sweep`: one parameter over a range, Poincaré points and frequency response.
+//! `geardyn sweep`: one parameter over a range, Poincaré points and frequency response, as
+//! CSV with a JSON summary beside it (the key, the values, the scenario).
 
 use std::path::Path;
 
-use geardyn::export;
+use geardyn::export::{self, SweepSummary};
 use geardyn::request::SweepRequest;
 use geardyn::scenario::Scenario;
 use geardyn::sweep::{self, SweepSpec};
 
 use geardyn::shard::{self, Merged, Part};
 
-use super::{Failure, Progress, out};
+use super::{Failure, Progress, map, out};
 
 /// What the command line asks a sweep for.
 #[derive(Debug, Clone, clap::Args)]
@@ -53,7 +54,11 @@ pub fn sweep(scenario: &Scenario, request: &Request, path: &Path) -> Result<(), 
         out::create_dir(parent)?;
     }
     match request.shard {
-        None => out::write(path, &csv)?,
+        None => write_csv_and_json(
+            path,
+            &csv,
+            &SweepSummary::of(&scenario, key.name(), values.len()),
+        )?,
         Some(part) => {
             let header = shard::Header::new(
                 "sweep",
@@ -139,6 +144,11 @@ fn identity(scenario: &Scenario, spec: &SweepSpec) -> u64 {
     )
 }
 
+/// Writes `path` (the CSV `csv`) and `path.json` (`summary`), each whole or not at all.
+fn write_csv_and_json(path: &Path, csv: &[u8], summary: &SweepSummary) -> Result<(), Failure> {
+    map::write_csv_and_json(path, |out| out.write_all(csv), summary)
+}
+
 /// Writes the whole sweep of the shards `merged` to `path`, as the sweep without shards
 /// writes it: the columns, then every value's rows in sweep order.
 ///
@@ -150,10 +160,15 @@ pub(super) fn merge(merged: &Merged, path: &Path) -> Result<String, Failure> {
         csv.extend_from_slice(row.as_bytes());
         csv.push(b'\n');
     }
+    let key = merged.header.columns.split(',').next().unwrap_or_default();
+    let scenario = merged
+        .scenario()
+        .map_err(|e| Failure::Input(format!("merge: {e}")))?;
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         out::create_dir(parent)?;
     }
-    out::write(path, &csv)?;
+    let summary = SweepSummary::of(&scenario, key, merged.header.units);
+    write_csv_and_json(path, &csv, &summary)?;
     Ok(format!(
         "{} values in {} rows; written to {}",
         merged.header.units,

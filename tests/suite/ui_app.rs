@@ -172,6 +172,26 @@ impl Window {
         })
     }
 
+    /// The window with `settings`, on the software renderer (for its pictures).
+    fn rendered(settings: &Settings) -> Self {
+        let bell = Arc::new(Doorbell::default());
+        let ringer = bell.clone();
+        let options = AppOptions {
+            dialog: Box::new(FixedDialog::default()),
+            settings_json: Some(serde_json::to_string(settings).expect("settings")),
+            settings_file: None,
+            wake: Some(Arc::new(move || ringer.ring())),
+            ..AppOptions::default()
+        };
+        let builder = Harness::<Hosted>::builder()
+            .with_render_cursor(false)
+            .renderer(SoftwareRenderer::default());
+        Self {
+            h: hosted_with(builder, options),
+            bell,
+        }
+    }
+
     /// Steps frames until `done` holds, waiting for the worker's next event in between.
     fn pump(&mut self, what: &str, done: impl Fn(&App) -> bool) {
         self.pump_window(what, |h| done(h.state().app()));
@@ -1242,7 +1262,7 @@ fn presentation_mode_keeps_every_text_legible() {
 
 /// Where a panel header's title and buttons overlap each other (none should).
 fn header_overlaps(h: &Harness<'static, Hosted>) -> Vec<String> {
-    let buttons: Vec<(String, egui::Rect)> = ["Maximize", "PNG", "CSV", "…"]
+    let buttons: Vec<(String, egui::Rect)> = ["Maximize", "PNG", "CSV", "Figure", "…"]
         .into_iter()
         .flat_map(|label| {
             h.query_all_by_label(label)
@@ -1333,22 +1353,7 @@ fn both_overlaid_clouds_are_visible_in_the_poincare_map() {
         overlay: true,
         ..Settings::default()
     };
-    let bell = Arc::new(Doorbell::default());
-    let ringer = bell.clone();
-    let options = AppOptions {
-        dialog: Box::new(FixedDialog::default()),
-        settings_json: Some(serde_json::to_string(&settings).expect("settings")),
-        settings_file: None,
-        wake: Some(Arc::new(move || ringer.ring())),
-        ..AppOptions::default()
-    };
-    let builder = Harness::<Hosted>::builder()
-        .with_render_cursor(false)
-        .renderer(SoftwareRenderer::default());
-    let mut w = Window {
-        h: hosted_with(builder, options),
-        bell,
-    };
+    let mut w = Window::rendered(&settings);
     w.pump("both clouds", |app| {
         app.runs().len() == 2 && app.runs().iter().all(|r| r.strobes.len() >= 400)
     });
@@ -1661,5 +1666,176 @@ fn every_equation_of_the_teaching_panel_fits_the_panel() {
                 );
             }
         }
+    }
+}
+
+/// A panel's figure is what the panel shows: its plot's range in view, and only the series
+/// its legend shows; the Figure menu writes it as SVG or PDF at the size it says (issue 21,
+/// section 2).
+#[test]
+fn a_panels_figure_keeps_its_range_and_leaves_out_hidden_series() {
+    use geardyn_gui::PanelId;
+    use geardyn_gui::panels::FigureSize;
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("figure.svg");
+    let settings = Settings {
+        scenario_toml: quick("paper-fig4", &[]).to_toml(),
+        overlay: true,
+        ..Settings::default()
+    };
+    let mut w = Window::new(AppOptions {
+        dialog: Box::new(FixedDialog {
+            save: Some(path.clone()),
+            ..FixedDialog::default()
+        }),
+        settings_json: Some(serde_json::to_string(&settings).expect("settings")),
+        settings_file: None,
+        ..AppOptions::default()
+    });
+    w.pump("both runs", |app| {
+        app.runs().len() == 2 && app.runs().iter().all(|r| r.strobes.len() >= 16)
+    });
+    w.h.get_by_role_and_label(Role::Button, "Pause").click();
+    w.pump("the worker's pause", App::worker_paused);
+    let labels: Vec<String> = w
+        .app()
+        .runs()
+        .iter()
+        .map(|r| r.info.label.clone())
+        .collect();
+    // Both runs' clouds, each its legend entry; the plot's own range.
+    let ctx = w.h.ctx.clone();
+    let figure = w
+        .app()
+        .panel_figure(&ctx, PanelId::Poincare, FigureSize::Column)
+        .expect("a figure");
+    let names: Vec<&str> = figure.legend().iter().map(|(n, ..)| *n).collect();
+    assert_eq!(names, labels.iter().map(String::as_str).collect::<Vec<_>>());
+    let id = geardyn_gui::plot::PhaseAxes::plot_id("poincare");
+    let memory = egui_plot::PlotMemory::load(&ctx, id).expect("the plot was drawn");
+    let bounds = *memory.bounds();
+    assert_eq!(figure.x.range, (bounds.min()[0], bounds.max()[0]));
+    assert_eq!(figure.y.range, (bounds.min()[1], bounds.max()[1]));
+    // Zoomed in, with the second run clicked off in the legend.
+    let mut memory = memory;
+    let (x0, x1) = (bounds.min()[0], bounds.max()[0]);
+    let zoomed = egui_plot::PlotBounds::from_min_max(
+        [x0 + 0.25 * (x1 - x0), bounds.min()[1]],
+        [x1 - 0.25 * (x1 - x0), bounds.max()[1]],
+    );
+    memory.set_bounds(zoomed);
+    memory
+        .hidden_items
+        .insert(egui_plot::ItemId::new(labels[1].as_str()));
+    memory.store(&ctx, id);
+    let figure = w
+        .app()
+        .panel_figure(&ctx, PanelId::Poincare, FigureSize::Wide)
+        .expect("a figure");
+    assert_eq!(figure.x.range, (zoomed.min()[0], zoomed.max()[0]));
+    assert_eq!(figure.page.size_mm, (170.0, 100.0));
+    let names: Vec<&str> = figure.legend().iter().map(|(n, ..)| *n).collect();
+    assert_eq!(names, [labels[0].as_str()], "the hidden run is left out");
+    // From the menu: the file, whole, at its size, with the scenario in it.
+    w.h.get_all_by_label("Figure")
+        .next()
+        .expect("a Figure menu")
+        .click();
+    w.h.run_steps(2);
+    w.h.get_by_label("SVG, one column, 85 × 60 mm").click();
+    w.h.run_steps(2);
+    let svg = std::fs::read_to_string(&path).expect("the figure was written");
+    assert!(
+        svg.starts_with("<svg") && svg.contains(r#"width="85.00mm""#),
+        "{}",
+        &svg[..200]
+    );
+    assert!(svg.contains("<geardyn:scenario>"));
+    assert!(svg.contains("Time history"), "the first panel's figure");
+    let message = w.app().messages().last().expect("a message");
+    assert!(
+        !message.error && message.text.contains("figure.svg"),
+        "{}",
+        message.text
+    );
+}
+
+/// Where the data lies in a plot area, from pixels: the centroid of the run's blue, as a
+/// fraction of the area's width and height from its top left; and how many pixels.
+fn blue_centroid(
+    rgba: &[u8],
+    width: usize,
+    [left, top, right, bottom]: [f64; 4],
+) -> ([f64; 2], usize) {
+    let (mut sum, mut n) = ([0.0, 0.0], 0);
+    for y in top.ceil() as usize..bottom.floor() as usize {
+        for x in left.ceil() as usize..right.floor() as usize {
+            let p = &rgba[(y * width + x) * 4..][..3];
+            if i32::from(p[2]) > i32::from(p[0]) + 60 {
+                sum[0] += x as f64;
+                sum[1] += y as f64;
+                n += 1;
+            }
+        }
+    }
+    let n_f = n.max(1) as f64;
+    (
+        [
+            (sum[0] / n_f - left) / (right - left),
+            (sum[1] / n_f - top) / (bottom - top),
+        ],
+        n,
+    )
+}
+
+/// The Poincaré panel's figure shows its cloud where the window shows it: the centroid of
+/// the blue in the plot area of the window's picture and of the figure's PNG agree to 2 % of
+/// the area (issue 21: the figure's plot area matches the window's).
+#[test]
+fn a_figures_plot_area_shows_the_data_where_the_window_does() {
+    use geardyn_gui::PanelId;
+    use geardyn_gui::panels::FigureSize;
+    let settings = Settings {
+        scenario_toml: quick("paper-fig4", &["record_periods=600"]).to_toml(),
+        ..Settings::default()
+    };
+    let mut w = Window::rendered(&settings);
+    w.pump("a cloud", |app| {
+        app.runs().first().is_some_and(|r| r.strobes.len() >= 500)
+    });
+    w.h.get_by_role_and_label(Role::Button, "Pause").click();
+    w.pump("the worker's pause", App::worker_paused);
+    w.h.run_steps(3);
+    let image = w.h.render().expect("a software rendering");
+    let ppp = f64::from(w.h.ctx.pixels_per_point());
+    let ctx = w.h.ctx.clone();
+    let memory =
+        egui_plot::PlotMemory::load(&ctx, geardyn_gui::plot::PhaseAxes::plot_id("poincare"))
+            .expect("drawn");
+    let frame = *memory.transform().frame();
+    let area = [frame.min.x, frame.min.y, frame.max.x, frame.max.y].map(|v| f64::from(v) * ppp);
+    let (window, seen) = blue_centroid(image.as_raw(), image.width() as usize, area);
+    assert!(seen > 200, "{seen} blue pixels in the window's plot");
+
+    let figure = w
+        .app()
+        .panel_figure(&ctx, PanelId::Poincare, FigureSize::Wide)
+        .expect("a figure");
+    let dpi = 150.0;
+    let png = geardyn_figure::png(&figure, dpi).expect("png");
+    let mut reader = png::Decoder::new(std::io::Cursor::new(png))
+        .read_info()
+        .expect("png");
+    let width = reader.info().width as usize;
+    let mut rgba = vec![0; reader.output_buffer_size().expect("size")];
+    reader.next_frame(&mut rgba).expect("pixels");
+    let area = geardyn_figure::svg::plot_area_mm(&figure).map(|mm| mm / 25.4 * dpi);
+    let (drawn, seen) = blue_centroid(&rgba, width, area);
+    assert!(seen > 200, "{seen} blue pixels in the figure's plot");
+    for axis in 0..2 {
+        assert!(
+            (window[axis] - drawn[axis]).abs() < 0.02,
+            "the window's cloud at {window:?}, the figure's at {drawn:?}"
+        );
     }
 }

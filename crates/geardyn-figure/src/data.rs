@@ -28,8 +28,9 @@ impl DataError {
 /// Largest data file a figure reads (a 524 288-sample history of 16 columns is about 90 MB).
 const MAX_BYTES: u64 = 1 << 30;
 
-/// A numeric CSV table: its columns' names and units, and its rows (a field that is not a
-/// number reads as NaN).
+/// A CSV table as geardyn writes it: its columns' names and units, their numbers (a field
+/// that is not a number reads as NaN) and, for columns of words (a sweep's `direction`, a
+/// branch's `stable` and `bifurcation`), their words.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// The file it came from.
@@ -38,6 +39,8 @@ pub struct Table {
     pub columns: Vec<(String, String)>,
     /// Values, column by column.
     pub values: Vec<Vec<f64>>,
+    /// The fields of each column with a field that is not a number (empty for the others).
+    words: Vec<Vec<String>>,
 }
 
 impl Table {
@@ -48,27 +51,50 @@ impl Table {
     pub fn read(path: &Path) -> Result<Self, DataError> {
         let text = geardyn::files::read_text(path, MAX_BYTES)
             .map_err(|e| DataError::new(path, e.to_string()))?;
-        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-        let header = lines
-            .next()
-            .ok_or_else(|| DataError::new(path, "empty: no header and no rows"))?;
-        let columns: Vec<(String, String)> = header.split(',').map(split_header).collect();
+        Self::parse(path, &text)
+    }
+
+    /// The table of CSV `text` (what the window would export), named `path` in messages.
+    ///
+    /// # Errors
+    /// No header, no rows, a row of another length.
+    pub fn parse(path: &Path, text: &str) -> Result<Self, DataError> {
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
+        let bad = |e: csv::Error| DataError::new(path, format!("not CSV: {e}"));
+        let header = reader.headers().map_err(bad)?;
+        if header.iter().all(str::is_empty) {
+            return Err(DataError::new(path, "empty: no header and no rows"));
+        }
+        let columns: Vec<(String, String)> = header.iter().map(split_header).collect();
         let mut values = vec![Vec::new(); columns.len()];
-        for (k, line) in lines.enumerate() {
-            let fields: Vec<&str> = line.split(',').collect();
-            if fields.len() != columns.len() {
-                return Err(DataError::new(
+        let mut words: Vec<Vec<String>> = vec![Vec::new(); columns.len()];
+        let mut wordy = vec![false; columns.len()];
+        for (k, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| match e.kind() {
+                csv::ErrorKind::UnequalLengths { len, .. } => DataError::new(
                     path,
                     format!(
-                        "row {} has {} fields where the header has {}",
+                        "row {} has {len} fields where the header has {}",
                         k + 1,
-                        fields.len(),
                         columns.len()
                     ),
-                ));
-            }
-            for (column, field) in values.iter_mut().zip(fields) {
-                column.push(field.trim().parse().unwrap_or(f64::NAN));
+                ),
+                _ => bad(e),
+            })?;
+            for (c, field) in record.iter().enumerate() {
+                let number = field.parse::<f64>();
+                if number.is_err() && !wordy[c] {
+                    // Words after numbers (a basin's `1`, then `diverged`): the numbers so
+                    // far as they were written.
+                    wordy[c] = true;
+                    words[c] = values[c].iter().map(f64::to_string).collect();
+                }
+                values[c].push(number.unwrap_or(f64::NAN));
+                if wordy[c] {
+                    words[c].push(field.to_string());
+                }
             }
         }
         if values.first().is_none_or(Vec::is_empty) {
@@ -78,18 +104,21 @@ impl Table {
             path: path.to_path_buf(),
             columns,
             values,
+            words,
         })
     }
 
-    /// The column named `name` and its unit.
-    ///
-    /// # Errors
-    /// No such column (the columns there are named).
-    pub fn column(&self, name: &str) -> Result<(&[f64], &str), DataError> {
+    /// Whether the table has a column named `name`.
+    #[must_use]
+    pub fn has(&self, name: &str) -> bool {
+        self.columns.iter().any(|(n, _)| n == name)
+    }
+
+    /// The index of the column named `name`.
+    fn index(&self, name: &str) -> Result<usize, DataError> {
         self.columns
             .iter()
             .position(|(n, _)| n == name)
-            .map(|k| (self.values[k].as_slice(), self.columns[k].1.as_str()))
             .ok_or_else(|| {
                 let names: Vec<&str> = self.columns.iter().map(|(n, _)| n.as_str()).collect();
                 DataError::new(
@@ -97,6 +126,28 @@ impl Table {
                     format!("no column `{name}` (its columns: {})", names.join(", ")),
                 )
             })
+    }
+
+    /// The column named `name` and its unit.
+    ///
+    /// # Errors
+    /// No such column (the columns there are named).
+    pub fn column(&self, name: &str) -> Result<(&[f64], &str), DataError> {
+        let k = self.index(name)?;
+        Ok((self.values[k].as_slice(), self.columns[k].1.as_str()))
+    }
+
+    /// The fields of the column named `name` as words (`up`, `true`, `fold`, `1`).
+    ///
+    /// # Errors
+    /// No such column.
+    pub fn words(&self, name: &str) -> Result<std::borrow::Cow<'_, [String]>, DataError> {
+        let k = self.index(name)?;
+        Ok(if self.values[k].len() == self.words[k].len() {
+            std::borrow::Cow::Borrowed(&self.words[k])
+        } else {
+            self.values[k].iter().map(f64::to_string).collect()
+        })
     }
 
     /// The column whose name starts `prefix` (a spectrum's `y1g amplitude`).
@@ -135,4 +186,39 @@ pub fn scenario(path: &Path) -> Result<Scenario, DataError> {
         .map_err(|e| DataError::new(path, e.to_string()))?;
     Scenario::from_toml(&text, &path.display().to_string())
         .map_err(|e| DataError::new(path, e.to_string()))
+}
+
+/// A study's JSON summary beside its CSV (`FILE.json`).
+///
+/// # Errors
+/// No such file, or not JSON.
+pub fn summary(csv: &Path) -> Result<serde_json::Value, DataError> {
+    let json = csv.with_extension("json");
+    let text = geardyn::files::read_text(&json, 1 << 26).map_err(|e| {
+        DataError::new(
+            &json,
+            format!("{e} (a study's figure reads its CSV and the JSON beside it)"),
+        )
+    })?;
+    serde_json::from_str(&text).map_err(|e| DataError::new(&json, format!("not JSON: {e}")))
+}
+
+/// The scenario of a study's CSV: from the `scenario` of its JSON summary (`geardyn sweep`,
+/// `continue`, `map`, `basins` write one), or from `FILE.scenario.toml` beside it (the
+/// window's CSV exports).
+///
+/// # Errors
+/// Neither file, or no scenario in them.
+pub fn scenario_beside(csv: &Path) -> Result<Scenario, DataError> {
+    let sidecar = csv.with_extension("scenario.toml");
+    if sidecar.is_file() {
+        return scenario(&sidecar);
+    }
+    let json = csv.with_extension("json");
+    let summary = summary(csv)?;
+    let text = summary["scenario"]
+        .as_str()
+        .ok_or_else(|| DataError::new(&json, "no scenario: not a geardyn study's summary"))?;
+    Scenario::from_toml(text, &json.display().to_string())
+        .map_err(|e| DataError::new(&json, format!("its scenario: {e}")))
 }

@@ -72,6 +72,8 @@ pub enum Marker {
     Triangle,
     /// A hollow circle (special points on a branch).
     Ring,
+    /// A filled diamond (a fold).
+    Diamond,
 }
 
 /// What a layer draws.
@@ -176,20 +178,34 @@ pub struct Figure {
 }
 
 impl Figure {
-    /// Legend entries: each named series with its colour, line and marker.
+    /// Legend entries: each name of a series once, with the colour, line and marker of its
+    /// first series (several series may share a name: the stretches of a stable branch).
     #[must_use]
     pub fn legend(&self) -> Vec<(&str, Rgb, &Shape)> {
-        self.layers
+        let mut entries: Vec<(&str, Rgb, &Shape)> = Vec::new();
+        for layer in &self.layers {
+            if let Layer::Series {
+                name,
+                colour,
+                shape,
+                ..
+            } = layer
+                && !name.is_empty()
+                && entries.iter().all(|(n, ..)| n != name)
+            {
+                entries.push((name.as_str(), *colour, shape));
+            }
+        }
+        entries
+    }
+
+    /// The place of the series named `name` in the legend, which picks its grey, dash and
+    /// marker in the mono style (0 for an unnamed series).
+    #[must_use]
+    pub fn legend_place(&self, name: &str) -> usize {
+        self.legend()
             .iter()
-            .filter_map(|layer| match layer {
-                Layer::Series {
-                    name,
-                    colour,
-                    shape,
-                    ..
-                } if !name.is_empty() => Some((name.as_str(), *colour, shape)),
-                _ => None,
-            })
-            .collect()
+            .position(|(n, ..)| *n == name)
+            .unwrap_or(0)
     }
 }

@@ -199,7 +199,7 @@ pub fn svg(figure: &Figure) -> String {
     grid(&mut out, &transform, &x_ticks, &y_ticks);
     layers(&mut out, figure, &transform);
     frame_and_labels(&mut out, figure, &transform, &x_ticks, &y_ticks);
-    legend(&mut out, figure, plot);
+    legend(&mut out, figure, &transform);
     key(&mut out, figure, plot);
     header(&mut out, figure, plot);
     out.push_str("</svg>\n");
@@ -269,6 +269,19 @@ fn scale_label(value: f64) -> String {
         let decimals = (2 - magnitude).clamp(0, 6) as usize;
         format!("{value:.decimals$}")
     }
+}
+
+/// The plot's area on the page, mm from the top left: (left, top, right, bottom). The data
+/// is drawn in it, the axes' ranges at its edges.
+#[must_use]
+pub fn plot_area_mm(figure: &Figure) -> [f64; 4] {
+    let page = figure.page;
+    let plot = layout(
+        figure,
+        page.size_mm.0 * PT_PER_MM,
+        page.size_mm.1 * PT_PER_MM,
+    );
+    [plot.left, plot.top, plot.right, plot.bottom].map(|v| v / PT_PER_MM)
 }
 
 /// Where the plot goes: the page less the title, the axes' labels and the key, the y tick
@@ -364,18 +377,17 @@ fn layers(out: &mut String, figure: &Figure, t: &Transform) {
     );
     out.push_str(r#"<g clip-path="url(#plot)">"#);
     out.push('\n');
-    let mut series = 0;
     for layer in &figure.layers {
         match layer {
             Layer::Image(image) => embed_image(out, t, image),
             Layer::Series {
+                name,
                 colour,
                 points,
                 shape,
-                ..
             } => {
-                let (colour, shape) = look(figure.page.style, series, *colour, shape);
-                series += 1;
+                let place = figure.legend_place(name);
+                let (colour, shape) = look(figure.page.style, place, *colour, shape);
                 match &shape {
                     Shape::Line(dash) => line(out, (figure, t), points, colour, *dash),
                     Shape::Band { upper } => band(out, t, points, upper, colour),
@@ -509,6 +521,10 @@ fn marker_shape(marker: Marker, size: f64, colour: Rgb) -> String {
             -r,
             r * 0.7
         ),
+        Marker::Diamond => format!(
+            r#"<path d="M0 {:.2} L{r:.2} 0 L0 {r:.2} L{:.2} 0 Z" fill="{c}"/>"#,
+            -r, -r
+        ),
     }
 }
 
@@ -632,8 +648,36 @@ fn frame_and_labels(
     );
 }
 
-/// The series' legend in the plot's top right corner, on a white box.
-fn legend(out: &mut String, figure: &Figure, plot: Rect) {
+/// The corner of the plot for a legend box `w` × `h` pt: the one over the fewest of the
+/// series' points (top right where they tie), `gap` in from the frame; its left and top.
+fn legend_corner(figure: &Figure, t: &Transform, (w, h): (f64, f64), gap: f64) -> (f64, f64) {
+    let plot = t.plot;
+    let corners = [
+        (plot.right - gap - w, plot.top + gap),
+        (plot.left + gap, plot.top + gap),
+        (plot.right - gap - w, plot.bottom - gap - h),
+        (plot.left + gap, plot.bottom - gap - h),
+    ];
+    let covered = |&(left, top): &(f64, f64)| {
+        figure
+            .layers
+            .iter()
+            .filter_map(|layer| match layer {
+                Layer::Series { points, .. } => Some(points),
+                Layer::Image(_) => None,
+            })
+            .flatten()
+            .filter_map(|&p| t.point(p))
+            .filter(|&(x, y)| (left..=left + w).contains(&x) && (top..=top + h).contains(&y))
+            .count()
+    };
+    let counts: Vec<usize> = corners.iter().map(covered).collect();
+    let best = (0..corners.len()).min_by_key(|&k| counts[k]).unwrap_or(0);
+    corners[best]
+}
+
+/// The series' legend on a white box, in the plot's corner that hides the least data.
+fn legend(out: &mut String, figure: &Figure, t: &Transform) {
     let entries = figure.legend();
     if entries.is_empty() {
         return;
@@ -648,7 +692,7 @@ fn legend(out: &mut String, figure: &Figure, plot: Rect) {
         0.4 * f + sample + 0.4 * f + names + 0.4 * f,
         entries.len() as f64 * 1.2 * f + 0.3 * f,
     );
-    let (left, top) = (plot.right - 0.4 * f - w, plot.top + 0.4 * f);
+    let (left, top) = legend_corner(figure, t, (w, h), 0.4 * f);
     let _ = writeln!(
         out,
         r#"<rect x="{left:.2}" y="{top:.2}" width="{w:.2}" height="{h:.2}" fill="white" fill-opacity="0.9" stroke="{}" stroke-width="0.4"/>"#,

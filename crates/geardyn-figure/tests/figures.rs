@@ -95,15 +95,7 @@ fn map_files(dir: &Path, lyapunov: u32) -> PathBuf {
 }
 
 fn plot(kind: Kind, from: &Path) -> Plot {
-    Plot {
-        kind,
-        from: from.to_path_buf(),
-        page: Page::default(),
-        x_range: None,
-        y_range: None,
-        observable: None,
-        colouring: None,
-    }
+    Plot::new(kind, vec![from.to_path_buf()], Page::default())
 }
 
 /// Every text of the SVG as usvg read it.
@@ -434,4 +426,95 @@ fn a_scenario_is_in_every_file_it_makes() {
         keys.contains(&"Scenario") && keys.contains(&"Software"),
         "{keys:?}"
     );
+}
+
+/// The jump-phenomenon preset's sweep (30 values each way) and continuation, as the tables
+/// `geardyn sweep` and `geardyn continue` write.
+fn study_tables() -> (
+    Scenario,
+    geardyn_figure::data::Table,
+    geardyn_figure::data::Table,
+) {
+    use geardyn::request::{ContinuationRequest, SweepRequest};
+    use geardyn_figure::data::Table as Csv;
+    let scenario = preset("jump-phenomenon").expect("preset");
+    let request: SweepRequest =
+        serde_json::from_value(serde_json::json!({"steps": 30, "direction": "both"}))
+            .expect("a sweep request");
+    let (swept, spec) = request.prepare(&scenario, false).expect("prepared");
+    let points = geardyn::sweep::sweep(&swept, &spec, &Quiet).expect("swept");
+    let sweep = export::sweep_of(&swept, spec.key, &points).csv();
+    let request: ContinuationRequest =
+        serde_json::from_value(serde_json::json!({})).expect("a continuation request");
+    let (base, spec, branches) = request.run(&scenario, &Quiet).expect("continued");
+    let branches = export::branches_of(&base, spec.key, &branches).csv();
+    let csv = |name: &str, bytes: Vec<u8>| {
+        Csv::parse(Path::new(name), &String::from_utf8(bytes).expect("utf-8")).expect("a table")
+    };
+    (
+        scenario,
+        csv("sweep.csv", sweep),
+        csv("continue.csv", branches),
+    )
+}
+
+#[test]
+fn a_bifurcation_diagram_and_a_response_make_an_svg_pdf_and_png() {
+    let (scenario, sweep, branches) = study_tables();
+    let page = Page::default();
+    let bifurcation = kinds::study_figure(
+        &Plot::new(Kind::Bifurcation, Vec::new(), page),
+        &scenario,
+        vec![sweep.clone()],
+    )
+    .expect("a bifurcation diagram");
+    assert_eq!(bifurcation.x.label, "speed");
+    check_outputs(&bifurcation);
+    let response = kinds::study_figure(
+        &Plot::new(Kind::Response, Vec::new(), page),
+        &scenario,
+        vec![sweep, branches],
+    )
+    .expect("a response");
+    let texts = check_outputs(&response);
+    for (name, ..) in response.legend() {
+        assert!(texts.iter().any(|t| t == name), "no legend entry {name}");
+    }
+    // In mono the unstable branches stay dashed, the stable ones solid.
+    let mono = Figure {
+        page: Page {
+            style: Style::Mono,
+            ..page
+        },
+        ..response
+    };
+    let svg_text = svg(&mono);
+    assert!(svg_text.contains("stroke-dasharray=\"4 2\""));
+    check_outputs(&mono);
+}
+
+#[test]
+fn a_basin_picture_makes_an_svg_pdf_and_png_with_its_attractors() {
+    use geardyn::request::BasinsRequest;
+    let scenario = preset("coexisting-attractors").expect("preset");
+    let request: BasinsRequest =
+        serde_json::from_value(serde_json::json!({"plane": {"x_steps": 24, "y_steps": 24}}))
+            .expect("a basins request");
+    let (base, spec) = request.prepare(&scenario).expect("prepared");
+    let basins = maps::basins(&base, &spec, &Quiet, &mut |_, _| {}).expect("basins");
+    let picture = kinds::BasinPicture {
+        scenario: &base,
+        grid: &spec.grid,
+        labels: &basins.labels,
+        attractors: &basins.attractors,
+    };
+    let figure = kinds::basin_picture(&picture, Page::default(), "test");
+    let texts = check_outputs(&figure);
+    let geardyn_figure::Key::Categories(entries) = &figure.key else {
+        panic!("the attractors are named")
+    };
+    assert_eq!(entries.len(), basins.attractors.len());
+    for (name, _) in entries {
+        assert!(texts.contains(name), "{name}");
+    }
 }

@@ -71,6 +71,15 @@ pub enum Command {
     ContinueNow,
     /// Export what a panel shows as CSV.
     ExportCsv(PanelId),
+    /// Export what a panel shows as a figure for a report.
+    ExportFigure {
+        /// Which panel.
+        panel: PanelId,
+        /// SVG or PDF.
+        format: crate::panels::FigureFormat,
+        /// Its size on the page.
+        size: crate::panels::FigureSize,
+    },
     /// Save a PNG of the window.
     ScreenshotWindow,
     /// Save a PNG of one panel.

@@ -27,6 +27,16 @@ impl FileFilter {
         name: "PNG image",
         extensions: &["png"],
     };
+    /// SVG figures.
+    pub const SVG: Self = Self {
+        name: "SVG figure",
+        extensions: &["svg"],
+    };
+    /// PDF figures.
+    pub const PDF: Self = Self {
+        name: "PDF figure",
+        extensions: &["pdf"],
+    };
     /// Scenario (preset) files.
     pub const TOML: Self = Self {
         name: "geardyn scenario",

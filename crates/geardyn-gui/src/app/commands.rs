@@ -82,6 +82,11 @@ impl App {
             Command::Reset => self.restart(StartFrom::Equilibrium),
             Command::ContinueNow => self.restart(StartFrom::Current),
             Command::ExportCsv(panel) => self.export_csv(panel),
+            Command::ExportFigure {
+                panel,
+                format,
+                size,
+            } => self.export_figure(ctx, panel, format, size),
             Command::ScreenshotWindow => self.ask_capture(None),
             Command::ScreenshotPanel(panel) => self.ask_capture(Some(panel)),
             Command::ComputeSweep(spec) => self.compute_sweep(spec),

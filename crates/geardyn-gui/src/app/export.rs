@@ -10,9 +10,10 @@ use geardyn::files;
 use geardyn::scenario::Scenario;
 
 use super::super::dialog::{Answer, FileFilter};
-use super::super::panels::PanelId;
+use super::super::panels::{FigureFormat, FigureSize, FigureView, PanelId};
 use super::App;
 use super::screenshot::Capture;
+use geardyn::schema::Choice;
 
 /// The folder files go to when the desktop has no file dialog: `geardyn` in the user's
 /// documents (`$XDG_DOCUMENTS_DIR`, or `~/Documents` if there is one), else geardyn's data
@@ -119,17 +120,8 @@ impl App {
 
     /// The scenario a CSV of run `suffix` (empty: the first run; else its label) came from.
     fn run_scenario(&self, suffix: &str) -> Scenario {
-        self.runs()
-            .iter()
-            .enumerate()
-            .find(|(k, r)| {
-                if suffix.is_empty() {
-                    *k == 0
-                } else {
-                    r.info.label.replace(' ', "-") == suffix
-                }
-            })
-            .map_or_else(|| self.scenario.clone(), |(_, r)| r.info.scenario.clone())
+        crate::panels::run_of_suffix(self.runs(), suffix)
+            .map_or_else(|| self.scenario.clone(), |r| r.info.scenario.clone())
     }
 
     /// The CSV files of what `panel` shows: (file-name suffix, bytes).
@@ -170,6 +162,52 @@ impl App {
                 self.note(format!("cannot write {}", sidecar.display()), true);
             }
             self.write(&target, &bytes, remark);
+        }
+    }
+
+    /// The figure of what `panel` shows now on `size`'s page (`None`: nothing to show yet).
+    #[must_use]
+    pub fn panel_figure(
+        &self,
+        ctx: &egui::Context,
+        panel: PanelId,
+        size: FigureSize,
+    ) -> Option<geardyn_figure::Figure> {
+        let snap = self.snapshot();
+        let panel = self.panels.get(panel)?;
+        let view = FigureView::of(ctx, panel.plot_id(), size.page());
+        panel.figure(&snap, &view)
+    }
+
+    /// Exports what `panel` shows as a figure where the dialog says, whole or not at all.
+    pub(super) fn export_figure(
+        &mut self,
+        ctx: &egui::Context,
+        panel: PanelId,
+        format: FigureFormat,
+        size: FigureSize,
+    ) {
+        let Some(figure) = self.panel_figure(ctx, panel, size) else {
+            self.note("nothing to export yet", true);
+            return;
+        };
+        let (filter, bytes) = match format {
+            FigureFormat::Svg => (
+                FileFilter::SVG,
+                Ok(geardyn_figure::svg(&figure).into_bytes()),
+            ),
+            FigureFormat::Pdf => (FileFilter::PDF, geardyn_figure::pdf(&figure)),
+        };
+        let bytes = match bytes {
+            Ok(bytes) => bytes,
+            Err(e) => {
+                self.note(format!("the figure cannot be made: {e}"), true);
+                return;
+            }
+        };
+        let name = format!("{}.{}", panel.stem(), format.word());
+        if let Some(Target { path, remark }) = self.save_target("Export figure", &name, filter) {
+            self.write(&path, &bytes, remark);
         }
     }
 

@@ -22,7 +22,10 @@ use geardyn::schema::{Choice, Value};
 use geardyn::sweep::{Direction, Start, SweepSpec};
 
 use super::response::Response;
-use super::{CsvFile, Panel, PanelId};
+use super::{CsvFile, FigureView, Panel, PanelId};
+use geardyn_figure::data::Table;
+use geardyn_figure::kinds::{Kind, Plot, study_figure};
+use std::path::Path;
 
 geardyn::choice! {
     /// What the bifurcation panel shows.
@@ -138,37 +141,60 @@ impl Panel for Bifurcation {
 
     /// The view shown: the sweep, or the continued branches (`geardyn continue`'s CSV).
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile> {
-        let Some(first) = snap.runs.first() else {
-            return Vec::new();
+        let file = if self.settings.view == View::Diagram {
+            sweep_csv(snap)
+        } else {
+            branch_csv(snap).or_else(|| sweep_csv(snap))
         };
-        let info = &first.info;
-        let scales = info.scales();
-        let branches = &snap.continuation.branches;
-        if self.settings.view != View::Diagram
-            && let Some(key) = snap.continuation.state.key.filter(|_| !branches.is_empty())
-        {
-            let columns = info.columns(snap.units);
-            return vec![(
-                String::new(),
-                export::branch_csv(key.name(), &columns, branches),
-            )];
+        file.map(|bytes| vec![(String::new(), bytes)])
+            .unwrap_or_default()
+    }
+
+    fn plot_id(&self) -> egui::Id {
+        if self.settings.view == View::Diagram {
+            plot_id()
+        } else {
+            super::response::plot_id()
         }
-        let sweep = snap.sweep;
-        let (Some(key), Some(observable)) = (
-            sweep.state.key.filter(|_| !sweep.points.is_empty()),
-            sweep.observable,
-        ) else {
-            return Vec::new();
+    }
+
+    /// The diagram, or the response: the sweep's DTE with the branches over it.
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure> {
+        let (kind, files, what) = match self.settings.view {
+            View::Diagram => (
+                Kind::Bifurcation,
+                vec![sweep_csv(snap)],
+                "bifurcation diagram",
+            ),
+            measure => (
+                Kind::Response,
+                vec![sweep_csv(snap), branch_csv(snap)],
+                if measure == View::ResponsePeakToPeak {
+                    "frequency response"
+                } else {
+                    "frequency response (RMS)"
+                },
+            ),
         };
-        let Some(index) = info.observable_index(observable) else {
-            return Vec::new();
+        let tables: Vec<Table> = files
+            .into_iter()
+            .flatten()
+            .filter_map(|bytes| {
+                Table::parse(Path::new("window.csv"), &String::from_utf8(bytes).ok()?).ok()
+            })
+            .collect();
+        let plot = Plot {
+            observable: (kind == Kind::Response).then(|| {
+                if self.settings.view == View::ResponsePeakToPeak {
+                    "dte_peak_to_peak".into()
+                } else {
+                    "dte_rms".into()
+                }
+            }),
+            ..view.plot(kind)
         };
-        let unit = value_unit(&scales, info.observables[index].quantity, snap.units);
-        let length = scales.unit(Dimension::Length, snap.units);
-        vec![(
-            String::new(),
-            export::sweep_csv(key.name(), observable.word(), &sweep.points, unit, length),
-        )]
+        let figure = study_figure(&plot, snap.scenario, tables).ok()?;
+        Some(view.shown(figure, what))
     }
 
     fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command {
@@ -281,6 +307,41 @@ fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> C
         ));
     }
     command
+}
+
+/// The continued branches as `geardyn continue` writes them (`None`: none yet).
+fn branch_csv(snap: &Snapshot<'_>) -> Option<Vec<u8>> {
+    let info = &snap.runs.first()?.info;
+    let branches = &snap.continuation.branches;
+    let key = snap
+        .continuation
+        .state
+        .key
+        .filter(|_| !branches.is_empty())?;
+    Some(export::branch_csv(
+        key.name(),
+        &info.columns(snap.units),
+        branches,
+    ))
+}
+
+/// The sweep as `geardyn sweep` writes it (`None`: none yet).
+fn sweep_csv(snap: &Snapshot<'_>) -> Option<Vec<u8>> {
+    let info = &snap.runs.first()?.info;
+    let scales = info.scales();
+    let sweep = snap.sweep;
+    let key = sweep.state.key.filter(|_| !sweep.points.is_empty())?;
+    let observable = sweep.observable?;
+    let index = info.observable_index(observable)?;
+    let unit = value_unit(&scales, info.observables[index].quantity, snap.units);
+    let length = scales.unit(Dimension::Length, snap.units);
+    Some(export::sweep_csv(
+        key.name(),
+        observable.word(),
+        &sweep.points,
+        unit,
+        length,
+    ))
 }
 
 /// The legend entry of the live run's speed line.

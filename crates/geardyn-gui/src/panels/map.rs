@@ -22,7 +22,8 @@ use geardyn::schema::{Shape, Value, short_number};
 use geardyn::sweep::Start;
 
 use super::bifurcation::{study_button, study_status};
-use super::{CsvFile, Panel, PanelId};
+use super::{CsvFile, FigureView, Panel, PanelId};
+use geardyn_figure::kinds::{BasinPicture, RegimeMap, basin_picture, regime_map};
 
 geardyn::choice! {
     /// What the map panel computes.
@@ -343,6 +344,44 @@ impl MapPanel {
 impl Panel for MapPanel {
     fn id(&self) -> PanelId {
         PanelId::Map
+    }
+
+    fn plot_id(&self) -> egui::Id {
+        plot_id()
+    }
+
+    /// The map in the panel's colouring, or the basins, over the panel's range.
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure> {
+        let map = snap.map;
+        let (study, scenario) = (map.study.as_ref()?, map.scenario.as_ref()?);
+        let description = "the window's map panel";
+        let mut figure = match study {
+            MapStudy::Regime(spec) => {
+                let data = RegimeMap {
+                    scenario,
+                    grid: &spec.grid,
+                    cells: &map.cells,
+                    colouring: Some(self.settings.colouring),
+                };
+                regime_map(&data, view.page, description)
+            }
+            MapStudy::Basins(spec) => {
+                let data = BasinPicture {
+                    scenario,
+                    grid: &spec.grid,
+                    labels: &map.labels,
+                    attractors: &map.attractors,
+                };
+                basin_picture(&data, view.page, description)
+            }
+        };
+        if let Some(x) = view.x {
+            figure.x.range = x;
+        }
+        if let Some(y) = view.y {
+            figure.y.range = y;
+        }
+        Some(view.shown(figure, "map"))
     }
 
     /// The cells done so far: `geardyn map`'s or `geardyn basins`' CSV.

@@ -4,6 +4,7 @@
 //! matching on a panel id.
 
 pub mod bifurcation;
+pub mod figure;
 pub mod map;
 pub mod phase;
 pub mod poincare;
@@ -17,6 +18,8 @@ use serde::{Deserialize, Serialize};
 use crate::command::Command;
 pub use crate::command::PanelId;
 use crate::views::Snapshot;
+pub use figure::{FigureFormat, FigureSize, FigureView};
+use geardyn::schema::Choice;
 
 pub use bifurcation::Bifurcation;
 pub use map::MapPanel;
@@ -41,6 +44,11 @@ pub trait Panel {
     fn ui(&mut self, ui: &mut Ui, snap: &Snapshot<'_>) -> Command;
     /// What it shows as CSV, one file per run (empty: nothing to export yet).
     fn csv(&self, snap: &Snapshot<'_>) -> Vec<CsvFile>;
+    /// The id of its plot (whose range and hidden series a figure keeps).
+    fn plot_id(&self) -> egui::Id;
+    /// What it shows as a figure for a report, over `view`'s range and without its hidden
+    /// series (`None`: nothing to show yet).
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure>;
 }
 
 /// What the panels keep between launches.
@@ -236,7 +244,7 @@ fn header(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command 
         })
     };
     let padding = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
-    let buttons: f32 = ["Maximize", "PNG", "CSV"]
+    let buttons: f32 = ["Maximize", "PNG", "CSV", "Figure"]
         .iter()
         .map(|b| width(b, egui::TextStyle::Button) + padding)
         .sum();
@@ -259,7 +267,9 @@ fn header(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command 
                     command = header_buttons(ui, title, panel, maximized)
                 })
                 .response
-                .on_hover_text(format!("Maximize, PNG and CSV of the {title} panel"));
+                .on_hover_text(format!(
+                    "Maximize, PNG, CSV and figure of the {title} panel"
+                ));
             });
         }
     });
@@ -269,7 +279,8 @@ fn header(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command 
     command
 }
 
-/// The header's buttons, right to left: maximize/restore, PNG, CSV.
+/// The header's buttons, right to left: maximize/restore, PNG, CSV, and the figure menu
+/// (SVG or PDF, one column or two).
 fn header_buttons(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> Command {
     let mut command = Command::Nothing;
     let (word, hint, next) = if maximized {
@@ -294,6 +305,25 @@ fn header_buttons(ui: &mut Ui, title: &str, panel: PanelId, maximized: bool) -> 
     {
         command = Command::ExportCsv(panel);
     }
+    ui.menu_button("Figure", |ui| {
+        for &format in FigureFormat::VARIANTS {
+            for &size in FigureSize::VARIANTS {
+                let text = format!("{}, {}", format.label(), size.label());
+                if ui.button(text).clicked() {
+                    command = Command::ExportFigure {
+                        panel,
+                        format,
+                        size,
+                    };
+                    ui.close();
+                }
+            }
+        }
+    })
+    .response
+    .on_hover_text(format!(
+        "Save what the {title} panel shows (its range, its visible series) as a vector figure for a report"
+    ));
     command
 }
 
@@ -302,13 +332,27 @@ fn per_run_files(snap: &Snapshot<'_>, csv: impl Fn(usize) -> Option<Vec<u8>>) ->
     snap.runs
         .iter()
         .enumerate()
-        .filter_map(|(k, run)| {
-            let suffix = if k == 0 {
-                String::new()
-            } else {
-                run.info.label.replace(' ', "-")
-            };
-            csv(k).map(|bytes| (suffix, bytes))
-        })
+        .filter_map(|(k, run)| csv(k).map(|bytes| (file_suffix(k, run), bytes)))
         .collect()
+}
+
+/// The file-name suffix of run `k`'s CSV: none for the first, else its label.
+fn file_suffix(k: usize, run: &crate::worker::RunHistory) -> String {
+    if k == 0 {
+        String::new()
+    } else {
+        run.info.label.replace(' ', "-")
+    }
+}
+
+/// The run whose CSV has the file-name `suffix` ([`per_run_files`]).
+#[must_use]
+pub fn run_of_suffix<'a>(
+    runs: &'a [crate::worker::RunHistory],
+    suffix: &str,
+) -> Option<&'a crate::worker::RunHistory> {
+    runs.iter()
+        .enumerate()
+        .find(|(k, run)| file_suffix(*k, run) == suffix)
+        .map(|(_, run)| run)
 }

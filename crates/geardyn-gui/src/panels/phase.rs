@@ -12,7 +12,8 @@ use crate::worker::RunHistory;
 use geardyn::analysis::decimate::simplify_polyline;
 use geardyn::export::{self, Columns};
 
-use super::{CsvFile, Panel, PanelId, per_run_files};
+use super::{CsvFile, FigureView, Panel, PanelId, figure, per_run_files};
+use geardyn_figure::kinds::Kind;
 
 /// Most points of one phase-portrait line (older samples are strided).
 pub const MAX_PHASE_POINTS: usize = 20_000;
@@ -64,6 +65,14 @@ impl Phase {
 impl Panel for Phase {
     fn id(&self) -> PanelId {
         PanelId::Phase
+    }
+
+    fn plot_id(&self) -> egui::Id {
+        PhaseAxes::plot_id("phase")
+    }
+
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure> {
+        figure::phase_plane(Kind::Phase, self.csv(snap), snap, view, "phase portrait")
     }
 
     /// τ (or t) and the two phase-plane observables over the periods shown.

@@ -11,7 +11,8 @@ use crate::worker::{Ring, RunHistory};
 use geardyn::analysis::Strobe;
 use geardyn::export;
 
-use super::{CsvFile, Panel, PanelId, per_run_files};
+use super::{CsvFile, FigureView, Panel, PanelId, figure, per_run_files};
+use geardyn_figure::kinds::Kind;
 
 /// The Poincaré panel: every kept strobe sample (up to the history's strobe cap), painted as one
 /// image per run (see [`super::raster`]).
@@ -64,6 +65,14 @@ impl Cloud {
 impl Panel for Poincare {
     fn id(&self) -> PanelId {
         PanelId::Poincare
+    }
+
+    fn plot_id(&self) -> egui::Id {
+        PhaseAxes::plot_id("poincare")
+    }
+
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure> {
+        figure::phase_plane(Kind::Poincare, self.csv(snap), snap, view, "Poincaré map")
     }
 
     /// Every observable at each kept strobe (the engine's `poincare.csv` of each run).

@@ -11,7 +11,8 @@ use crate::views::Snapshot;
 use geardyn::analysis::{ROUND_OFF_FLOOR, Spectrum, Window};
 use geardyn::export;
 
-use super::{CsvFile, Panel, PanelId, per_run_files};
+use super::{CsvFile, FigureView, Panel, PanelId, figure, per_run_files};
+use geardyn_figure::kinds::{Kind, Plot};
 
 /// The legend entries of the mesh frequencies' lines.
 const MESH_1: &str = "Ω (mesh 1)";
@@ -60,6 +61,27 @@ impl SpectrumPanel {
 impl Panel for SpectrumPanel {
     fn id(&self) -> PanelId {
         PanelId::Spectrum
+    }
+
+    fn plot_id(&self) -> egui::Id {
+        plot_id()
+    }
+
+    /// The amplitude on a log axis where the panel shows log10 of it.
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure> {
+        let log = self.view.log_amplitude;
+        let plot = Plot {
+            log_y: Some(log),
+            y_range: view.y.map(|(a, b)| {
+                if log {
+                    (10_f64.powf(a), 10_f64.powf(b))
+                } else {
+                    (a, b)
+                }
+            }),
+            ..view.plot(Kind::Spectrum)
+        };
+        figure::run_panel(plot, self.csv(snap), snap, view, "spectrum")
     }
 
     /// The live spectrum of the observable (the engine's `spectrum.csv` of each run).
@@ -160,7 +182,7 @@ impl Panel for SpectrumPanel {
         let lines = &*lines;
         let coupled = first.info.coefficients.meshes.len() > 1;
         let rho = first.info.coefficients.rho;
-        let id = egui::Id::unique("spectrum");
+        let id = plot_id();
         let plot = crate::plot::labelled_plot("spectrum", frequency_label, y_label).id(id);
         // Its legend names the mesh lines (and the runs, if more than one), where it fits
         // (not in a narrow cell), in the corner where it covers the least of the spectrum.
@@ -214,4 +236,9 @@ fn describe(
         ""
     };
     format!("bin {bin} · {window}{floor}")
+}
+
+/// The plot's id (one per window): its memory holds where it was drawn.
+fn plot_id() -> egui::Id {
+    egui::Id::unique("spectrum")
 }

@@ -6,10 +6,11 @@ use serde::{Deserialize, Serialize};
 
 use geardyn::export;
 
-use super::{CsvFile, Panel, PanelId, per_run_files};
+use super::{CsvFile, FigureView, Panel, PanelId, figure, per_run_files};
 use crate::command::Command;
 use crate::plot::{Survey, Trace, axis_label, decimated_trace, time_axis, value_unit};
 use crate::views::Snapshot;
+use geardyn_figure::kinds::Kind;
 
 /// What the time-history panel shows (kept between launches).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -58,6 +59,24 @@ impl TimeHistory {
 impl Panel for TimeHistory {
     fn id(&self) -> PanelId {
         PanelId::TimeHistory
+    }
+
+    fn plot_id(&self) -> egui::Id {
+        plot_id()
+    }
+
+    /// The observable against time as the window's axis shows it (t in ms, or τ).
+    fn figure(&self, snap: &Snapshot<'_>, view: &FigureView) -> Option<geardyn_figure::Figure> {
+        let mut runs = figure::runs(self.csv(snap), snap);
+        if snap.units == geardyn::model::UnitSystem::Physical {
+            for run in &mut runs {
+                run.table.values[0].iter_mut().for_each(|t| *t *= 1e3);
+                run.table.columns[0] = ("t".into(), "ms".into());
+            }
+        }
+        let plot = view.plot(Kind::History);
+        let figure = geardyn_figure::kinds::run_figure(&plot, snap.scenario, &runs).ok()?;
+        Some(view.shown(figure, "time history"))
     }
 
     /// Every observable of every kept sample (the engine's `history.csv` of each run).
@@ -150,7 +169,7 @@ impl Panel for TimeHistory {
             .info
             .observable_index(key)
             .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).0);
-        let id = egui::Id::unique("time_history");
+        let id = plot_id();
         let entries = crate::plot::run_entries(snap.runs);
         let survey = Survey::of(ui, id, &entries, traces.iter().flat_map(Trace::points));
         let plot = crate::plot::labelled_plot("time_history", time_label, axis_label(key, unit))
@@ -168,4 +187,9 @@ impl Panel for TimeHistory {
         *last_range = Some((bounds.min()[0] / time_factor, bounds.max()[0] / time_factor));
         command
     }
+}
+
+/// The plot's id (one per window): its memory holds where it was drawn.
+fn plot_id() -> egui::Id {
+    egui::Id::unique("time_history")
 }

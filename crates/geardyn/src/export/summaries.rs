@@ -72,6 +72,33 @@ impl MapSummary {
     }
 }
 
+/// A sweep's `FILE.json`: the swept key, its values and the scenario, so that its figure
+/// (`geardyn plot bifurcation|response`) can be made from the files alone.
+#[derive(Debug, Serialize)]
+pub struct SweepSummary {
+    /// The swept key.
+    pub key: String,
+    /// Number of parameter values (each direction counted).
+    pub values: usize,
+    /// The geardyn version that made it.
+    pub version: &'static str,
+    /// The scenario (TOML).
+    pub scenario: String,
+}
+
+impl SweepSummary {
+    /// The summary of a sweep of `key` over `scenario` at `values` values.
+    #[must_use]
+    pub fn of(scenario: &Scenario, key: &str, values: usize) -> Self {
+        Self {
+            key: key.to_string(),
+            values,
+            version: env!("CARGO_PKG_VERSION"),
+            scenario: scenario.to_toml(),
+        }
+    }
+}
+
 /// A continuation's `FILE.json`: the scenario, and each branch's special points with their
 /// multipliers.
 #[derive(Debug, Serialize)]

@@ -126,6 +126,16 @@ impl Label {
             Self::Unsettled => "unsettled".to_string(),
         }
     }
+
+    /// The label whose [`Self::word`] is `word`.
+    #[must_use]
+    pub fn from_word(word: &str) -> Option<Self> {
+        match word {
+            "diverged" => Some(Self::Diverged),
+            "unsettled" => Some(Self::Unsettled),
+            id => id.parse().ok().filter(|&id| id > 0).map(Self::Attractor),
+        }
+    }
 }
 
 /// One attractor found.
@@ -659,6 +669,22 @@ mod tests {
     use super::*;
 
     /// A shard keeps each probe as a line; the merge reads the same probe back, bit for bit.
+    /// A basin CSV's `attractor` column reads back as the labels written.
+    #[test]
+    fn a_label_reads_back_from_its_word() {
+        for label in [
+            Label::Attractor(1),
+            Label::Attractor(12),
+            Label::Diverged,
+            Label::Unsettled,
+        ] {
+            assert_eq!(Label::from_word(&label.word()), Some(label));
+        }
+        for bad in ["0", "-1", "", "attractor", "1.5"] {
+            assert_eq!(Label::from_word(bad), None, "{bad}");
+        }
+    }
+
     #[test]
     fn a_probe_reads_back_from_its_row() {
         let kinds = [

@@ -13,7 +13,6 @@ mod cost;
 mod driver;
 mod grid;
 mod journal;
-mod picture;
 mod regime;
 mod table;
 
@@ -26,7 +25,6 @@ pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use cost::CellCost;
 pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
 pub use journal::{Journal, JournalError};
-pub use picture::{legend_text, png};
 pub use regime::{MapSpec, map};
 pub use table::{RowError, Table};
 
