@@ -81,6 +81,9 @@ fn bad_plot_input_is_one_line_exit_2_and_nothing_written() {
     std::fs::write(&empty, "").expect("empty");
     let orphan = dir.path().join("orphan.csv");
     std::fs::write(&orphan, "speed,input_torque\n0.5,10\n").expect("csv");
+    // A map's JSON whose CSV is gone.
+    let widowed = dir.path().join("widowed.csv");
+    std::fs::write(widowed.with_extension("json"), "{}").expect("json");
     let out = dir.path().join("fig.svg");
     let r = text(&run);
     for (args, says) in [
@@ -114,6 +117,7 @@ fn bad_plot_input_is_one_line_exit_2_and_nothing_written() {
         ),
         (vec!["map", "--from", text(&empty)], "empty.json"),
         (vec!["map", "--from", text(&orphan)], "orphan.json"),
+        (vec!["map", "--from", text(&widowed)], "widowed.csv"),
     ] {
         let mut all = vec!["plot"];
         all.extend(&args);

@@ -16,6 +16,14 @@ use super::{Plot, description, label, one_file, scenario_name, shown, software};
 
 /// The plane of a study's JSON summary beside `csv`, and the study's scenario.
 fn plane(csv: &Path, what: &str) -> Result<(Grid, Scenario), DataError> {
+    if !csv.is_file() {
+        return Err(DataError::new(
+            csv,
+            format!(
+                "no such file (the figure reads a `geardyn {what}` CSV and the JSON beside it)"
+            ),
+        ));
+    }
     let summary = data::summary(csv)?;
     let grid = serde_json::from_value::<(GridAxis, GridAxis)>(serde_json::json!([
         summary["grid"]["x"],
