@@ -10,7 +10,15 @@ use clap::Parser;
 use cli::{Cli, execute};
 
 fn main() {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and the version go to stdout, as clap prints them.
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            let _ = writeln!(std::io::stderr(), "{}", one_line(&e));
+            std::process::exit(2);
+        }
+    };
     if let Err(failure) = execute(cli.command) {
         if let Some(message) = failure.message() {
             // A closed stderr leaves nobody to tell.
@@ -18,4 +26,18 @@ fn main() {
         }
         std::process::exit(failure.exit_code());
     }
+}
+
+/// A command-line error in one line: clap's message and its possible values or tip, without
+/// the usage and the pointer to --help that follow it.
+fn one_line(error: &clap::Error) -> String {
+    error
+        .render()
+        .to_string()
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
 }

@@ -7,6 +7,7 @@
 
 mod basins;
 mod continuation;
+mod curves;
 mod docs;
 mod info;
 mod map;
@@ -69,6 +70,17 @@ pub enum Command {
         #[command(flatten)]
         request: geardyn::request::ContinuationRequest,
         /// Output CSV file (the special points go to the same name with .json).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Curves of special points in a plane of two keys: folds, period doublings, grazings followed from x to y, with their cusps and other codimension-two points
+    Curves {
+        #[command(flatten)]
+        input: Input,
+        #[command(flatten)]
+        request: geardyn::request::CurvesRequest,
+        /// Output CSV file (each curve's ends and codimension-two points go to the same name
+        /// with .json).
         #[arg(long)]
         out: PathBuf,
     },
@@ -229,6 +241,11 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
             request,
             out,
         }) => continuation::run(&input.scenario()?, &request, &out),
+        Some(Command::Curves {
+            input,
+            request,
+            out,
+        }) => curves::run(&input.scenario()?, &request, &out),
         Some(Command::Map {
             input,
             request,

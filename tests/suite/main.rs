@@ -6,6 +6,7 @@ mod atomic;
 mod basins;
 mod cli;
 mod command;
+mod curves;
 mod edges;
 mod ensemble;
 mod figures;

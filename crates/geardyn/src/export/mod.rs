@@ -17,10 +17,12 @@ mod summaries;
 mod table;
 mod words;
 
-pub use studies::{branch_csv, branch_table, branches_of, sweep_csv, sweep_of, sweep_table};
+pub use studies::{
+    branch_csv, branch_table, branches_of, curves_of, sweep_csv, sweep_of, sweep_table,
+};
 pub use summaries::{
-    AttractorEntry, BasinsSummary, BranchSummary, ContinuationSummary, MapSummary, SpecialPoint,
-    SweepSummary, neutral_directions,
+    AttractorEntry, BasinsSummary, BranchSummary, Codim2Entry, ContinuationSummary, CurveEnd,
+    CurveSummary, CurvesSummary, MapSummary, SpecialPoint, SweepSummary, neutral_directions,
 };
 pub use table::{Column, Table, csv_rows, number};
 pub use words::{floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words, run_headline};

@@ -4,7 +4,7 @@
 
 use crate::model::observables::{Dimension, Scales};
 use crate::model::{Coefficients, build};
-use crate::orbits::{Branch, BranchPoint};
+use crate::orbits::{Branch, BranchPoint, Curve};
 use crate::scenario::{Key, Scenario};
 use crate::schema::Choice;
 use crate::sweep::SweepPoint;
@@ -213,4 +213,44 @@ pub fn branches_of(base: &Scenario, key: Key, branches: &[Branch]) -> Table {
 #[must_use]
 pub fn branch_csv(key: &str, columns: &Columns<'_>, branches: &[Branch]) -> Vec<u8> {
     branch_table(key, columns, branches).csv()
+}
+
+/// The table of curves of special points of `x` and `y` from `base` (`geardyn curves`): one
+/// row per curve point, the branch table's columns ([`branch_table`]) with the curve's number
+/// for the branch's, y after x and the curve's kind for the bifurcation column.
+#[must_use]
+pub fn curves_of(base: &Scenario, x: Key, y: Key, curves: &[Curve]) -> Table {
+    let branches: Vec<Branch> = curves
+        .iter()
+        .map(|curve| Branch {
+            points: curve
+                .points
+                .iter()
+                .map(|p| BranchPoint {
+                    param: p.x,
+                    orbit: p.orbit.clone(),
+                    sample: p.sample.clone(),
+                    observed: p.observed.clone(),
+                    special: Some(curve.condition.special()),
+                    slope: 0.0,
+                })
+                .collect(),
+            end: String::new(),
+        })
+        .collect();
+    let mut table = branches_of(base, x, &branches);
+    let ys = curves
+        .iter()
+        .flat_map(|c| c.points.iter().map(|p| p.y))
+        .collect();
+    for header in &mut table.headers {
+        match header.as_str() {
+            "branch" => *header = "curve".into(),
+            "bifurcation" => *header = "kind".into(),
+            _ => {}
+        }
+    }
+    table.headers.insert(1, y.name().to_string());
+    table.columns.insert(1, Column::Numbers(ys));
+    table
 }

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::maps::{self, BasinSpec, Cell, Grid, Label, MapSpec};
-use crate::orbits::{Branch, Special};
+use crate::orbits::{Branch, Curve, CurvePoint, Special};
 use crate::scenario::Scenario;
 
 /// The most neutral directions (multipliers 1 of a free coordinate) an orbit of the branch has.
@@ -95,6 +95,101 @@ impl SweepSummary {
             values,
             version: env!("CARGO_PKG_VERSION"),
             scenario: scenario.to_toml(),
+        }
+    }
+}
+
+/// The curves' `FILE.json`: each curve with its ends and codimension-two points, and the
+/// scenario.
+#[derive(Debug, Serialize)]
+pub struct CurvesSummary {
+    /// The x key (the one-parameter continuations').
+    pub x: String,
+    /// The y key (the seeds').
+    pub y: String,
+    /// The curves, in the order of the table's `curve` column.
+    pub curves: Vec<CurveSummary>,
+    /// The geardyn version that made it.
+    pub version: &'static str,
+    /// The scenario (TOML).
+    pub scenario: String,
+}
+
+/// One curve of special points.
+#[derive(Debug, Serialize)]
+pub struct CurveSummary {
+    /// `fold`, `period-doubling`, `neimark-sacker` or `grazing`.
+    pub kind: &'static str,
+    /// Period of its orbits, in excitation periods.
+    pub period: u32,
+    /// Number of points.
+    pub points: usize,
+    /// Its two ends: where each is (x, y) and why it ended there.
+    pub ends: Vec<CurveEnd>,
+    /// Its codimension-two points.
+    pub codim2: Vec<Codim2Entry>,
+}
+
+/// One end of a curve.
+#[derive(Debug, Serialize)]
+pub struct CurveEnd {
+    /// The x and y of its last point.
+    pub at: (f64, f64),
+    /// Why it ended: the plane's edge, closes on itself, …
+    pub why: String,
+}
+
+/// A codimension-two point of a curve.
+#[derive(Debug, Serialize)]
+pub struct Codim2Entry {
+    /// `cusp`, `fold-flip`, `fold-grazing (mesh 1)`, …
+    pub kind: String,
+    /// Its x and y (between two curve points: their mean).
+    pub at: (f64, f64),
+    /// The row of the curve point after it, counted along the curve from 0.
+    pub point: usize,
+}
+
+impl CurvesSummary {
+    /// The summary of `curves` of `x` and `y` over `base`.
+    #[must_use]
+    pub fn of(base: &Scenario, x: &str, y: &str, curves: &[Curve]) -> Self {
+        Self {
+            x: x.to_string(),
+            y: y.to_string(),
+            curves: curves
+                .iter()
+                .map(|c| {
+                    let at =
+                        |p: Option<&CurvePoint>| p.map_or((f64::NAN, f64::NAN), |p| (p.x, p.y));
+                    CurveSummary {
+                        kind: c.condition.special().word(),
+                        period: c.period,
+                        points: c.points.len(),
+                        ends: vec![
+                            CurveEnd {
+                                at: at(c.points.first()),
+                                why: c.ends[0].clone(),
+                            },
+                            CurveEnd {
+                                at: at(c.points.last()),
+                                why: c.ends[1].clone(),
+                            },
+                        ],
+                        codim2: c
+                            .codim2
+                            .iter()
+                            .map(|p| Codim2Entry {
+                                kind: p.kind.clone(),
+                                at: p.at,
+                                point: p.index,
+                            })
+                            .collect(),
+                    }
+                })
+                .collect(),
+            version: env!("CARGO_PKG_VERSION"),
+            scenario: base.to_toml(),
         }
     }
 }

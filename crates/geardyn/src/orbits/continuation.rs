@@ -267,7 +267,9 @@ impl Problem<'_> {
                 monodromy,
             } = match self.linearise(&x) {
                 Ok(parts) => parts,
-                Err(OrbitError::Shooting(_)) => return Ok(None),
+                // A Newton step out of the key's range (a negative speed) fails as a bad
+                // step does: the walk halves its step.
+                Err(OrbitError::Shooting(_) | OrbitError::Run(_)) => return Ok(None),
                 Err(e) => return Err(e),
             };
             let y_scale = 1.0 + x.rows(0, n).amax();
@@ -334,7 +336,7 @@ fn test_functions(point: &BranchPoint) -> Vec<(Special, f64)> {
 /// multiplier is −1 (period doubling), and ∏_{i<j}(μ_i μ_j − 1), zero when a complex pair is on
 /// the unit circle (Neimark–Sacker) or when two real multipliers multiply to 1 (a neutral
 /// saddle, which [`has_complex_pair_on_circle`] tells apart).
-fn multiplier_tests(mu: &[Complex<f64>]) -> (f64, f64) {
+pub(super) fn multiplier_tests(mu: &[Complex<f64>]) -> (f64, f64) {
     let det_plus = mu
         .iter()
         .fold(Complex::new(1.0, 0.0), |acc, m| acc * (m + 1.0))
@@ -606,7 +608,7 @@ pub fn switch_period_doubling(
 
 /// The right singular vector of `a`'s smallest singular value (its null vector when `a` is
 /// singular and at least square).
-fn least_singular_vector(a: DMatrix<f64>) -> Option<DVector<f64>> {
+pub(super) fn least_singular_vector(a: DMatrix<f64>) -> Option<DVector<f64>> {
     let svd = a.svd(false, true);
     let v_t = svd.v_t?;
     let smallest = svd

@@ -1,9 +1,11 @@
 //! Periodic orbits of the gear models: shooting on the stroboscopic map with the monodromy
 //! matrix, Floquet multipliers and stability ([`shooting`]), pseudo-arclength continuation in
 //! any real scenario key through folds, with the special points located on the branch
-//! ([`continuation`]). docs/model.md §10 has the equations.
+//! ([`continuation`]), and the special points followed through a plane of two keys as curves
+//! ([`curves`]). docs/model.md §10 has the equations.
 
 pub mod continuation;
+pub mod curves;
 pub mod flow;
 pub mod shooting;
 
@@ -16,6 +18,7 @@ use crate::solver::dopri5::Tolerances;
 pub use continuation::{
     Branch, BranchPoint, ContinuationSpec, Special, continue_orbits, switch_period_doubling,
 };
+pub use curves::{Codim2, Condition, Curve, CurvePoint, CurveSpec, SpecialKind, curves};
 pub use flow::{Flow, OrbitSample, flow_of};
 pub use shooting::{Orbit, ShootingError, find_orbit};
 

@@ -8,9 +8,11 @@
 //! Messages name the fields as the command line spells them (`--x-from`); the Python package
 //! words them as its keywords.
 
+mod curves;
 mod plane;
 mod studies;
 
+pub use curves::{CurveKinds, CurvesRequest};
 pub use plane::{CellLengths, Plane};
 pub use studies::{BasinsRequest, ContinuationRequest, MapRequest, SweepRequest, map_spec};
 

@@ -1,0 +1,639 @@
+//! Curves of special points in two parameters: the folds, period doublings, Neimark–Sacker
+//! points and grazings that one-parameter continuations in x find, each followed through the
+//! plane of two real keys (x, y) as a curve (docs/model.md §10).
+//!
+//! The unknowns are X = (y, x̃, ỹ): the orbit's Poincaré point and the two keys scaled by
+//! σ = range / 10. The equations are the orbit's, F = Pⁿ(y) − y = 0, and the special point's
+//! condition g = 0: det(M − I) for a fold (a multiplier +1), det(M + I) for period doubling
+//! (−1), ∏_{i<j}(μ_i μ_j − 1) for Neimark–Sacker (a complex pair on the unit circle), and for
+//! grazing the extreme of a mesh's deflection less the backlash it touches. The n + 1
+//! equations in n + 2 unknowns make a curve, followed by pseudo-arclength as the branches are
+//! ([`super::continuation`]): the Jacobian [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns but M
+//! by forward differences), its null vector the tangent.
+//!
+//! A curve ends at the plane's edge, where it closes on itself, or where no point corrects at
+//! the smallest step. Codimension-two points are reported where a test function changes sign
+//! between two curve points: a cusp where the curve's direction in the plane reverses (two
+//! fold curves meet, the hysteresis between them closes), a fold–flip where a fold curve's
+//! det(M + I) changes sign (or a period-doubling curve's det(M − I)), and a meeting with
+//! grazing where a mesh's contact regime changes along the curve (in a piecewise-linear
+//! contact law a fold can be born or end there).
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::scenario::{Key, Scenario};
+use crate::simulation::{Monitor, RunError, Stage};
+
+use super::continuation::{Special, least_singular_vector, multiplier_tests};
+use super::flow::{Flow, OrbitSample};
+use super::shooting::{self, Orbit, TOLERANCE, least_squares, multipliers};
+use super::{ContinuationSpec, OrbitError, continue_range, flow_of_scenario};
+
+/// Most corrector iterations.
+const MAX_CORRECTIONS: usize = 10;
+
+/// First and largest step, and the smallest, in scaled units (σ = range / 10).
+const STEPS: (f64, f64, f64) = (0.02, 0.25, 1e-6);
+
+/// Relative forward-difference step of the Jacobian's columns (large against the noise of g).
+const DIFFERENCE: f64 = 1e-6;
+
+/// The condition's residual that counts as zero, relative to its scale: the shooting
+/// integrations' tolerances (1e-11) leave a noise of about 1e-9 in det(M ∓ I); at 1e-8 a fold's
+/// multiplier is 1 to about 1e-7.
+const CONDITION_TOLERANCE: f64 = 1e-8;
+
+/// Smallest cosine between successive tangents (as a branch's).
+const MIN_TURN_COSINE: f64 = 0.97;
+
+/// What a curve follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Condition {
+    /// det(M − I) = 0.
+    Fold,
+    /// det(M + I) = 0.
+    PeriodDoubling,
+    /// ∏_{i<j}(μ_i μ_j − 1) = 0.
+    NeimarkSacker,
+    /// Extreme `which` of mesh `mesh`'s deflection on its backlash: 0 max δ − b, 1 min δ − b,
+    /// 2 max δ + b, 3 min δ + b.
+    Grazing {
+        /// The mesh (0-based).
+        mesh: usize,
+        /// Which extreme and side.
+        which: usize,
+    },
+}
+
+impl Condition {
+    /// The special point it is.
+    #[must_use]
+    pub fn special(self) -> Special {
+        match self {
+            Self::Fold => Special::Fold,
+            Self::PeriodDoubling => Special::PeriodDoubling,
+            Self::NeimarkSacker => Special::NeimarkSacker,
+            Self::Grazing { mesh, .. } => Special::Grazing { mesh },
+        }
+    }
+
+    /// Whether g needs the orbit's sample (a grazing's extremes), not only its monodromy.
+    fn sampled(self) -> bool {
+        matches!(self, Self::Grazing { .. })
+    }
+
+    /// g of an orbit with monodromy `m` and, for grazing, its `sample`.
+    fn value(self, m: &DMatrix<f64>, sample: Option<&OrbitSample>) -> f64 {
+        let n = m.nrows();
+        match self {
+            Self::Fold => (m - DMatrix::identity(n, n)).determinant(),
+            Self::PeriodDoubling => (m + DMatrix::identity(n, n)).determinant(),
+            Self::NeimarkSacker => multiplier_tests(&multipliers(m)).1,
+            Self::Grazing { mesh, which } => sample
+                .and_then(|s| s.extremes.get(mesh))
+                .map_or(f64::NAN, |&(low, high, b)| {
+                    grazing_values(low, high, b)[which]
+                }),
+        }
+    }
+}
+
+/// The four grazing functions of a mesh's extremes `low`, `high` and backlash `b`.
+fn grazing_values(low: f64, high: f64, b: f64) -> [f64; 4] {
+    [high - b, low - b, high + b, low + b]
+}
+
+/// The two keys of the plane and their ranges.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurveSpec {
+    /// Along x (the one-parameter continuations' key).
+    pub x: (Key, f64, f64),
+    /// Along y (the seeds' key).
+    pub y: (Key, f64, f64),
+    /// The special points followed.
+    pub kinds: Vec<SpecialKind>,
+    /// Values of y whose continuations in x give the seeds.
+    pub seeds: usize,
+    /// Period of the seeds' start orbits.
+    pub period: u32,
+    /// Most points per curve.
+    pub max_points: usize,
+    /// Samples per map period of each point's DTE and contacts.
+    pub samples: u32,
+}
+
+crate::choice! {
+    /// A kind of special point a curve follows.
+    pub enum SpecialKind {
+        /// Folds.
+        #[default]
+        Fold = "fold" / "fold",
+        /// Period doublings.
+        PeriodDoubling = "period-doubling" / "period doubling",
+        /// Neimark–Sacker points.
+        NeimarkSacker = "neimark-sacker" / "Neimark–Sacker",
+        /// Grazings.
+        Grazing = "grazing" / "grazing",
+    }
+}
+
+impl SpecialKind {
+    /// Whether `special` is of this kind.
+    #[must_use]
+    pub fn holds(self, special: Special) -> bool {
+        matches!(
+            (self, special),
+            (Self::Fold, Special::Fold)
+                | (Self::PeriodDoubling, Special::PeriodDoubling)
+                | (Self::NeimarkSacker, Special::NeimarkSacker)
+                | (Self::Grazing, Special::Grazing { .. })
+        )
+    }
+}
+
+/// One point of a curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurvePoint {
+    /// The x key's value.
+    pub x: f64,
+    /// The y key's value.
+    pub y: f64,
+    /// The orbit there.
+    pub orbit: Orbit,
+    /// Its DTE and contacts.
+    pub sample: OrbitSample,
+    /// Every observable at its Poincaré point (the columns of `poincare.csv`).
+    pub observed: Vec<f64>,
+}
+
+/// A codimension-two point on a curve, located to the curve's step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Codim2 {
+    /// `cusp`, `fold-flip`, `flip-fold`, `fold-grazing`, …
+    pub kind: String,
+    /// The curve point nearest to it (its index).
+    pub index: usize,
+    /// The x and y there (between two points: their mean).
+    pub at: (f64, f64),
+}
+
+/// A curve of special points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    /// What it follows.
+    pub condition: Condition,
+    /// Period of its orbits.
+    pub period: u32,
+    /// Its points, end to end.
+    pub points: Vec<CurvePoint>,
+    /// Why each end ended: the start's, then the finish's.
+    pub ends: [String; 2],
+    /// Its codimension-two points.
+    pub codim2: Vec<Codim2>,
+}
+
+impl Curve {
+    /// Whether the orbit at (x, y) with Poincaré point `state` lies on this curve: within
+    /// 1 % of the plane's scale of a segment between two of its points, its state within 1 %
+    /// of the state interpolated there.
+    fn passes(&self, problem: &Problem<'_>, x: f64, y: f64, state: &[f64]) -> bool {
+        let size = state.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+        let scaled = |p: &CurvePoint| (p.x / problem.scale.0, p.y / problem.scale.1);
+        let at = (x / problem.scale.0, y / problem.scale.1);
+        self.points.windows(2).any(|pair| {
+            let (a, b) = (scaled(&pair[0]), scaled(&pair[1]));
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let length = dx * dx + dy * dy;
+            let t = if length > 0.0 {
+                (((at.0 - a.0) * dx + (at.1 - a.1) * dy) / length).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let near = (a.0 + t * dx - at.0).hypot(a.1 + t * dy - at.1) < 0.01;
+            near && pair[0]
+                .orbit
+                .state
+                .iter()
+                .zip(&pair[1].orbit.state)
+                .zip(state)
+                .all(|((u, v), w)| (u + t * (v - u) - w).abs() < 1e-2 * size)
+        })
+    }
+}
+
+/// The extended system of one curve.
+struct Problem<'a> {
+    base: &'a Scenario,
+    keys: (Key, Key),
+    period: u32,
+    /// σ of x̃ = x / σx and ỹ = y / σy.
+    scale: (f64, f64),
+    dim: usize,
+    condition: Condition,
+    samples: u32,
+}
+
+/// A corrected curve point with what the walk needs of it.
+#[derive(Clone)]
+struct Point {
+    x: DVector<f64>,
+    orbit: Orbit,
+    tangent: DVector<f64>,
+}
+
+/// The equations' values at X and the orbit's monodromy.
+struct Evaluation {
+    f: DVector<f64>,
+    g: f64,
+    monodromy: DMatrix<f64>,
+}
+
+impl Problem<'_> {
+    fn params(&self, x: &DVector<f64>) -> (f64, f64) {
+        (x[self.dim] * self.scale.0, x[self.dim + 1] * self.scale.1)
+    }
+
+    fn flow(&self, (p, q): (f64, f64)) -> Result<Box<dyn Flow>, OrbitError> {
+        let scenario = self
+            .base
+            .with_value(self.keys.0, p)
+            .and_then(|s| s.with_value(self.keys.1, q))
+            .map_err(RunError::from)?;
+        Ok(flow_of_scenario(&scenario))
+    }
+
+    /// F and g at X.
+    fn evaluate(&self, x: &DVector<f64>) -> Result<Evaluation, OrbitError> {
+        let flow = self.flow(self.params(x))?;
+        let y = &x.as_slice()[..self.dim];
+        let (end, monodromy) = flow
+            .flow_with_monodromy(y, self.period)
+            .map_err(shooting::ShootingError::from)?;
+        let sample = if self.condition.sampled() {
+            Some(
+                flow.sample(y, self.period, self.samples)
+                    .map_err(shooting::ShootingError::from)?,
+            )
+        } else {
+            None
+        };
+        Ok(Evaluation {
+            f: DVector::from_column_slice(&end) - DVector::from_column_slice(y),
+            g: self.condition.value(&monodromy, sample.as_ref()),
+            monodromy,
+        })
+    }
+
+    /// The values at X and the Jacobian of (F, g) in X.
+    fn linearise(&self, x: &DVector<f64>) -> Result<(Evaluation, DMatrix<f64>), OrbitError> {
+        let n = self.dim;
+        let at = self.evaluate(x)?;
+        let mut jacobian = DMatrix::zeros(n + 1, n + 2);
+        for j in 0..n + 2 {
+            let h = DIFFERENCE * x[j].abs().max(1.0);
+            let mut shifted = x.clone();
+            shifted[j] += h;
+            let there = self.evaluate(&shifted)?;
+            if j >= n {
+                jacobian
+                    .view_mut((0, j), (n, 1))
+                    .copy_from(&((&there.f - &at.f) / h));
+            }
+            jacobian[(n, j)] = (there.g - at.g) / h;
+        }
+        jacobian
+            .view_mut((0, 0), (n, n))
+            .copy_from(&(&at.monodromy - DMatrix::identity(n, n)));
+        Ok((at, jacobian))
+    }
+
+    /// The unit null vector of the Jacobian, oriented along `along`.
+    fn tangent(jacobian: &DMatrix<f64>, along: Option<&DVector<f64>>) -> DVector<f64> {
+        let (rows, columns) = jacobian.shape();
+        let mut a = DMatrix::zeros(rows + 1, columns);
+        a.view_mut((0, 0), (rows, columns)).copy_from(jacobian);
+        let Some(mut t) = least_singular_vector(a) else {
+            return DVector::zeros(columns);
+        };
+        if along.is_some_and(|previous| t.dot(previous) < 0.0) {
+            t = -t;
+        }
+        t.normalize()
+    }
+
+    /// The scale of g against which its residual is judged: ∏(|μ_i| + 1) for the multiplier
+    /// conditions, the backlash for grazing.
+    fn condition_scale(&self, orbit_monodromy: &DMatrix<f64>) -> f64 {
+        match self.condition {
+            Condition::Grazing { .. } => 1.0,
+            _ => multipliers(orbit_monodromy)
+                .iter()
+                .fold(1.0, |p, m| p * (m.norm() + 1.0)),
+        }
+    }
+
+    /// Corrects `predicted` onto the curve: on the hyperplane through it normal to `normal`
+    /// (pseudo-arclength), or with ỹ held where `normal` is `None` (a seed).
+    fn correct(
+        &self,
+        predicted: &DVector<f64>,
+        normal: Option<&DVector<f64>>,
+        along: Option<&DVector<f64>>,
+    ) -> Result<Option<Point>, OrbitError> {
+        let n = self.dim;
+        let mut x = predicted.clone();
+        for iteration in 0..=MAX_CORRECTIONS {
+            // A Newton step out of a key's range (a negative speed) fails as a bad step does.
+            let Ok((at, jacobian)) = self.linearise(&x) else {
+                return Ok(None);
+            };
+            let y_scale = 1.0 + x.rows(0, n).amax();
+            let converged = at.f.amax() <= TOLERANCE * y_scale
+                && at.g.abs() <= CONDITION_TOLERANCE * self.condition_scale(&at.monodromy);
+            if converged && iteration > 0 {
+                let orbit = Orbit {
+                    state: x.rows(0, n).iter().copied().collect(),
+                    period: self.period,
+                    multipliers: multipliers(&at.monodromy),
+                    neutral: 0,
+                    monodromy: at.monodromy,
+                    residual: at.f.amax(),
+                    iterations: iteration,
+                };
+                let tangent = Self::tangent(&jacobian, along.or(normal));
+                return Ok(Some(Point { x, orbit, tangent }));
+            }
+            let mut a = DMatrix::zeros(n + 2, n + 2);
+            let mut b = DVector::zeros(n + 2);
+            a.view_mut((0, 0), (n + 1, n + 2)).copy_from(&jacobian);
+            b.rows_mut(0, n).copy_from(&(-&at.f));
+            b[n] = -at.g;
+            match normal {
+                Some(t) => {
+                    a.view_mut((n + 1, 0), (1, n + 2)).copy_from(&t.transpose());
+                    b[n + 1] = -t.dot(&(&x - predicted));
+                }
+                None => {
+                    a[(n + 1, n + 1)] = 1.0;
+                    b[n + 1] = predicted[n + 1] - x[n + 1];
+                }
+            }
+            let (step, _) = least_squares(&a, &b);
+            if !step.iter().all(|v| v.is_finite()) {
+                return Ok(None);
+            }
+            x += step;
+        }
+        Ok(None)
+    }
+
+    /// The curve point of a corrected point: its sample and observables.
+    fn curve_point(&self, point: &Point) -> Result<CurvePoint, OrbitError> {
+        let (x, y) = self.params(&point.x);
+        let flow = self.flow((x, y))?;
+        let sample = flow
+            .sample(&point.orbit.state, self.period, self.samples)
+            .map_err(shooting::ShootingError::from)?;
+        Ok(CurvePoint {
+            x,
+            y,
+            observed: flow.observe(&point.orbit.state),
+            orbit: point.orbit.clone(),
+            sample,
+        })
+    }
+}
+
+/// The curves of `spec.kinds` through the plane: the special points of one-parameter
+/// continuations in x at `spec.seeds` values of y, each followed both ways; a seed on a curve
+/// already followed starts none. `monitor` shows the seeds' progress and may cancel.
+///
+/// # Errors
+/// An invalid scenario or key value, or no orbit where a run settles at a seed's start.
+pub fn curves(
+    base: &Scenario,
+    spec: &CurveSpec,
+    monitor: &dyn Monitor,
+) -> Result<Vec<Curve>, OrbitError> {
+    let (x_key, x_from, x_to) = spec.x;
+    let (y_key, y_from, y_to) = spec.y;
+    let mut curves: Vec<Curve> = Vec::new();
+    for k in 0..spec.seeds {
+        if monitor.cancelled() {
+            break;
+        }
+        let y = if spec.seeds == 1 {
+            y_from
+        } else {
+            y_from + (y_to - y_from) * k as f64 / (spec.seeds - 1) as f64
+        };
+        monitor.progress(Stage::Record, k as f64 / spec.seeds as f64);
+        let at = base.with_value(y_key, y).map_err(RunError::from)?;
+        let one = ContinuationSpec {
+            key: x_key,
+            from: x_from,
+            to: x_to,
+            max_points: 300,
+            step: (x_to - x_from).abs() / 100.0,
+            samples: spec.samples,
+        };
+        let branches = continue_range(&at, &one, spec.period, &crate::simulation::Quiet)?;
+        for point in branches.iter().flat_map(|b| &b.points) {
+            let Some(special) = point.special else {
+                continue;
+            };
+            if !spec.kinds.iter().any(|kind| kind.holds(special)) {
+                continue;
+            }
+            let Some(condition) = condition_at(special, &point.sample) else {
+                continue;
+            };
+            let problem = Problem {
+                base,
+                keys: (x_key, y_key),
+                period: point.orbit.period,
+                scale: (
+                    ((x_to - x_from).abs() / 10.0).max(1e-12),
+                    ((y_to - y_from).abs() / 10.0).max(1e-12),
+                ),
+                dim: point.orbit.state.len(),
+                condition,
+                samples: spec.samples,
+            };
+            let known = curves.iter().any(|c| {
+                c.condition.special() == special
+                    && c.period == point.orbit.period
+                    && c.passes(&problem, point.param, y, &point.orbit.state)
+            });
+            if known || point.orbit.neutral > 0 {
+                continue;
+            }
+            if let Some(curve) =
+                follow(&problem, spec, point.param, y, &point.orbit.state, monitor)?
+            {
+                curves.push(curve);
+            }
+        }
+    }
+    monitor.progress(Stage::Record, 1.0);
+    Ok(curves)
+}
+
+/// The condition of a located special point (for grazing: the extreme nearest its side).
+fn condition_at(special: Special, sample: &OrbitSample) -> Option<Condition> {
+    Some(match special {
+        Special::Fold => Condition::Fold,
+        Special::PeriodDoubling => Condition::PeriodDoubling,
+        Special::NeimarkSacker => Condition::NeimarkSacker,
+        Special::Grazing { mesh } => {
+            let &(low, high, b) = sample.extremes.get(mesh)?;
+            let values = grazing_values(low, high, b);
+            let which = (0..4).min_by(|&i, &j| values[i].abs().total_cmp(&values[j].abs()))?;
+            Condition::Grazing { mesh, which }
+        }
+    })
+}
+
+/// The curve through the seed (x, y, state), both ways from it.
+fn follow(
+    problem: &Problem<'_>,
+    spec: &CurveSpec,
+    x: f64,
+    y: f64,
+    state: &[f64],
+    monitor: &dyn Monitor,
+) -> Result<Option<Curve>, OrbitError> {
+    let seed = DVector::from_column_slice(state)
+        .push(x / problem.scale.0)
+        .push(y / problem.scale.1);
+    let Some(start) = problem.correct(&seed, None, None)? else {
+        return Ok(None);
+    };
+    let half = spec.max_points / 2;
+    let ahead = walk(problem, spec, &start, 1.0, half, monitor)?;
+    let behind = walk(problem, spec, &start, -1.0, half, monitor)?;
+    let (mut points, back_end) = behind;
+    points.reverse();
+    let first = problem.curve_point(&start)?;
+    points.push(first);
+    let (forward, end) = ahead;
+    points.extend(forward);
+    let codim2 = codimension_two(problem, &points);
+    Ok(Some(Curve {
+        condition: problem.condition,
+        period: problem.period,
+        points,
+        ends: [back_end, end],
+        codim2,
+    }))
+}
+
+/// The curve from `start` in `direction` (±1 along its tangent), at most `max` points.
+fn walk(
+    problem: &Problem<'_>,
+    spec: &CurveSpec,
+    start: &Point,
+    direction: f64,
+    max: usize,
+    monitor: &dyn Monitor,
+) -> Result<(Vec<CurvePoint>, String), OrbitError> {
+    let inside = |v: f64, (_, a, b): (Key, f64, f64)| {
+        let margin = 1e-9 * (b - a).abs();
+        v >= a.min(b) - margin && v <= a.max(b) + margin
+    };
+    let mut current = Point {
+        tangent: &start.tangent * direction,
+        ..start.clone()
+    };
+    let mut ds = STEPS.0;
+    let mut points = Vec::new();
+    let end = loop {
+        if monitor.cancelled() {
+            break "cancelled".to_string();
+        }
+        if points.len() >= max {
+            break format!("{max} points");
+        }
+        let predicted = &current.x + &current.tangent * ds;
+        let corrected =
+            problem.correct(&predicted, Some(&current.tangent), Some(&current.tangent))?;
+        match corrected.filter(|next| next.tangent.dot(&current.tangent) >= MIN_TURN_COSINE) {
+            Some(next) => {
+                let point = problem.curve_point(&next)?;
+                let (x, y) = (point.x, point.y);
+                points.push(point);
+                let iterations = next.orbit.iterations;
+                ds = if iterations <= 3 {
+                    (ds * 1.4).min(STEPS.1)
+                } else if iterations >= 6 {
+                    ds * 0.7
+                } else {
+                    ds
+                };
+                let closed = points.len() > 8 && (&next.x - &start.x).norm() < 0.75 * ds;
+                current = next;
+                if closed {
+                    break "closes on itself".to_string();
+                }
+                if !inside(x, spec.x) || !inside(y, spec.y) {
+                    break "the plane's edge".to_string();
+                }
+            }
+            None => {
+                ds *= 0.5;
+                if ds < STEPS.2 {
+                    break "no corrected point at the smallest step".to_string();
+                }
+            }
+        }
+    };
+    Ok((points, end))
+}
+
+/// The codimension-two points between successive points of a curve.
+fn codimension_two(problem: &Problem<'_>, points: &[CurvePoint]) -> Vec<Codim2> {
+    let word = problem.condition.special().word();
+    let mut found = Vec::new();
+    let mut report = |kind: String, k: usize| {
+        let (a, b) = (&points[k - 1], &points[k]);
+        found.push(Codim2 {
+            kind,
+            index: k,
+            at: ((a.x + b.x) / 2.0, (a.y + b.y) / 2.0),
+        });
+    };
+    for k in 1..points.len() {
+        let (a, b) = (&points[k - 1], &points[k]);
+        // The curve's direction in the plane reverses: a cusp.
+        if k >= 2 && problem.condition == Condition::Fold {
+            let before = (a.x - points[k - 2].x, a.y - points[k - 2].y);
+            let after = (b.x - a.x, b.y - a.y);
+            let scaled = |(dx, dy): (f64, f64)| (dx / problem.scale.0, dy / problem.scale.1);
+            let (p, q) = (scaled(before), scaled(after));
+            if p.0 * q.0 + p.1 * q.1 < 0.0 {
+                report("cusp".into(), k);
+            }
+        }
+        // The other multiplier condition changes sign.
+        let other = match problem.condition {
+            Condition::Fold => Some((Condition::PeriodDoubling, "fold-flip")),
+            Condition::PeriodDoubling => Some((Condition::Fold, "flip-fold")),
+            _ => None,
+        };
+        if let Some((condition, name)) = other {
+            let g = |p: &CurvePoint| condition.value(&p.orbit.monodromy, None);
+            if g(a) * g(b) < 0.0 {
+                report(name.into(), k);
+            }
+        }
+        // A mesh's contact regime changes along it.
+        if !matches!(problem.condition, Condition::Grazing { .. }) {
+            for (mesh, (ca, cb)) in a.sample.contact.iter().zip(&b.sample.contact).enumerate() {
+                if ca.regime != cb.regime {
+                    report(format!("{word}-grazing (mesh {})", mesh + 1), k);
+                }
+            }
+        }
+    }
+    found
+}
