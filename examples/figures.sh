@@ -16,11 +16,14 @@ figures=${2:-assets/figures}
 mkdir -p "$data" "$figures"
 "$geardyn" run --preset paper-fig4 --out "$data/fig4"
 "$geardyn" map --preset regime-map --lyapunov 200 --out "$data/regime-map.csv"
+"$geardyn" curves --preset regime-map --kind all --out "$data/regime-curves.csv"
 "$geardyn" plot poincare --from "$data/fig4" --out "$figures/fig4-poincare.svg"
 "$geardyn" plot spectrum --from "$data/fig4" --out "$figures/fig4-spectrum.svg"
 "$geardyn" plot history --from "$data/fig4" --out "$figures/fig4-history.pdf" --size 170x60
 "$geardyn" plot map --from "$data/regime-map.csv" --out "$figures/regime-map.svg" --size 120x85
 "$geardyn" plot map --from "$data/regime-map.csv" --out "$figures/regime-map.png" --size 120x85 --dpi 150
+"$geardyn" plot map --from "$data/regime-map.csv" --from "$data/regime-curves.csv" \
+  --out "$figures/regime-map-curves.png" --size 120x85 --dpi 150
 "$geardyn" sweep --preset jump-phenomenon --direction both --steps 120 --out "$data/jump-sweep.csv"
 "$geardyn" continue --preset jump-phenomenon --out "$data/jump-continue.csv"
 for format in svg png; do

@@ -507,3 +507,108 @@ fn bad_study_data_is_one_line_exit_2_and_nothing_written() {
         assert!(!out.exists(), "{args:?} wrote a figure");
     }
 }
+
+#[test]
+fn a_map_figure_draws_the_curves_of_its_plane_over_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (map, curves, fig) = (
+        dir.path().join("m.csv"),
+        dir.path().join("pd.csv"),
+        dir.path().join("m.svg"),
+    );
+    ok(&[
+        "map",
+        "--preset",
+        "regime-map",
+        "--x-steps",
+        "8",
+        "--y-steps",
+        "6",
+        "--transient",
+        "100",
+        "--record",
+        "32",
+        "--out",
+        text(&map),
+    ]);
+    ok(&[
+        "curves",
+        "--preset",
+        "regime-map",
+        "--kind",
+        "period-doubling",
+        "--seeds",
+        "3",
+        "--out",
+        text(&curves),
+    ]);
+    ok(&[
+        "plot",
+        "map",
+        "--from",
+        text(&map),
+        "--from",
+        text(&curves),
+        "--out",
+        text(&fig),
+    ]);
+    let svg = std::fs::read_to_string(&fig).expect("svg");
+    assert!(
+        svg.contains(">period-doubling curves</text>"),
+        "no legend entry"
+    );
+    assert!(svg.contains("stroke-dasharray=\"4 2\""), "no dashed curve");
+    let figure = figure_of(geardyn_figure::kinds::Kind::Map, &[&map, &curves]);
+    let rows = std::fs::read_to_string(&curves)
+        .expect("csv")
+        .lines()
+        .count()
+        - 1;
+    let drawn: usize = series(&figure)
+        .iter()
+        .filter(|(n, ..)| *n == "period-doubling curves")
+        .map(|(_, _, p)| p.len())
+        .sum();
+    assert_eq!(drawn, rows, "every curve point drawn");
+    // Curves of another plane: one line, exit 2.
+    let other = dir.path().join("jump.csv");
+    ok(&[
+        "curves",
+        "--preset",
+        "jump-phenomenon",
+        "--x",
+        "speed",
+        "--x-from",
+        "0.55",
+        "--x-to",
+        "0.85",
+        "--y",
+        "mesh_damping",
+        "--y-from",
+        "1500",
+        "--y-to",
+        "9000",
+        "--seeds",
+        "2",
+        "--out",
+        text(&other),
+    ]);
+    let out = dir.path().join("bad.svg");
+    let o = geardyn(&[
+        "plot",
+        "map",
+        "--from",
+        text(&map),
+        "--from",
+        text(&other),
+        "--out",
+        text(&out),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("its curves vary speed × mesh_damping, the map speed × input_torque"),
+        "{err}"
+    );
+    assert!(!out.exists());
+}

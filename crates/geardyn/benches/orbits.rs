@@ -49,5 +49,63 @@ fn continuation(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, continuation);
+/// The curves of special points in two parameters: the jump's fold curve (speed × mesh
+/// damping, one seed, through its cusp) on one core, against the one-parameter continuation
+/// that seeds it; the regime-map preset's plane, every kind, on every core.
+fn curves(c: &mut Criterion) {
+    use geardyn::orbits::{CurveSpec, SpecialKind, curves};
+    let jump = preset("jump-phenomenon").expect("the preset");
+    let damping = Key::named("mesh_damping").expect("a key");
+    let folds = CurveSpec {
+        x: (Key::SPEED, 0.55, 0.85),
+        y: (damping, 1500.0, 9000.0),
+        kinds: vec![SpecialKind::Fold],
+        seeds: 1,
+        period: 1,
+        max_points: 400,
+        samples: 256,
+    };
+    let one_core = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a pool");
+    let found = one_core
+        .install(|| curves(&jump, &folds, &Quiet))
+        .expect("curves");
+    let points: usize = found.iter().map(|c| c.points.len()).sum();
+    eprintln!("fold curve: {} curve, {points} points", found.len());
+    let seed = ContinuationSpec {
+        key: Key::SPEED,
+        from: 0.55,
+        to: 0.85,
+        max_points: 300,
+        step: 0.003,
+        samples: 256,
+    };
+    let at = jump.with_value(damping, 1500.0).expect("valid");
+    let mut group = c.benchmark_group("curves");
+    group.sample_size(10);
+    group.bench_function("jump_seed_continuation_one_core", |b| {
+        b.iter(|| one_core.install(|| black_box(continue_range(&at, &seed, 1, &Quiet))))
+    });
+    group.bench_function("jump_fold_curve_one_core", |b| {
+        b.iter(|| one_core.install(|| black_box(curves(&jump, &folds, &Quiet))))
+    });
+    let map = preset("regime-map").expect("the preset");
+    let plane = CurveSpec {
+        x: (Key::SPEED, 0.5, 0.75),
+        y: (Key::named("input_torque").expect("a key"), 10.0, 80.0),
+        kinds: <SpecialKind as geardyn::schema::Choice>::VARIANTS.to_vec(),
+        seeds: 5,
+        period: 1,
+        max_points: 400,
+        samples: 256,
+    };
+    group.bench_function("regime_map_plane_all_kinds", |b| {
+        b.iter(|| black_box(curves(&map, &plane, &Quiet)))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, continuation, curves);
 criterion_main!(benches);

@@ -10,7 +10,7 @@ use geardyn::maps::{
 use geardyn::scenario::Scenario;
 
 use crate::data::{self, DataError, Table};
-use crate::model::{Axis, Figure, Image, Key, Layer, Marker, Page, Provenance, Rgb, Shape};
+use crate::model::{Axis, Dash, Figure, Image, Key, Layer, Marker, Page, Provenance, Rgb, Shape};
 
 use super::{Plot, description, label, one_file, scenario_name, shown, software};
 
@@ -53,7 +53,9 @@ fn ranged(mut figure: Figure, plot: &Plot) -> Figure {
 
 /// The regime map of a `geardyn map` CSV and its JSON summary.
 pub(super) fn map(plot: &Plot) -> Result<Figure, DataError> {
-    let csv = one_file(plot)?;
+    let Some((csv, overlays)) = plot.from.split_first() else {
+        return Err(DataError::new(Path::new(""), "no data: give --from"));
+    };
     let (grid, scenario) = plane(csv, "map")?;
     let cells = map_cells(csv, &scenario, &grid)?;
     let map = RegimeMap {
@@ -62,10 +64,82 @@ pub(super) fn map(plot: &Plot) -> Result<Figure, DataError> {
         cells: &cells,
         colouring: plot.colouring,
     };
-    Ok(ranged(
-        regime_map(&map, plot.page, &description(plot)),
-        plot,
-    ))
+    let mut figure = regime_map(&map, plot.page, &description(plot));
+    for path in overlays {
+        figure.layers.extend(curve_layers(path, &scenario, &grid)?);
+    }
+    Ok(ranged(figure, plot))
+}
+
+/// How a curve of each kind is drawn over a map: its legend entry and dash (all black,
+/// which every cell colour shows).
+fn curve_look(kind: &str) -> (&'static str, Dash) {
+    match kind {
+        "fold" => ("fold curves", Dash::Solid),
+        "period-doubling" => ("period-doubling curves", Dash::Dashed),
+        "neimark-sacker" => ("Neimark–Sacker curves", Dash::Dotted),
+        _ => ("grazing curves", Dash::Dotted),
+    }
+}
+
+/// The curves of a `geardyn curves` CSV (its JSON beside it) over a map of `grid`: a line
+/// per curve, each kind its dash and legend entry, the codimension-two points ringed.
+fn curve_layers(csv: &Path, scenario: &Scenario, grid: &Grid) -> Result<Vec<Layer>, DataError> {
+    let table = Table::read(csv)?;
+    if !(table.has("curve") && table.has("kind")) {
+        return Err(DataError::new(
+            csv,
+            "not a `geardyn curves` CSV (no curve and kind columns): a map overlays curves",
+        ));
+    }
+    let (x_name, y_name) = (&table.columns[0].0, &table.columns[1].0);
+    if *x_name != grid.x.name || *y_name != grid.y.name {
+        return Err(DataError::new(
+            csv,
+            format!(
+                "its curves vary {x_name} × {y_name}, the map {} × {}",
+                grid.x.name, grid.y.name
+            ),
+        ));
+    }
+    let (fx, _) = shown(x_name, scenario);
+    let (fy, _) = shown(y_name, scenario);
+    let (curve, _) = table.column("curve")?;
+    let kinds = table.words("kind")?;
+    let mut layers: Vec<Layer> = Vec::new();
+    let mut start = 0;
+    for end in 1..=curve.len() {
+        if end < curve.len() && curve[end] == curve[start] {
+            continue;
+        }
+        let (name, dash) = curve_look(&kinds[start]);
+        layers.push(Layer::Series {
+            name: name.into(),
+            colour: [0, 0, 0],
+            points: (start..end)
+                .map(|k| [table.values[0][k] * fx, table.values[1][k] * fy])
+                .collect(),
+            shape: Shape::Line(dash),
+        });
+        start = end;
+    }
+    let summary = data::summary(csv)?;
+    let codim2: Vec<[f64; 2]> = summary["curves"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .flat_map(|c| c["codim2"].as_array().into_iter().flatten())
+        .filter_map(|p| Some([p["at"][0].as_f64()? * fx, p["at"][1].as_f64()? * fy]))
+        .collect();
+    if !codim2.is_empty() {
+        layers.push(Layer::Series {
+            name: "codimension-two points".into(),
+            colour: [0, 0, 0],
+            points: codim2,
+            shape: Shape::Points(Marker::Ring, 6.0),
+        });
+    }
+    Ok(layers)
 }
 
 /// The basin picture of a `geardyn basins` CSV and its JSON summary.

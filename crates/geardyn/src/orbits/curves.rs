@@ -32,8 +32,9 @@ use super::{ContinuationSpec, OrbitError, continue_range, flow_of_scenario};
 /// Most corrector iterations.
 const MAX_CORRECTIONS: usize = 10;
 
-/// First and largest step, and the smallest, in scaled units (σ = range / 10).
-const STEPS: (f64, f64, f64) = (0.02, 0.25, 1e-6);
+/// First and largest step, and the smallest, in scaled units (σ = range / 10): a curve that
+/// cannot go on at 1e-5 of the plane's range ends there.
+const STEPS: (f64, f64, f64) = (0.02, 0.25, 1e-4);
 
 /// Relative forward-difference step of the Jacobian's columns (large against the noise of g).
 const DIFFERENCE: f64 = 1e-6;
@@ -342,11 +343,18 @@ impl Problem<'_> {
     ) -> Result<Option<Point>, OrbitError> {
         let n = self.dim;
         let mut x = predicted.clone();
+        let mut last_residual = f64::INFINITY;
         for iteration in 0..=MAX_CORRECTIONS {
             // A Newton step out of a key's range (a negative speed) fails as a bad step does.
             let Ok((at, jacobian)) = self.linearise(&x) else {
                 return Ok(None);
             };
+            // Newton that moves away fails early: a shorter step will do better.
+            let residual = at.f.amax();
+            if iteration >= 2 && residual > 2.0 * last_residual {
+                return Ok(None);
+            }
+            last_residual = residual;
             let y_scale = 1.0 + x.rows(0, n).amax();
             let converged = at.f.amax() <= TOLERANCE * y_scale
                 && at.g.abs() <= CONDITION_TOLERANCE * self.condition_scale(&at.monodromy);
@@ -404,9 +412,18 @@ impl Problem<'_> {
     }
 }
 
+/// A special point of a seed's continuation, to follow.
+struct Seed {
+    x: f64,
+    y: f64,
+    condition: Condition,
+    orbit: Orbit,
+}
+
 /// The curves of `spec.kinds` through the plane: the special points of one-parameter
-/// continuations in x at `spec.seeds` values of y, each followed both ways; a seed on a curve
-/// already followed starts none. `monitor` shows the seeds' progress and may cancel.
+/// continuations in x at `spec.seeds` values of y (in parallel), each followed both ways (as
+/// many at a time as there are threads); a seed on a curve already followed starts none.
+/// `monitor` shows the progress and may cancel.
 ///
 /// # Errors
 /// An invalid scenario or key value, or no orbit where a run settles at a seed's start.
@@ -415,68 +432,103 @@ pub fn curves(
     spec: &CurveSpec,
     monitor: &dyn Monitor,
 ) -> Result<Vec<Curve>, OrbitError> {
-    let (x_key, x_from, x_to) = spec.x;
-    let (y_key, y_from, y_to) = spec.y;
+    use rayon::prelude::*;
+    let seeds = seeds(base, spec, monitor)?;
+    let problem_of = |seed: &Seed| Problem {
+        base,
+        keys: (spec.x.0, spec.y.0),
+        period: seed.orbit.period,
+        scale: (
+            ((spec.x.2 - spec.x.1).abs() / 10.0).max(1e-12),
+            ((spec.y.2 - spec.y.1).abs() / 10.0).max(1e-12),
+        ),
+        dim: seed.orbit.state.len(),
+        condition: seed.condition,
+        samples: spec.samples,
+    };
+    let on = |curves: &[Curve], seed: &Seed| {
+        curves.iter().any(|c| {
+            c.condition.special() == seed.condition.special()
+                && c.period == seed.orbit.period
+                && c.passes(&problem_of(seed), seed.x, seed.y, &seed.orbit.state)
+        })
+    };
     let mut curves: Vec<Curve> = Vec::new();
-    for k in 0..spec.seeds {
-        if monitor.cancelled() {
-            break;
-        }
-        let y = if spec.seeds == 1 {
-            y_from
-        } else {
-            y_from + (y_to - y_from) * k as f64 / (spec.seeds - 1) as f64
-        };
-        monitor.progress(Stage::Record, k as f64 / spec.seeds as f64);
-        let at = base.with_value(y_key, y).map_err(RunError::from)?;
-        let one = ContinuationSpec {
-            key: x_key,
-            from: x_from,
-            to: x_to,
-            max_points: 300,
-            step: (x_to - x_from).abs() / 100.0,
-            samples: spec.samples,
-        };
-        let branches = continue_range(&at, &one, spec.period, &crate::simulation::Quiet)?;
-        for point in branches.iter().flat_map(|b| &b.points) {
-            let Some(special) = point.special else {
-                continue;
-            };
-            if !spec.kinds.iter().any(|kind| kind.holds(special)) {
-                continue;
-            }
-            let Some(condition) = condition_at(special, &point.sample) else {
-                continue;
-            };
-            let problem = Problem {
-                base,
-                keys: (x_key, y_key),
-                period: point.orbit.period,
-                scale: (
-                    ((x_to - x_from).abs() / 10.0).max(1e-12),
-                    ((y_to - y_from).abs() / 10.0).max(1e-12),
-                ),
-                dim: point.orbit.state.len(),
-                condition,
-                samples: spec.samples,
-            };
-            let known = curves.iter().any(|c| {
-                c.condition.special() == special
-                    && c.period == point.orbit.period
-                    && c.passes(&problem, point.param, y, &point.orbit.state)
-            });
-            if known || point.orbit.neutral > 0 {
-                continue;
-            }
-            if let Some(curve) =
-                follow(&problem, spec, point.param, y, &point.orbit.state, monitor)?
-            {
+    let mut left: Vec<&Seed> = seeds.iter().collect();
+    let threads = rayon::current_num_threads().max(1);
+    while !left.is_empty() && !monitor.cancelled() {
+        left.retain(|seed| !on(&curves, seed));
+        let batch: Vec<&Seed> = left.drain(..threads.min(left.len())).collect();
+        let followed = batch
+            .par_iter()
+            .map(|seed| follow(&problem_of(seed), spec, seed, monitor))
+            .collect::<Result<Vec<_>, _>>()?;
+        for (seed, curve) in batch.iter().zip(followed) {
+            // Two seeds of one batch may lie on one curve: the second adds nothing.
+            if let Some(curve) = curve.filter(|_| !on(&curves, seed)) {
                 curves.push(curve);
             }
         }
+        let done = seeds.len() - left.len();
+        monitor.progress(Stage::Record, 0.5 + 0.5 * done as f64 / seeds.len() as f64);
     }
     monitor.progress(Stage::Record, 1.0);
     Ok(curves)
+}
+
+/// The special points of `spec.kinds` that one-parameter continuations in x find at
+/// `spec.seeds` values of y, in parallel; in the order of y.
+fn seeds(
+    base: &Scenario,
+    spec: &CurveSpec,
+    monitor: &dyn Monitor,
+) -> Result<Vec<Seed>, OrbitError> {
+    use rayon::prelude::*;
+    let (x_key, x_from, x_to) = spec.x;
+    let (y_key, y_from, y_to) = spec.y;
+    let one = ContinuationSpec {
+        key: x_key,
+        from: x_from,
+        to: x_to,
+        max_points: 300,
+        step: (x_to - x_from).abs() / 100.0,
+        samples: spec.samples,
+    };
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let per_value = (0..spec.seeds)
+        .into_par_iter()
+        .map(|k| {
+            let y = if spec.seeds == 1 {
+                y_from
+            } else {
+                y_from + (y_to - y_from) * k as f64 / (spec.seeds - 1) as f64
+            };
+            if monitor.cancelled() {
+                return Ok(Vec::new());
+            }
+            let at = base.with_value(y_key, y).map_err(RunError::from)?;
+            let branches = continue_range(&at, &one, spec.period, &crate::simulation::Quiet)?;
+            let finished = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            monitor.progress(Stage::Record, 0.5 * finished as f64 / spec.seeds as f64);
+            Ok(branches
+                .into_iter()
+                .flat_map(|b| b.points)
+                .filter(|p| p.orbit.neutral == 0)
+                .filter_map(|p| {
+                    let special = p
+                        .special
+                        .filter(|s| spec.kinds.iter().any(|k| k.holds(*s)))?;
+                    Some(Seed {
+                        x: p.param,
+                        y,
+                        condition: condition_at(special, &p.sample)?,
+                        orbit: p.orbit,
+                    })
+                })
+                .collect::<Vec<_>>())
+        })
+        .collect::<Result<Vec<_>, OrbitError>>()?;
+    Ok(per_value.into_iter().flatten().collect())
 }
 
 /// The condition of a located special point (for grazing: the extreme nearest its side).
@@ -494,19 +546,17 @@ fn condition_at(special: Special, sample: &OrbitSample) -> Option<Condition> {
     })
 }
 
-/// The curve through the seed (x, y, state), both ways from it.
+/// The curve through `seed`, both ways from it.
 fn follow(
     problem: &Problem<'_>,
     spec: &CurveSpec,
-    x: f64,
-    y: f64,
-    state: &[f64],
+    seed: &Seed,
     monitor: &dyn Monitor,
 ) -> Result<Option<Curve>, OrbitError> {
-    let seed = DVector::from_column_slice(state)
-        .push(x / problem.scale.0)
-        .push(y / problem.scale.1);
-    let Some(start) = problem.correct(&seed, None, None)? else {
+    let guess = DVector::from_column_slice(&seed.orbit.state)
+        .push(seed.x / problem.scale.0)
+        .push(seed.y / problem.scale.1);
+    let Some(start) = problem.correct(&guess, None, None)? else {
         return Ok(None);
     };
     let half = spec.max_points / 2;
