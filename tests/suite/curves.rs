@@ -11,6 +11,24 @@ use geardyn::scenario::{Key, Scenario, preset};
 use geardyn::simulation::Quiet;
 use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 
+/// The jump-phenomenon preset's plane of speed × mesh damping on the command line.
+pub const JUMP_PLANE: [&str; 14] = [
+    "--preset",
+    "jump-phenomenon",
+    "--x",
+    "speed",
+    "--x-from",
+    "0.55",
+    "--x-to",
+    "0.85",
+    "--y",
+    "mesh_damping",
+    "--y-from",
+    "1500",
+    "--y-to",
+    "9000",
+];
+
 fn key(name: &str) -> Key {
     Key::named(name).expect("a key")
 }
@@ -317,22 +335,7 @@ fn curves_writes_its_csv_and_json_and_bad_input_is_one_line() {
     };
     let dir = tempfile::tempdir().expect("temp dir");
     let csv = dir.path().join("folds.csv");
-    let plane = [
-        "--preset",
-        "jump-phenomenon",
-        "--x",
-        "speed",
-        "--x-from",
-        "0.55",
-        "--x-to",
-        "0.85",
-        "--y",
-        "mesh_damping",
-        "--y-from",
-        "1500",
-        "--y-to",
-        "9000",
-    ];
+    let plane = JUMP_PLANE;
     let mut args = vec!["curves"];
     args.extend(plane);
     args.extend(["--seeds", "3", "--out", csv.to_str().expect("utf-8")]);

@@ -572,27 +572,10 @@ fn a_map_figure_draws_the_curves_of_its_plane_over_it() {
     assert_eq!(drawn, rows, "every curve point drawn");
     // Curves of another plane: one line, exit 2.
     let other = dir.path().join("jump.csv");
-    ok(&[
-        "curves",
-        "--preset",
-        "jump-phenomenon",
-        "--x",
-        "speed",
-        "--x-from",
-        "0.55",
-        "--x-to",
-        "0.85",
-        "--y",
-        "mesh_damping",
-        "--y-from",
-        "1500",
-        "--y-to",
-        "9000",
-        "--seeds",
-        "2",
-        "--out",
-        text(&other),
-    ]);
+    let mut args = vec!["curves"];
+    args.extend(super::curves::JUMP_PLANE);
+    args.extend(["--seeds", "2", "--out", text(&other)]);
+    ok(&args);
     let out = dir.path().join("bad.svg");
     let o = geardyn(&[
         "plot",
