@@ -1839,3 +1839,70 @@ fn a_figures_plot_area_shows_the_data_where_the_window_does() {
         );
     }
 }
+
+/// Over a regime map, the map panel follows the plane's curves of special points in the
+/// background and draws them (what its figure shows), and a click on a curve point runs the
+/// live view from that orbit at its two keys' values (issue 22, section 2).
+#[test]
+fn the_map_panel_draws_the_planes_curves_and_a_click_on_one_runs_from_it() {
+    use geardyn_gui::PanelId;
+    use geardyn_gui::panels::FigureSize;
+    let mut w = map_window(8, 6, 100);
+    w.h.get_by_role_and_label(Role::Button, "Compute map")
+        .click();
+    w.pump("the map", |app| {
+        !app.map().state.running && app.map().cells.iter().all(Option::is_some)
+    });
+    w.h.run_steps(2);
+    w.h.get_by_role_and_label(Role::Button, "Compute curves")
+        .click();
+    w.h.step();
+    assert!(w.app().curves().state.running);
+    w.pump("the curves", |app| !app.curves().state.running);
+    assert!(
+        w.app().curves().state.error.is_none(),
+        "{:?}",
+        w.app().curves().state.error
+    );
+    let curves = w.app().curves().curves.clone();
+    assert!(
+        curves
+            .iter()
+            .any(|c| c.condition == geardyn::orbits::Condition::PeriodDoubling),
+        "the plane's period-doubling curve"
+    );
+    w.h.run_steps(2);
+    let ctx = w.h.ctx.clone();
+    let figure = w
+        .app()
+        .panel_figure(&ctx, PanelId::Map, FigureSize::Column)
+        .expect("a figure");
+    let names: Vec<&str> = figure.legend().iter().map(|(n, ..)| *n).collect();
+    assert!(names.contains(&"period-doubling curves"), "{names:?}");
+    // A click on a point of the first period-doubling curve, where the window draws it.
+    let curve = curves
+        .iter()
+        .find(|c| c.condition == geardyn::orbits::Condition::PeriodDoubling)
+        .expect("a curve");
+    let point = &curve.points[curve.points.len() / 2];
+    let memory = egui_plot::PlotMemory::load(&ctx, geardyn_gui::panels::map::plot_id())
+        .expect("the map was drawn");
+    let (fx, _) = geardyn_figure::kinds::shown("speed", w.app().scenario());
+    let (fy, _) = geardyn_figure::kinds::shown("input_torque", w.app().scenario());
+    let at = memory
+        .transform()
+        .position_from_point(&egui_plot::PlotPoint::new(point.x * fx, point.y * fy));
+    click_at(&mut w.h, at);
+    w.h.run_steps(2);
+    let run = w.app().scenario();
+    let speed = run.get(Key::SPEED).as_real().expect("a speed");
+    let torque = run
+        .get(Key::named("input_torque").expect("a key"))
+        .as_real()
+        .expect("a torque");
+    assert_eq!(
+        (speed, torque),
+        (point.x, point.y),
+        "the live run is at the curve point"
+    );
+}

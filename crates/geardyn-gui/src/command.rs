@@ -100,6 +100,8 @@ pub enum Command {
         /// `transient_periods`, `record_periods`, `lyapunov_periods` for each cell.
         lengths: Vec<(Key, Value)>,
     },
+    /// Follow the curves of special points over a regime map's plane.
+    ComputeCurves(geardyn::orbits::CurveSpec),
     /// Cancel a running study.
     CancelStudy(StudyKind),
     /// Run the live view from an orbit: set the keys, start from its Poincaré point.

@@ -55,6 +55,19 @@ pub struct BranchesView {
     pub branches: Vec<Branch>,
 }
 
+/// The curves of special points over the regime map's plane.
+#[derive(Debug, Clone, Default)]
+pub struct CurvesView {
+    /// How it stands.
+    pub state: StudyState,
+    /// What they follow (`None` before the first).
+    pub spec: Option<geardyn::orbits::CurveSpec>,
+    /// The scenario they vary (a click starts the live run from it).
+    pub scenario: Option<Scenario>,
+    /// The last finished curves.
+    pub curves: Vec<geardyn::orbits::Curve>,
+}
+
 /// A regime map or a basin picture as it fills in, coarse to fine.
 #[derive(Debug, Clone, Default)]
 pub struct MapView {
@@ -143,6 +156,8 @@ pub struct Snapshot<'a> {
     pub continuation: &'a BranchesView,
     /// The regime map or basin picture.
     pub map: &'a MapView,
+    /// The curves of special points over the map's plane.
+    pub curves: &'a CurvesView,
     /// Messages (newest last).
     pub messages: &'a [Message],
     /// The preset last loaded.

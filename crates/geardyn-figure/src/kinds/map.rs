@@ -82,10 +82,33 @@ fn curve_look(kind: &str) -> (&'static str, Dash) {
     }
 }
 
-/// The curves of a `geardyn curves` CSV (its JSON beside it) over a map of `grid`: a line
-/// per curve, each kind its dash and legend entry, the codimension-two points ringed.
+/// The curves of a `geardyn curves` CSV (its JSON beside it) over a map of `grid`.
 fn curve_layers(csv: &Path, scenario: &Scenario, grid: &Grid) -> Result<Vec<Layer>, DataError> {
     let table = Table::read(csv)?;
+    let summary = data::summary(csv)?;
+    let codim2: Vec<(f64, f64)> = summary["curves"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .flat_map(|c| c["codim2"].as_array().into_iter().flatten())
+        .filter_map(|p| Some((p["at"][0].as_f64()?, p["at"][1].as_f64()?)))
+        .collect();
+    curves_over_map(&table, &codim2, scenario, grid)
+}
+
+/// The curves of a `geardyn curves` table over a map of `grid` (what the map panel shows
+/// too): a line per curve, each kind its dash and legend entry, the codimension-two points
+/// `codim2` (x, y) ringed.
+///
+/// # Errors
+/// Not a curves table, or curves of another plane.
+pub fn curves_over_map(
+    table: &Table,
+    codim2: &[(f64, f64)],
+    scenario: &Scenario,
+    grid: &Grid,
+) -> Result<Vec<Layer>, DataError> {
+    let csv = &table.path;
     if !(table.has("curve") && table.has("kind")) {
         return Err(DataError::new(
             csv,
@@ -123,19 +146,11 @@ fn curve_layers(csv: &Path, scenario: &Scenario, grid: &Grid) -> Result<Vec<Laye
         });
         start = end;
     }
-    let summary = data::summary(csv)?;
-    let codim2: Vec<[f64; 2]> = summary["curves"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .flat_map(|c| c["codim2"].as_array().into_iter().flatten())
-        .filter_map(|p| Some([p["at"][0].as_f64()? * fx, p["at"][1].as_f64()? * fy]))
-        .collect();
     if !codim2.is_empty() {
         layers.push(Layer::Series {
             name: "codimension-two points".into(),
             colour: [0, 0, 0],
-            points: codim2,
+            points: codim2.iter().map(|&(x, y)| [x * fx, y * fy]).collect(),
             shape: Shape::Points(Marker::Ring, 6.0),
         });
     }

@@ -19,7 +19,7 @@ use geardyn::schema::Shape as ValueShape;
 use crate::data::DataError;
 use crate::model::{Dash, Layer, Page, Provenance, Rgb, Shape};
 
-pub use map::{BasinPicture, RegimeMap, basin_picture, regime_map};
+pub use map::{BasinPicture, RegimeMap, basin_picture, curves_over_map, regime_map};
 pub use run::{Run, run_figure};
 pub use study::study_figure;
 

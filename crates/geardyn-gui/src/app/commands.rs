@@ -103,6 +103,14 @@ impl App {
                 }
                 Err(e) => self.live.map.state.error = Some(e.to_string()),
             },
+            Command::ComputeCurves(spec) => {
+                let live = &mut self.live.curves;
+                live.state.start(spec.x.0);
+                live.spec = Some(spec.clone());
+                live.scenario = Some(self.scenario.clone());
+                live.curves.clear();
+                let _ = self.worker.study(&self.scenario, Study::Curves(spec));
+            }
             Command::CancelStudy(kind) => {
                 self.worker.send(Cmd::CancelStudy(kind));
                 self.live.study(kind).running = false;

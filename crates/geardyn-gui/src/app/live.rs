@@ -9,7 +9,7 @@ use geardyn::scenario::Scenario;
 
 use super::super::panels::spectrum::SPECTRUM_SAMPLES;
 use super::{App, DRAIN_BUDGET};
-use crate::views::{BranchesView, MapView, StudyState, SweepView};
+use crate::views::{BranchesView, CurvesView, MapView, StudyState, SweepView};
 
 /// How often the live spectra are recomputed.
 const SPECTRUM_INTERVAL: std::time::Duration = std::time::Duration::from_millis(250);
@@ -33,6 +33,8 @@ pub struct Streamed {
     pub continuation: BranchesView,
     /// The regime map or basin picture.
     pub map: MapView,
+    /// The curves over the map's plane.
+    pub curves: CurvesView,
 }
 
 impl Streamed {
@@ -42,6 +44,7 @@ impl Streamed {
             StudyKind::Sweep => &mut self.sweep.state,
             StudyKind::Continuation => &mut self.continuation.state,
             StudyKind::Map => &mut self.map.state,
+            StudyKind::Curves => &mut self.curves.state,
         }
     }
 
@@ -175,6 +178,7 @@ impl App {
                         StudyResult::Sweep(points) => live.sweep.points = points,
                         StudyResult::Branches(branches) => live.continuation.branches = branches,
                         StudyResult::Map => {}
+                        StudyResult::Curves(curves) => live.curves.curves = curves,
                     }
                 }
             }

@@ -323,6 +323,12 @@ impl App {
         &self.live.map
     }
 
+    /// The curves of special points over the map's plane.
+    #[must_use]
+    pub fn curves(&self) -> &super::views::CurvesView {
+        &self.live.curves
+    }
+
     /// Whether the live run is paused (as asked).
     #[must_use]
     pub fn paused(&self) -> bool {
@@ -420,6 +426,7 @@ fn snapshot<'a>(
         pace: settings.pace,
         sweep: &live.sweep,
         continuation: &live.continuation,
+        curves: &live.curves,
         map: &live.map,
         messages,
         preset: settings.preset.as_deref(),

@@ -22,7 +22,9 @@ use geardyn::schema::{Shape, Value, short_number};
 use geardyn::sweep::Start;
 
 use super::bifurcation::{study_button, study_status};
-use super::{CsvFile, FigureView, Panel, PanelId};
+use super::{CsvFile, FigureView, Panel, PanelId, map_curves};
+use crate::views::CurvesView;
+use geardyn::orbits::CurveSpec;
 use geardyn_figure::kinds::{BasinPicture, RegimeMap, basin_picture, regime_map};
 
 geardyn::choice! {
@@ -112,6 +114,8 @@ pub struct MapSettings {
     pub start: Start,
     /// Regime map: what the colours show.
     pub colouring: Colouring,
+    /// Regime map: draw the curves of special points over it.
+    pub show_curves: bool,
 }
 
 impl Default for MapSettings {
@@ -132,6 +136,7 @@ impl Default for MapSettings {
             lyapunov_periods: 300,
             start: Start::Equilibrium,
             colouring: Colouring::Period,
+            show_curves: true,
         }
     }
 }
@@ -363,7 +368,13 @@ impl Panel for MapPanel {
                     cells: &map.cells,
                     colouring: Some(self.settings.colouring),
                 };
-                regime_map(&data, view.page, description)
+                let mut figure = regime_map(&data, view.page, description);
+                if let Some(curves) = self.shown_curves(snap, study) {
+                    figure.layers.extend(
+                        map_curves::layers(curves, scenario, &spec.grid).unwrap_or_default(),
+                    );
+                }
+                figure
             }
             MapStudy::Basins(spec) => {
                 let data = BasinPicture {
@@ -411,6 +422,9 @@ impl Panel for MapPanel {
         let mut command = Command::Nothing;
         ui.horizontal_wrapped(|ui| command.keep(self.controls(ui, snap)));
         study_status(ui, &snap.map.state);
+        if self.settings.kind == MapKind::Regime {
+            study_status(ui, &snap.curves.state);
+        }
         if let Some(error) = &self.error {
             ui.colored_label(ui.visuals().error_fg_color, error);
         }
@@ -507,6 +521,9 @@ impl MapPanel {
         if command != Command::Nothing || refused.is_some() {
             self.error = refused;
         }
+        if command == Command::Nothing && settings.kind == MapKind::Regime {
+            return map_curves::controls(ui, &mut settings.show_curves, snap);
+        }
         command
     }
 
@@ -525,6 +542,8 @@ impl MapPanel {
         let (fy, uy) = shown(&grid.y.name, scenario);
         let legend_width = 170.0_f32.min(ui.available_width() * 0.3);
         let mut command = Command::Nothing;
+        let curves = self.shown_curves(snap, study);
+        let width = 1.5 * snap.line_scale;
         let height = ui.available_height();
         ui.horizontal(|ui| {
             let plot_width = ui.available_width() - legend_width - ui.spacing().item_spacing.x;
@@ -580,12 +599,19 @@ impl MapPanel {
                             )
                             .uv(uv),
                         );
+                        let picked = curves
+                            .and_then(|view| map_curves::draw(plot_ui, view, (fx, fy), width));
                         let cell = plot_ui
                             .pointer_coordinate()
                             .and_then(|p| cell_at(&grid, p.x / fx, p.y / fy));
-                        (cell, plot_ui.response().clicked())
+                        (cell, plot_ui.response().clicked(), picked)
                     });
-            let (hovered, clicked) = response.inner;
+            let (hovered, clicked, picked) = response.inner;
+            if let Some(pick) = picked {
+                command = map_curves::start_from(snap.curves, pick);
+                legend_ui(ui, &legend, legend_width);
+                return;
+            }
             if let Some(index) = hovered {
                 let lines = describe(map, study, index, (fx, ux), (fy, uy));
                 response.response.clone().on_hover_ui_at_pointer(|ui| {
@@ -601,6 +627,20 @@ impl MapPanel {
             legend_ui(ui, &legend, legend_width);
         });
         command
+    }
+
+    /// The curves to draw over `study`: when shown, over a regime map of the plane they
+    /// were computed for.
+    fn shown_curves<'a>(&self, snap: &Snapshot<'a>, study: &MapStudy) -> Option<&'a CurvesView> {
+        let view = snap.curves;
+        let planes = |a: &CurveSpec, b: &CurveSpec| a.x.0 == b.x.0 && a.y.0 == b.y.0;
+        (self.settings.show_curves
+            && view
+                .spec
+                .as_ref()
+                .zip(map_curves::spec(study, snap.scenario).as_ref())
+                .is_some_and(|(a, b)| planes(a, b)))
+        .then_some(view)
     }
 
     /// The picture of `map`, repainted only when its cells or the colouring changed.

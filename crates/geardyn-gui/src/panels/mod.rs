@@ -6,6 +6,7 @@
 pub mod bifurcation;
 pub mod figure;
 pub mod map;
+pub mod map_curves;
 pub mod phase;
 pub mod poincare;
 pub mod response;

@@ -254,7 +254,7 @@ pub fn plot_id() -> egui::Id {
 
 /// The branch point (branch, index) drawn nearest to a click at `at`, if one is within
 /// [`PICK_DISTANCE`] pixels on screen.
-fn nearest_pick(
+pub(super) fn nearest_pick(
     transform: &PlotTransform,
     picks: &[(PlotPoint, usize, usize)],
     at: PlotPoint,

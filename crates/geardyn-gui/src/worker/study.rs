@@ -8,7 +8,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
 
 use geardyn::maps::{Attractor, BasinSpec, Cell, Label, MapSpec};
-use geardyn::orbits::{Branch, ContinuationSpec, continue_range};
+use geardyn::orbits::{Branch, ContinuationSpec, Curve, CurveSpec, continue_range, curves};
 use geardyn::scenario::Scenario;
 use geardyn::simulation::{Monitor, Stage};
 use geardyn::sweep::{SweepPoint, SweepSpec, sweep};
@@ -29,6 +29,8 @@ pub enum Study {
     },
     /// A regime map or a basin picture.
     Map(MapStudy),
+    /// Curves of special points over a regime map's plane.
+    Curves(CurveSpec),
 }
 
 /// A picture over a plane.
@@ -69,11 +71,13 @@ pub enum StudyKind {
     Continuation,
     /// Regime maps and basin pictures.
     Map,
+    /// Curves of special points.
+    Curves,
 }
 
 impl StudyKind {
     /// Every kind.
-    pub const ALL: [Self; 3] = [Self::Sweep, Self::Continuation, Self::Map];
+    pub const ALL: [Self; 4] = [Self::Sweep, Self::Continuation, Self::Map, Self::Curves];
 
     /// Index into per-kind arrays.
     #[must_use]
@@ -88,6 +92,7 @@ impl StudyKind {
             Self::Sweep => "sweep",
             Self::Continuation => "continuation",
             Self::Map => "map",
+            Self::Curves => "curves",
         }
     }
 }
@@ -100,6 +105,7 @@ impl Study {
             Self::Sweep(_) => StudyKind::Sweep,
             Self::Continuation { .. } => StudyKind::Continuation,
             Self::Map(_) => StudyKind::Map,
+            Self::Curves(_) => StudyKind::Curves,
         }
     }
 }
@@ -113,6 +119,8 @@ pub enum StudyResult {
     Branches(Vec<Branch>),
     /// A map finished (its cells came as [`Event::MapCells`]).
     Map,
+    /// The curves followed.
+    Curves(Vec<Curve>),
 }
 
 impl StudyResult {
@@ -123,6 +131,7 @@ impl StudyResult {
             Self::Sweep(_) => StudyKind::Sweep,
             Self::Branches(_) => StudyKind::Continuation,
             Self::Map => StudyKind::Map,
+            Self::Curves(_) => StudyKind::Curves,
         }
     }
 }
@@ -190,6 +199,9 @@ pub(super) fn spawn(
                 }
                 Study::Map(study) => map(&scenario, study, &monitor, &outbox, generation)
                     .map(|()| StudyResult::Map)
+                    .map_err(|e| e.to_string()),
+                Study::Curves(spec) => curves(&scenario, spec, &monitor)
+                    .map(StudyResult::Curves)
                     .map_err(|e| e.to_string()),
             }));
             outbox.send(match result {
