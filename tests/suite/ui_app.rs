@@ -1905,4 +1905,27 @@ fn the_map_panel_draws_the_planes_curves_and_a_click_on_one_runs_from_it() {
         (point.x, point.y),
         "the live run is at the curve point"
     );
+    // The frequency response at that torque: its branch has the period doubling at the
+    // point's speed.
+    assert!(
+        w.app().settings().show_bifurcation,
+        "the bifurcation row shows"
+    );
+    w.pump("the continuation at the point's torque", |app| {
+        !app.continuation().state.running
+    });
+    let doublings: Vec<f64> = w
+        .app()
+        .continuation()
+        .branches
+        .iter()
+        .flat_map(|b| &b.points)
+        .filter(|p| p.special == Some(geardyn::orbits::Special::PeriodDoubling))
+        .map(|p| p.param)
+        .collect();
+    assert!(
+        doublings.iter().any(|x| (x - point.x).abs() < 1e-4),
+        "the response's period doublings {doublings:?}, the curve point at {}",
+        point.x
+    );
 }

@@ -113,6 +113,17 @@ pub enum Command {
         /// Its state at τ = 0.
         state: Vec<f64>,
     },
+    /// Run the live view from a curve point's orbit (as [`Command::StartFromOrbit`]) and
+    /// continue its orbits in speed over the curves' range, so that the bifurcation panel's
+    /// frequency response shows the special point at the live value.
+    StartFromCurvePoint {
+        /// The keys and their values at the point.
+        changes: Vec<(Key, Value)>,
+        /// Its orbit's state at τ = 0.
+        state: Vec<f64>,
+        /// The continuation in speed, and the period of its start orbit.
+        follow: Option<(ContinuationSpec, u32)>,
+    },
     /// Display units.
     Units(UnitSystem),
     /// Presentation mode on or off.

@@ -128,6 +128,25 @@ impl App {
                 }
                 Err(e) => self.note(format!("{label}: {e}"), true),
             },
+            Command::StartFromCurvePoint {
+                changes,
+                state,
+                follow,
+            } => {
+                self.apply(
+                    ctx,
+                    Command::StartFromOrbit {
+                        label: "Curve point",
+                        changes,
+                        state,
+                    },
+                );
+                if let Some((spec, period)) = follow {
+                    self.settings.show_bifurcation = true;
+                    self.panels.bifurcation.show_response(spec.from, spec.to);
+                    self.apply(ctx, Command::ComputeContinuation { spec, period });
+                }
+            }
             Command::Units(units) => self.settings.units = units,
             Command::Presentation(on) => {
                 self.settings.presentation = on;

@@ -134,6 +134,15 @@ impl Bifurcation {
     }
 }
 
+impl Bifurcation {
+    /// Shows the frequency response (peak to peak) over `from` … `to`.
+    pub fn show_response(&mut self, from: f64, to: f64) {
+        self.settings.view = View::ResponsePeakToPeak;
+        self.settings.from = from;
+        self.settings.to = to;
+    }
+}
+
 impl Panel for Bifurcation {
     fn id(&self) -> PanelId {
         PanelId::Bifurcation

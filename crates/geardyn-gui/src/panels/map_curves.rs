@@ -12,8 +12,8 @@ use crate::views::{CurvesView, Snapshot};
 use crate::worker::MapStudy;
 use crate::worker::StudyKind;
 use geardyn::model::Coefficients;
-use geardyn::orbits::{CurveSpec, SpecialKind};
-use geardyn::scenario::Scenario;
+use geardyn::orbits::{ContinuationSpec, CurveSpec, SpecialKind};
+use geardyn::scenario::{Key, Scenario};
 use geardyn::schema::Value;
 
 use super::bifurcation::study_button;
@@ -100,21 +100,35 @@ pub fn draw(
         .and_then(|at| nearest_pick(&transform, &picks, at))
 }
 
-/// The live run from curve point (`c`, `i`) of `view`: its keys' values and its orbit.
+/// The live run from curve point (`c`, `i`) of `view`: its keys' values and its orbit; where
+/// x is the speed, with the continuation in speed over the curves' range that shows the
+/// point's special point in the frequency response.
 pub fn start_from(view: &CurvesView, (c, i): (usize, usize)) -> Command {
-    let (Some(spec), Some(point)) = (
-        &view.spec,
-        view.curves.get(c).and_then(|curve| curve.points.get(i)),
-    ) else {
+    let (Some(spec), Some(curve)) = (&view.spec, view.curves.get(c)) else {
         return Command::Nothing;
     };
-    Command::StartFromOrbit {
-        label: "Curve point",
+    let Some(point) = curve.points.get(i) else {
+        return Command::Nothing;
+    };
+    let (x, from, to) = spec.x;
+    let follow = (x == Key::SPEED).then(|| {
+        let continuation = ContinuationSpec {
+            key: x,
+            from,
+            to,
+            max_points: geardyn::request::BRANCH_POINTS,
+            step: (to - from).abs() / 100.0,
+            samples: spec.samples,
+        };
+        (continuation, curve.period)
+    });
+    Command::StartFromCurvePoint {
         changes: vec![
             (spec.x.0, Value::Real(point.x)),
             (spec.y.0, Value::Real(point.y)),
         ],
         state: point.orbit.state.clone(),
+        follow,
     }
 }
 

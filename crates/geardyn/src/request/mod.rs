@@ -14,7 +14,9 @@ mod studies;
 
 pub use curves::{CURVE_POINTS, CurveKinds, CurvesRequest, SEEDS};
 pub use plane::{CellLengths, Plane};
-pub use studies::{BasinsRequest, ContinuationRequest, MapRequest, SweepRequest, map_spec};
+pub use studies::{
+    BRANCH_POINTS, BasinsRequest, ContinuationRequest, MapRequest, SweepRequest, map_spec,
+};
 
 use crate::scenario::{Key, Scenario};
 use crate::schema::{Shape, Value};
