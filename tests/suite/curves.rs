@@ -41,6 +41,7 @@ fn spec(x: (&str, f64, f64), y: (&str, f64, f64), kind: SpecialKind, seeds: usiz
         seeds,
         period: 1,
         max_points: 400,
+        step: geardyn::request::CURVE_STEP,
         samples: 256,
     }
 }

@@ -63,17 +63,26 @@ fn curves(c: &mut Criterion) {
         seeds: 1,
         period: 1,
         max_points: 400,
+        step: geardyn::request::CURVE_STEP,
         samples: 256,
+    };
+    // The same curve at 2/7 of the largest step: over 200 points, through the cusp.
+    let fine = CurveSpec {
+        step: geardyn::request::CURVE_STEP / 3.5,
+        max_points: 800,
+        ..folds.clone()
     };
     let one_core = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .expect("a pool");
-    let found = one_core
-        .install(|| curves(&jump, &folds, &Quiet))
-        .expect("curves");
-    let points: usize = found.iter().map(|c| c.points.len()).sum();
-    eprintln!("fold curve: {} curve, {points} points", found.len());
+    for (name, spec) in [("fold curve", &folds), ("fine fold curve", &fine)] {
+        let found = one_core
+            .install(|| curves(&jump, spec, &Quiet))
+            .expect("curves");
+        let points: usize = found.iter().map(|c| c.points.len()).sum();
+        eprintln!("{name}: {} curve, {points} points", found.len());
+    }
     let seed = ContinuationSpec {
         key: Key::SPEED,
         from: 0.55,
@@ -91,6 +100,9 @@ fn curves(c: &mut Criterion) {
     group.bench_function("jump_fold_curve_one_core", |b| {
         b.iter(|| one_core.install(|| black_box(curves(&jump, &folds, &Quiet))))
     });
+    group.bench_function("jump_fine_fold_curve_one_core", |b| {
+        b.iter(|| one_core.install(|| black_box(curves(&jump, &fine, &Quiet))))
+    });
     let map = preset("regime-map").expect("the preset");
     let plane = CurveSpec {
         x: (Key::SPEED, 0.5, 0.75),
@@ -99,6 +111,7 @@ fn curves(c: &mut Criterion) {
         seeds: 5,
         period: 1,
         max_points: 400,
+        step: geardyn::request::CURVE_STEP,
         samples: 256,
     };
     group.bench_function("regime_map_plane_all_kinds", |b| {

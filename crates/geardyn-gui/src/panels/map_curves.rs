@@ -36,6 +36,7 @@ pub fn spec(study: &MapStudy, scenario: &Scenario) -> Option<CurveSpec> {
         seeds: SEEDS,
         period: 1,
         max_points: geardyn::request::CURVE_POINTS,
+        step: geardyn::request::CURVE_STEP,
         samples: scenario.run.steps_per_period
             * Coefficients::new(&scenario.params).common_period_meshes,
     })

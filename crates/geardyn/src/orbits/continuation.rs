@@ -3,13 +3,11 @@
 //! (docs/model.md §10).
 //!
 //! The unknowns are x = (y, p̃): the orbit's Poincaré point and the parameter scaled by
-//! σ = |to − from| / 10, so a step counts state and parameter alike. From a point x_k with unit
-//! tangent t_k the predictor is x_k + Δs t_k; the corrector solves, by Newton,
-//! F(y, p) = Pⁿ_p(y) − y = 0 together with t_k · (x − x_pred) = 0 (and, for a neutral
-//! direction u of M − I, u · (y − y_pred) = 0), with the Jacobian [M − I, ∂F/∂p̃] (the
-//! parameter derivative by a forward difference). The new tangent is the null vector of that
-//! Jacobian, oriented along the old one. Δs grows after quick corrections and halves after
-//! failed ones.
+//! σ = |to − from| / 10, so a step counts state and parameter alike. The branch is the
+//! extended system F(y, p) = Pⁿ_p(y) − y = 0 with the Jacobian [M − I, ∂F/∂p̃] (the parameter
+//! derivative by a forward difference), walked by pseudo-arclength ([`super::arclength`], the
+//! walker the curves of special points go by too); a neutral direction u of M − I is held by
+//! u · (y − y_pred) = 0.
 //!
 //! Special points are where a test function changes sign between two points: a fold where
 //! dp/ds does (a real multiplier through +1), period doubling where det(M + I) does (a real
@@ -23,12 +21,13 @@ use nalgebra::{Complex, DMatrix, DVector};
 use crate::scenario::{Key, Scenario};
 use crate::simulation::{Monitor, Stage};
 
+use super::OrbitError;
+use super::arclength::{
+    Linear, Point, Steps, System, axis, correct, flow_at, least_singular_vector,
+    neutral_directions, tangent, walk,
+};
 use super::flow::{Flow, OrbitSample};
-use super::shooting::{self, Orbit, TOLERANCE, least_squares, multipliers};
-use super::{OrbitError, flow_of_scenario};
-
-/// Most corrector iterations.
-const MAX_CORRECTIONS: usize = 8;
+use super::shooting::{self, Orbit, TOLERANCE, multipliers};
 
 /// Smallest step, scaled units.
 const MIN_STEP: f64 = 1e-7;
@@ -38,10 +37,6 @@ const PARAMETER_DIFFERENCE: f64 = 1e-7;
 
 /// Secant iterations locating a special point.
 const LOCATE_ITERATIONS: usize = 6;
-
-/// Smallest cosine between successive tangents: a sharper turn is a step too long (it could
-/// jump across a fold onto another part of the branch), taken again at half the length.
-const MIN_TURN_COSINE: f64 = 0.98;
 
 /// What to continue.
 #[derive(Debug, Clone, PartialEq)]
@@ -132,27 +127,8 @@ impl Branch {
     }
 }
 
-/// A corrected point on the branch, with what continuation needs of it.
-#[derive(Clone)]
-struct Point {
-    /// (y, p̃).
-    x: DVector<f64>,
-    orbit: Orbit,
-    /// Unit tangent.
-    tangent: DVector<f64>,
-    /// Neutral directions of M − I (unit vectors in y).
-    neutral: Vec<DVector<f64>>,
-}
-
-/// The residual F, the Jacobian M − I, ∂F/∂p̃ and the monodromy M at a point.
-struct Linearised {
-    f: DVector<f64>,
-    jacobian: DMatrix<f64>,
-    f_p: DVector<f64>,
-    monodromy: DMatrix<f64>,
-}
-
-/// The branch's equations for one scenario and key.
+/// The branch's equations for one scenario and key: F(y, p̃) = Pⁿ_p(y) − y = 0, n equations in
+/// the n + 1 unknowns (y, p̃).
 struct Problem<'a> {
     base: &'a Scenario,
     key: Key,
@@ -168,15 +144,51 @@ impl Problem<'_> {
     }
 
     fn flow(&self, p: f64) -> Result<Box<dyn Flow>, OrbitError> {
-        let scenario = self
-            .base
-            .with_value(self.key, p)
-            .map_err(crate::simulation::RunError::from)?;
-        Ok(flow_of_scenario(&scenario))
+        flow_at(self.base, &[(self.key, p)])
     }
 
-    /// F(x), M − I, ∂F/∂p̃ and M at x.
-    fn linearise(&self, x: &DVector<f64>) -> Result<Linearised, OrbitError> {
+    /// The step control of a walk whose first step is `step` in the key's units.
+    fn steps(&self, step: f64) -> Steps {
+        let first = (step.abs() / self.scale).max(MIN_STEP);
+        Steps {
+            first,
+            largest: 20.0 * first,
+            smallest: MIN_STEP,
+            corrections: 8,
+            quick: 2,
+            slow: 5,
+            growth: 1.5,
+            turn_cosine: 0.98,
+        }
+    }
+
+    /// The first point of a walk from the orbit `orbit` at X = `x`, heading for increasing p̃
+    /// × `direction`.
+    fn first_point(
+        &self,
+        x: DVector<f64>,
+        orbit: Orbit,
+        direction: f64,
+    ) -> Result<Point, OrbitError> {
+        let linear = self.linearise(&x)?;
+        let neutral = self.neutral(&linear);
+        let along = axis(self.dim + 1, self.dim, direction);
+        Ok(Point {
+            tangent: tangent(&linear.jacobian, &neutral, &along),
+            x,
+            orbit,
+            neutral,
+        })
+    }
+}
+
+impl System for Problem<'_> {
+    fn shape(&self) -> (usize, u32) {
+        (self.dim, self.period)
+    }
+
+    /// F, [M − I, ∂F/∂p̃] (the parameter derivative by a forward difference) and M.
+    fn linearise(&self, x: &DVector<f64>) -> Result<Linear, OrbitError> {
         let n = self.dim;
         let p = self.param(x);
         let y = x.rows(0, n).into_owned();
@@ -184,134 +196,31 @@ impl Problem<'_> {
             .flow(p)?
             .flow_with_monodromy(y.as_slice(), self.period)
             .map_err(shooting::ShootingError::from)?;
-        let f = DVector::from_column_slice(&end) - &y;
         let dp = PARAMETER_DIFFERENCE * p.abs().max(self.scale);
         let shifted = self
             .flow(p + dp)?
             .flow(y.as_slice(), self.period)
             .map_err(shooting::ShootingError::from)?;
-        let f_p = (DVector::from_column_slice(&shifted) - DVector::from_column_slice(&end))
-            * (self.scale / dp);
-        let jacobian = &monodromy - DMatrix::identity(n, n);
-        Ok(Linearised {
-            f,
+        let end = DVector::from_column_slice(&end);
+        let f_p = (DVector::from_column_slice(&shifted) - &end) * (self.scale / dp);
+        let mut jacobian = DMatrix::zeros(n, n + 1);
+        jacobian
+            .view_mut((0, 0), (n, n))
+            .copy_from(&(&monodromy - DMatrix::identity(n, n)));
+        jacobian.view_mut((0, n), (n, 1)).copy_from(&f_p);
+        Ok(Linear {
+            residual: end - y,
             jacobian,
-            f_p,
             monodromy,
         })
     }
 
-    /// The unit null vector of [J, f_p] orthogonal to the neutral directions, oriented along
-    /// `along` (or towards increasing p̃ × `direction`).
-    fn tangent(
-        &self,
-        jacobian: &DMatrix<f64>,
-        f_p: &DVector<f64>,
-        neutral: &[DVector<f64>],
-        along: Option<&DVector<f64>>,
-        direction: f64,
-    ) -> DVector<f64> {
-        let n = self.dim;
-        let rows = n + neutral.len() + 1;
-        let mut a = DMatrix::zeros(rows, n + 1);
-        a.view_mut((0, 0), (n, n)).copy_from(jacobian);
-        a.view_mut((0, n), (n, 1)).copy_from(f_p);
-        for (k, u) in neutral.iter().enumerate() {
-            a.view_mut((n + k, 0), (1, n)).copy_from(&u.transpose());
-        }
-        // The last row is zero: it makes the matrix at least square, so the SVD has the null
-        // vector among its right singular vectors.
-        let Some(mut t) = least_singular_vector(a) else {
-            return DVector::zeros(n + 1);
-        };
-        let sign = match along {
-            Some(previous) => t.dot(previous),
-            None => t[n] * direction,
-        };
-        if sign < 0.0 {
-            t = -t;
-        }
-        t.normalize()
+    fn converged(&self, x: &DVector<f64>, linear: &Linear) -> bool {
+        linear.residual.amax() <= TOLERANCE * (1.0 + x.rows(0, self.dim).amax())
     }
 
-    /// Neutral directions (unit vectors) of the orbit's M − I.
-    fn neutral(jacobian: &DMatrix<f64>) -> Vec<DVector<f64>> {
-        let svd = jacobian.clone().svd(false, true);
-        let largest = svd.singular_values.max();
-        let Some(v_t) = svd.v_t else {
-            return Vec::new();
-        };
-        svd.singular_values
-            .iter()
-            .enumerate()
-            .filter(|(_, s)| **s <= shooting::NEUTRAL * largest)
-            .map(|(i, _)| v_t.row(i).transpose())
-            .collect()
-    }
-
-    /// Corrects `predicted` onto the branch, on the hyperplane through it normal to `tangent`.
-    fn correct(
-        &self,
-        predicted: &DVector<f64>,
-        tangent: &DVector<f64>,
-        neutral: &[DVector<f64>],
-        direction: f64,
-    ) -> Result<Option<Point>, OrbitError> {
-        let n = self.dim;
-        let mut x = predicted.clone();
-        for iteration in 0..=MAX_CORRECTIONS {
-            let Linearised {
-                f,
-                jacobian,
-                f_p,
-                monodromy,
-            } = match self.linearise(&x) {
-                Ok(parts) => parts,
-                // A Newton step out of the key's range (a negative speed) fails as a bad
-                // step does: the walk halves its step.
-                Err(OrbitError::Shooting(_) | OrbitError::Run(_)) => return Ok(None),
-                Err(e) => return Err(e),
-            };
-            let y_scale = 1.0 + x.rows(0, n).amax();
-            if f.amax() <= TOLERANCE * y_scale && iteration > 0 {
-                let neutral_now = Self::neutral(&jacobian);
-                let orbit = Orbit {
-                    state: x.rows(0, n).iter().copied().collect(),
-                    period: self.period,
-                    multipliers: multipliers(&monodromy),
-                    neutral: neutral_now.len(),
-                    monodromy,
-                    residual: f.amax(),
-                    iterations: iteration,
-                };
-                let tangent = self.tangent(&jacobian, &f_p, &neutral_now, Some(tangent), direction);
-                return Ok(Some(Point {
-                    x,
-                    orbit,
-                    tangent,
-                    neutral: neutral_now,
-                }));
-            }
-            let rows = n + 1 + neutral.len();
-            let mut a = DMatrix::zeros(rows, n + 1);
-            let mut b = DVector::zeros(rows);
-            a.view_mut((0, 0), (n, n)).copy_from(&jacobian);
-            a.view_mut((0, n), (n, 1)).copy_from(&f_p);
-            b.rows_mut(0, n).copy_from(&(-&f));
-            a.view_mut((n, 0), (1, n + 1))
-                .copy_from(&tangent.transpose());
-            b[n] = -tangent.dot(&(&x - predicted));
-            for (k, u) in neutral.iter().enumerate() {
-                a.view_mut((n + 1 + k, 0), (1, n)).copy_from(&u.transpose());
-                b[n + 1 + k] = -u.dot(&(x.rows(0, n) - predicted.rows(0, n)));
-            }
-            let (step, _) = least_squares(&a, &b);
-            if !step.iter().all(|v| v.is_finite()) {
-                return Ok(None);
-            }
-            x += step;
-        }
-        Ok(None)
+    fn neutral(&self, linear: &Linear) -> Vec<DVector<f64>> {
+        neutral_directions(&linear.jacobian.columns(0, self.dim).into_owned())
     }
 }
 
@@ -378,83 +287,52 @@ pub fn continue_orbits(
     };
     let direction = (spec.to - spec.from).signum();
     let x0 = DVector::from_column_slice(&start.state).push(spec.from / problem.scale);
-    let Linearised { jacobian, f_p, .. } = problem.linearise(&x0)?;
-    let neutral = Problem::neutral(&jacobian);
-    let first = Point {
-        tangent: problem.tangent(&jacobian, &f_p, &neutral, None, direction),
-        x: x0,
-        orbit: start.clone(),
-        neutral,
-    };
-    walk(&problem, spec, first, direction, monitor)
+    let first = problem.first_point(x0, start.clone(), direction)?;
+    walk_branch(&problem, spec, first, monitor)
 }
 
-/// Continues from a point already on the branch (also used after a branch switch).
-fn walk(
+/// Continues from a point already on the branch (also used after a branch switch), locating
+/// the special points between successive points.
+fn walk_branch(
     problem: &Problem<'_>,
     spec: &ContinuationSpec,
     first: Point,
-    direction: f64,
     monitor: &dyn Monitor,
 ) -> Result<Branch, OrbitError> {
-    let mut ds = (spec.step.abs() / problem.scale).max(MIN_STEP);
-    let max_step = 20.0 * ds;
+    let direction = (spec.to - spec.from).signum();
     let (low, high) = (spec.from.min(spec.to), spec.from.max(spec.to));
     let mut points = vec![branch_point(problem, &first, spec)?];
-    let mut current = first;
-    let end = loop {
-        if monitor.cancelled() {
-            break "cancelled".to_string();
+    if points.len() >= spec.max_points {
+        let end = format!("{} points", spec.max_points);
+        return Ok(Branch { points, end });
+    }
+    let steps = problem.steps(spec.step);
+    let end = walk(problem, &steps, first, monitor, |current, next, _| {
+        let point = branch_point(problem, next, spec)?;
+        if let Some(previous) = points.last().cloned() {
+            points.extend(located(problem, spec, current, &previous, &point)?);
         }
-        if points.len() >= spec.max_points {
-            break format!("{} points", spec.max_points);
-        }
-        let predicted = &current.x + &current.tangent * ds;
-        let corrected =
-            problem.correct(&predicted, &current.tangent, &current.neutral, direction)?;
-        match corrected.filter(|next| next.tangent.dot(&current.tangent) >= MIN_TURN_COSINE) {
-            Some(next) => {
-                let iterations = next.orbit.iterations;
-                let point = branch_point(problem, &next, spec)?;
-                let previous = points.last().cloned();
-                if let Some(previous) = previous {
-                    for special in located(problem, spec, &current, &previous, &point)? {
-                        points.push(special);
-                    }
-                }
-                let param = point.param;
-                points.push(point);
-                current = next;
-                ds = if iterations <= 2 {
-                    (ds * 1.5).min(max_step)
-                } else if iterations >= 5 {
-                    ds * 0.7
-                } else {
-                    ds
-                };
-                let progress = (param - spec.from) / (spec.to - spec.from);
-                monitor.progress(Stage::Record, progress.clamp(0.0, 1.0));
-                if param < low || param > high {
-                    let end = if (param - spec.to) * direction > 0.0 {
-                        spec.to
-                    } else {
-                        spec.from
-                    };
-                    break format!(
-                        "past {} = {}",
-                        spec.key.name(),
-                        crate::schema::short_number(end)
-                    );
-                }
-            }
-            None => {
-                ds *= 0.5;
-                if ds < MIN_STEP {
-                    break "no corrected point at the smallest step".to_string();
-                }
-            }
-        }
-    };
+        let param = point.param;
+        points.push(point);
+        let progress = (param - spec.from) / (spec.to - spec.from);
+        monitor.progress(Stage::Record, progress.clamp(0.0, 1.0));
+        Ok(if param < low || param > high {
+            let end = if (param - spec.to) * direction > 0.0 {
+                spec.to
+            } else {
+                spec.from
+            };
+            Some(format!(
+                "past {} = {}",
+                spec.key.name(),
+                crate::schema::short_number(end)
+            ))
+        } else if points.len() >= spec.max_points {
+            Some(format!("{} points", spec.max_points))
+        } else {
+            None
+        })
+    })?;
     Ok(Branch { points, end })
 }
 
@@ -537,7 +415,9 @@ fn locate(
             break;
         }
         let predicted = &from.x + &from.tangent * s;
-        let Some(point) = problem.correct(&predicted, &from.tangent, &from.neutral, 1.0)? else {
+        let steps = problem.steps(spec.step);
+        let Some(point) = correct(problem, &steps, &predicted, &from.tangent, &from.neutral)?
+        else {
             break;
         };
         let candidate = branch_point(problem, &point, spec)?;
@@ -583,7 +463,7 @@ pub fn switch_period_doubling(
     };
     let v = flip.push(0.0).normalize();
     let x = DVector::from_column_slice(&point.orbit.state).push(point.param / problem.scale);
-    let monodromy = problem.linearise(&x)?.monodromy;
+    let monodromy = System::linearise(&problem, &x)?.monodromy;
     let orbit = Orbit {
         state: point.orbit.state.clone(),
         period: problem.period,
@@ -599,25 +479,10 @@ pub fn switch_period_doubling(
         tangent: v,
         neutral: Vec::new(),
     };
-    let direction = (spec.to - spec.from).signum();
-    let branch = walk(&problem, spec, first, direction, monitor)?;
+    let branch = walk_branch(&problem, spec, first, monitor)?;
     // The first point is the period-doubling point itself; a branch that found nothing more
     // did not switch.
     Ok((branch.points.len() > 1).then_some(branch))
-}
-
-/// The right singular vector of `a`'s smallest singular value (its null vector when `a` is
-/// singular and at least square).
-pub(super) fn least_singular_vector(a: DMatrix<f64>) -> Option<DVector<f64>> {
-    let svd = a.svd(false, true);
-    let v_t = svd.v_t?;
-    let smallest = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .map_or(0, |(i, _)| i);
-    Some(v_t.row(smallest).transpose())
 }
 
 #[cfg(test)]

@@ -7,8 +7,8 @@
 //! condition g = 0: det(M − I) for a fold (a multiplier +1), det(M + I) for period doubling
 //! (−1), ∏_{i<j}(μ_i μ_j − 1) for Neimark–Sacker (a complex pair on the unit circle), and for
 //! grazing the extreme of a mesh's deflection less the backlash it touches. The n + 1
-//! equations in n + 2 unknowns make a curve, followed by pseudo-arclength as the branches are
-//! ([`super::continuation`]): the Jacobian [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns but M
+//! equations in n + 2 unknowns make a curve, walked by the pseudo-arclength walker the branches
+//! go by ([`super::arclength`]): the Jacobian [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns but M
 //! by forward differences), its null vector the tangent.
 //!
 //! A curve ends at the plane's edge, where it closes on itself, or where no point corrects at
@@ -24,17 +24,28 @@ use nalgebra::{DMatrix, DVector};
 use crate::scenario::{Key, Scenario};
 use crate::simulation::{Monitor, RunError, Stage};
 
-use super::continuation::{Special, least_singular_vector, multiplier_tests};
+use super::arclength::{Linear, Point, Steps, System, axis, correct, flow_at, walk};
+use super::continuation::{Special, multiplier_tests};
 use super::flow::{Flow, OrbitSample};
-use super::shooting::{self, Orbit, TOLERANCE, least_squares, multipliers};
-use super::{ContinuationSpec, OrbitError, continue_range, flow_of_scenario};
+use super::shooting::{self, Orbit, TOLERANCE, multipliers};
+use super::{ContinuationSpec, OrbitError, continue_range};
 
-/// Most corrector iterations.
-const MAX_CORRECTIONS: usize = 10;
-
-/// First and largest step, and the smallest, in scaled units (σ = range / 10): a curve that
-/// cannot go on at 1e-5 of the plane's range ends there.
-const STEPS: (f64, f64, f64) = (0.02, 0.25, 1e-4);
+/// The walk's steps in scaled units (σ = range / 10) when the largest is `largest`: a curve
+/// that cannot go on at 1e-5 of the plane's range ends there. The Jacobian's columns by
+/// differences converge more slowly than a branch's, so a correction counts as quick at up to
+/// three iterations.
+fn steps(largest: f64) -> Steps {
+    Steps {
+        first: largest.min(0.02),
+        largest,
+        smallest: 1e-4,
+        corrections: 10,
+        quick: 3,
+        slow: 6,
+        growth: 1.4,
+        turn_cosine: 0.97,
+    }
+}
 
 /// Relative forward-difference step of the Jacobian's columns (large against the noise of g).
 const DIFFERENCE: f64 = 1e-6;
@@ -43,9 +54,6 @@ const DIFFERENCE: f64 = 1e-6;
 /// integrations' tolerances (1e-11) leave a noise of about 1e-9 in det(M ∓ I); at 1e-8 a fold's
 /// multiplier is 1 to about 1e-7.
 const CONDITION_TOLERANCE: f64 = 1e-8;
-
-/// Smallest cosine between successive tangents (as a branch's).
-const MIN_TURN_COSINE: f64 = 0.97;
 
 /// What a curve follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -119,6 +127,8 @@ pub struct CurveSpec {
     pub period: u32,
     /// Most points per curve.
     pub max_points: usize,
+    /// Largest step along a curve, as a fraction of each key's range.
+    pub step: f64,
     /// Samples per map period of each point's DTE and contacts.
     pub samples: u32,
 }
@@ -234,14 +244,6 @@ struct Problem<'a> {
     samples: u32,
 }
 
-/// A corrected curve point with what the walk needs of it.
-#[derive(Clone)]
-struct Point {
-    x: DVector<f64>,
-    orbit: Orbit,
-    tangent: DVector<f64>,
-}
-
 /// The equations' values at X and the orbit's monodromy.
 struct Evaluation {
     f: DVector<f64>,
@@ -255,12 +257,7 @@ impl Problem<'_> {
     }
 
     fn flow(&self, (p, q): (f64, f64)) -> Result<Box<dyn Flow>, OrbitError> {
-        let scenario = self
-            .base
-            .with_value(self.keys.0, p)
-            .and_then(|s| s.with_value(self.keys.1, q))
-            .map_err(RunError::from)?;
-        Ok(flow_of_scenario(&scenario))
+        flow_at(self.base, &[(self.keys.0, p), (self.keys.1, q)])
     }
 
     /// F and g at X.
@@ -285,8 +282,41 @@ impl Problem<'_> {
         })
     }
 
-    /// The values at X and the Jacobian of (F, g) in X.
-    fn linearise(&self, x: &DVector<f64>) -> Result<(Evaluation, DMatrix<f64>), OrbitError> {
+    /// The scale of g against which its residual is judged: ∏(|μ_i| + 1) for the multiplier
+    /// conditions, the backlash for grazing.
+    fn condition_scale(&self, orbit_monodromy: &DMatrix<f64>) -> f64 {
+        match self.condition {
+            Condition::Grazing { .. } => 1.0,
+            _ => multipliers(orbit_monodromy)
+                .iter()
+                .fold(1.0, |p, m| p * (m.norm() + 1.0)),
+        }
+    }
+
+    /// The curve point of a corrected point: its sample and observables.
+    fn curve_point(&self, point: &Point) -> Result<CurvePoint, OrbitError> {
+        let (x, y) = self.params(&point.x);
+        let flow = self.flow((x, y))?;
+        let sample = flow
+            .sample(&point.orbit.state, self.period, self.samples)
+            .map_err(shooting::ShootingError::from)?;
+        Ok(CurvePoint {
+            x,
+            y,
+            observed: flow.observe(&point.orbit.state),
+            orbit: point.orbit.clone(),
+            sample,
+        })
+    }
+}
+
+impl System for Problem<'_> {
+    fn shape(&self) -> (usize, u32) {
+        (self.dim, self.period)
+    }
+
+    /// (F, g), [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns but M by forward differences) and M.
+    fn linearise(&self, x: &DVector<f64>) -> Result<Linear, OrbitError> {
         let n = self.dim;
         let at = self.evaluate(x)?;
         let mut jacobian = DMatrix::zeros(n + 1, n + 2);
@@ -305,110 +335,18 @@ impl Problem<'_> {
         jacobian
             .view_mut((0, 0), (n, n))
             .copy_from(&(&at.monodromy - DMatrix::identity(n, n)));
-        Ok((at, jacobian))
-    }
-
-    /// The unit null vector of the Jacobian, oriented along `along`.
-    fn tangent(jacobian: &DMatrix<f64>, along: Option<&DVector<f64>>) -> DVector<f64> {
-        let (rows, columns) = jacobian.shape();
-        let mut a = DMatrix::zeros(rows + 1, columns);
-        a.view_mut((0, 0), (rows, columns)).copy_from(jacobian);
-        let Some(mut t) = least_singular_vector(a) else {
-            return DVector::zeros(columns);
-        };
-        if along.is_some_and(|previous| t.dot(previous) < 0.0) {
-            t = -t;
-        }
-        t.normalize()
-    }
-
-    /// The scale of g against which its residual is judged: ∏(|μ_i| + 1) for the multiplier
-    /// conditions, the backlash for grazing.
-    fn condition_scale(&self, orbit_monodromy: &DMatrix<f64>) -> f64 {
-        match self.condition {
-            Condition::Grazing { .. } => 1.0,
-            _ => multipliers(orbit_monodromy)
-                .iter()
-                .fold(1.0, |p, m| p * (m.norm() + 1.0)),
-        }
-    }
-
-    /// Corrects `predicted` onto the curve: on the hyperplane through it normal to `normal`
-    /// (pseudo-arclength), or with ỹ held where `normal` is `None` (a seed).
-    fn correct(
-        &self,
-        predicted: &DVector<f64>,
-        normal: Option<&DVector<f64>>,
-        along: Option<&DVector<f64>>,
-    ) -> Result<Option<Point>, OrbitError> {
-        let n = self.dim;
-        let mut x = predicted.clone();
-        let mut last_residual = f64::INFINITY;
-        for iteration in 0..=MAX_CORRECTIONS {
-            // A Newton step out of a key's range (a negative speed) fails as a bad step does.
-            let Ok((at, jacobian)) = self.linearise(&x) else {
-                return Ok(None);
-            };
-            // Newton that moves away fails early: a shorter step will do better.
-            let residual = at.f.amax();
-            if iteration >= 2 && residual > 2.0 * last_residual {
-                return Ok(None);
-            }
-            last_residual = residual;
-            let y_scale = 1.0 + x.rows(0, n).amax();
-            let converged = at.f.amax() <= TOLERANCE * y_scale
-                && at.g.abs() <= CONDITION_TOLERANCE * self.condition_scale(&at.monodromy);
-            if converged && iteration > 0 {
-                let orbit = Orbit {
-                    state: x.rows(0, n).iter().copied().collect(),
-                    period: self.period,
-                    multipliers: multipliers(&at.monodromy),
-                    neutral: 0,
-                    monodromy: at.monodromy,
-                    residual: at.f.amax(),
-                    iterations: iteration,
-                };
-                let tangent = Self::tangent(&jacobian, along.or(normal));
-                return Ok(Some(Point { x, orbit, tangent }));
-            }
-            let mut a = DMatrix::zeros(n + 2, n + 2);
-            let mut b = DVector::zeros(n + 2);
-            a.view_mut((0, 0), (n + 1, n + 2)).copy_from(&jacobian);
-            b.rows_mut(0, n).copy_from(&(-&at.f));
-            b[n] = -at.g;
-            match normal {
-                Some(t) => {
-                    a.view_mut((n + 1, 0), (1, n + 2)).copy_from(&t.transpose());
-                    b[n + 1] = -t.dot(&(&x - predicted));
-                }
-                None => {
-                    a[(n + 1, n + 1)] = 1.0;
-                    b[n + 1] = predicted[n + 1] - x[n + 1];
-                }
-            }
-            let (step, _) = least_squares(&a, &b);
-            if !step.iter().all(|v| v.is_finite()) {
-                return Ok(None);
-            }
-            x += step;
-        }
-        Ok(None)
-    }
-
-    /// The curve point of a corrected point: its sample and observables.
-    fn curve_point(&self, point: &Point) -> Result<CurvePoint, OrbitError> {
-        let (x, y) = self.params(&point.x);
-        let flow = self.flow((x, y))?;
-        let sample = flow
-            .sample(&point.orbit.state, self.period, self.samples)
-            .map_err(shooting::ShootingError::from)?;
-        Ok(CurvePoint {
-            x,
-            y,
-            observed: flow.observe(&point.orbit.state),
-            orbit: point.orbit.clone(),
-            sample,
+        Ok(Linear {
+            residual: at.f.push(at.g),
+            jacobian,
+            monodromy: at.monodromy,
         })
+    }
+
+    fn converged(&self, x: &DVector<f64>, linear: &Linear) -> bool {
+        let n = self.dim;
+        linear.residual.rows(0, n).amax() <= TOLERANCE * (1.0 + x.rows(0, n).amax())
+            && linear.residual[n].abs()
+                <= CONDITION_TOLERANCE * self.condition_scale(&linear.monodromy)
     }
 }
 
@@ -556,17 +494,16 @@ fn follow(
     let guess = DVector::from_column_slice(&seed.orbit.state)
         .push(seed.x / problem.scale.0)
         .push(seed.y / problem.scale.1);
-    let Some(start) = problem.correct(&guess, None, None)? else {
+    // The seed corrected with ỹ held: on the hyperplane normal to ỹ's axis.
+    let held = axis(problem.dim + 2, problem.dim + 1, 1.0);
+    let Some(start) = correct(problem, &steps(10.0 * spec.step), &guess, &held, &[])? else {
         return Ok(None);
     };
     let half = spec.max_points / 2;
-    let ahead = walk(problem, spec, &start, 1.0, half, monitor)?;
-    let behind = walk(problem, spec, &start, -1.0, half, monitor)?;
-    let (mut points, back_end) = behind;
+    let (forward, end) = walk_curve(problem, spec, &start, 1.0, half, monitor)?;
+    let (mut points, back_end) = walk_curve(problem, spec, &start, -1.0, half, monitor)?;
     points.reverse();
-    let first = problem.curve_point(&start)?;
-    points.push(first);
-    let (forward, end) = ahead;
+    points.push(problem.curve_point(&start)?);
     points.extend(forward);
     let codim2 = codimension_two(problem, &points);
     Ok(Some(Curve {
@@ -579,7 +516,7 @@ fn follow(
 }
 
 /// The curve from `start` in `direction` (±1 along its tangent), at most `max` points.
-fn walk(
+fn walk_curve(
     problem: &Problem<'_>,
     spec: &CurveSpec,
     start: &Point,
@@ -591,52 +528,36 @@ fn walk(
         let margin = 1e-9 * (b - a).abs();
         v >= a.min(b) - margin && v <= a.max(b) + margin
     };
-    let mut current = Point {
+    let mut points = Vec::new();
+    if max == 0 {
+        return Ok((points, "0 points".to_string()));
+    }
+    let first = Point {
         tangent: &start.tangent * direction,
         ..start.clone()
     };
-    let mut ds = STEPS.0;
-    let mut points = Vec::new();
-    let end = loop {
-        if monitor.cancelled() {
-            break "cancelled".to_string();
-        }
-        if points.len() >= max {
-            break format!("{max} points");
-        }
-        let predicted = &current.x + &current.tangent * ds;
-        let corrected =
-            problem.correct(&predicted, Some(&current.tangent), Some(&current.tangent))?;
-        match corrected.filter(|next| next.tangent.dot(&current.tangent) >= MIN_TURN_COSINE) {
-            Some(next) => {
-                let point = problem.curve_point(&next)?;
-                let (x, y) = (point.x, point.y);
-                points.push(point);
-                let iterations = next.orbit.iterations;
-                ds = if iterations <= 3 {
-                    (ds * 1.4).min(STEPS.1)
-                } else if iterations >= 6 {
-                    ds * 0.7
+    let end = walk(
+        problem,
+        &steps(10.0 * spec.step),
+        first,
+        monitor,
+        |_, next, ds| {
+            let point = problem.curve_point(next)?;
+            let (x, y) = (point.x, point.y);
+            points.push(point);
+            Ok(
+                if points.len() > 8 && (&next.x - &start.x).norm() < 0.75 * ds {
+                    Some("closes on itself".to_string())
+                } else if !inside(x, spec.x) || !inside(y, spec.y) {
+                    Some("the plane's edge".to_string())
+                } else if points.len() >= max {
+                    Some(format!("{max} points"))
                 } else {
-                    ds
-                };
-                let closed = points.len() > 8 && (&next.x - &start.x).norm() < 0.75 * ds;
-                current = next;
-                if closed {
-                    break "closes on itself".to_string();
-                }
-                if !inside(x, spec.x) || !inside(y, spec.y) {
-                    break "the plane's edge".to_string();
-                }
-            }
-            None => {
-                ds *= 0.5;
-                if ds < STEPS.2 {
-                    break "no corrected point at the smallest step".to_string();
-                }
-            }
-        }
-    };
+                    None
+                },
+            )
+        },
+    )?;
     Ok((points, end))
 }
 

@@ -2,8 +2,10 @@
 //! matrix, Floquet multipliers and stability ([`shooting`]), pseudo-arclength continuation in
 //! any real scenario key through folds, with the special points located on the branch
 //! ([`continuation`]), and the special points followed through a plane of two keys as curves
-//! ([`curves`]). docs/model.md §10 has the equations.
+//! ([`curves`]), both walked by one pseudo-arclength walker (`arclength`). docs/model.md §10
+//! has the equations.
 
+mod arclength;
 pub mod continuation;
 pub mod curves;
 pub mod flow;

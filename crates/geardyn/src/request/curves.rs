@@ -11,6 +11,8 @@ use super::{Plane, RequestError, real_key, within};
 pub const SEEDS: usize = 5;
 /// Most points per curve when a request gives no number.
 pub const CURVE_POINTS: usize = 400;
+/// Largest step along a curve, as a fraction of each key's range, when a request gives none.
+pub const CURVE_STEP: f64 = 0.025;
 
 crate::choice! {
     /// Which special points to follow.
@@ -79,6 +81,10 @@ pub struct CurvesRequest {
     /// Most points per curve.
     #[cfg_attr(feature = "clap", arg(long, default_value_t = CURVE_POINTS))]
     pub max_points: usize,
+    /// Largest step along a curve, as a fraction of each key's range (smaller: more points,
+    /// finer curves).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = CURVE_STEP))]
+    pub step: f64,
 }
 
 impl Default for CurvesRequest {
@@ -94,6 +100,7 @@ impl Default for CurvesRequest {
             seeds: SEEDS,
             period: 1,
             max_points: CURVE_POINTS,
+            step: CURVE_STEP,
         }
     }
 }
@@ -131,6 +138,7 @@ impl CurvesRequest {
         let seeds = within("--seeds", self.seeds, 1..=100)?;
         let period = within("--period", self.period, 1..=MAX_ORBIT_PERIOD)?;
         let max_points = within("--max-points", self.max_points, 10..=20_000)?;
+        let step = within("--step", self.step, 1e-4..=0.1)?;
         let coefficients = Coefficients::new(&scenario.params);
         Ok(CurveSpec {
             x: (x, grid.x.from, grid.x.to),
@@ -139,6 +147,7 @@ impl CurvesRequest {
             seeds,
             period,
             max_points,
+            step,
             samples: scenario.run.steps_per_period * coefficients.common_period_meshes,
         })
     }

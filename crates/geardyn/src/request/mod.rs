@@ -12,7 +12,7 @@ mod curves;
 mod plane;
 mod studies;
 
-pub use curves::{CURVE_POINTS, CurveKinds, CurvesRequest, SEEDS};
+pub use curves::{CURVE_POINTS, CURVE_STEP, CurveKinds, CurvesRequest, SEEDS};
 pub use plane::{CellLengths, Plane};
 pub use studies::{
     BRANCH_POINTS, BasinsRequest, ContinuationRequest, MapRequest, SweepRequest, map_spec,
