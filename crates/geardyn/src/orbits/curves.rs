@@ -4,8 +4,9 @@
 //!
 //! The unknowns are X = (y, x̃, ỹ): the orbit's Poincaré point and the two keys scaled by
 //! σ = range / 10. The equations are the orbit's, F = Pⁿ(y) − y = 0, and the special point's
-//! condition g = 0: det(M − I) for a fold (a multiplier +1), det(M + I) for period doubling
-//! (−1), ∏_{i<j}(μ_i μ_j − 1) for Neimark–Sacker (a complex pair on the unit circle), and for
+//! condition g = 0: the bordered test function of M − I for a fold (a multiplier +1) and of
+//! M + I for period doubling (−1) ([`super::bordered`], its bordering vectors renewed at each
+//! curve point), ∏_{i<j}(μ_i μ_j − 1) for Neimark–Sacker (a complex pair on the unit circle), and for
 //! grazing the extreme of a mesh's deflection less the backlash it touches. The n + 1
 //! equations in n + 2 unknowns make a curve, walked by the pseudo-arclength walker the branches
 //! go by ([`super::arclength`]): the Jacobian [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns but M
@@ -19,12 +20,15 @@
 //! grazing where a mesh's contact regime changes along the curve (in a piecewise-linear
 //! contact law a fold can be born or end there).
 
+use std::cell::RefCell;
+
 use nalgebra::{DMatrix, DVector};
 
 use crate::scenario::{Key, Scenario};
 use crate::simulation::{Monitor, RunError, Stage};
 
 use super::arclength::{Linear, Point, Steps, System, axis, correct, flow_at, walk};
+use super::bordered::Border;
 use super::continuation::{Special, multiplier_tests};
 use super::flow::{Flow, OrbitSample};
 use super::shooting::{self, Orbit, TOLERANCE, multipliers};
@@ -86,12 +90,24 @@ impl Condition {
         }
     }
 
+    /// The matrix that is singular on the curve: M − I for a fold, M + I for period doubling.
+    fn critical(self, m: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let identity = DMatrix::identity(m.nrows(), m.nrows());
+        match self {
+            Self::Fold => Some(m - identity),
+            Self::PeriodDoubling => Some(m + identity),
+            Self::NeimarkSacker | Self::Grazing { .. } => None,
+        }
+    }
+
     /// Whether g needs the orbit's sample (a grazing's extremes), not only its monodromy.
     fn sampled(self) -> bool {
         matches!(self, Self::Grazing { .. })
     }
 
-    /// g of an orbit with monodromy `m` and, for grazing, its `sample`.
+    /// The test value of an orbit with monodromy `m` and, for grazing, its `sample`, whose
+    /// sign tells the two sides of the curve apart: det(M ∓ I) for fold and period doubling
+    /// (the curve itself is followed by the bordered function of M ∓ I, better scaled).
     fn value(self, m: &DMatrix<f64>, sample: Option<&OrbitSample>) -> f64 {
         let n = m.nrows();
         match self {
@@ -242,6 +258,8 @@ struct Problem<'a> {
     dim: usize,
     condition: Condition,
     samples: u32,
+    /// The bordering vectors of M ∓ I at the last curve point (fold and period doubling).
+    border: RefCell<Option<Border>>,
 }
 
 /// The equations' values at X and the orbit's monodromy.
@@ -277,19 +295,36 @@ impl Problem<'_> {
         };
         Ok(Evaluation {
             f: DVector::from_column_slice(&end) - DVector::from_column_slice(y),
-            g: self.condition.value(&monodromy, sample.as_ref()),
+            g: self.defining(&monodromy, sample.as_ref()),
             monodromy,
         })
     }
 
-    /// The scale of g against which its residual is judged: ∏(|μ_i| + 1) for the multiplier
-    /// conditions, the backlash for grazing.
+    /// g of the orbit with monodromy `m` (and `sample`): the bordered test function of
+    /// M ∓ I for fold and period doubling (M14), else the condition's value.
+    fn defining(&self, m: &DMatrix<f64>, sample: Option<&OrbitSample>) -> f64 {
+        let border = self.border.borrow();
+        match (self.condition.critical(m), border.as_ref()) {
+            (Some(a), Some(border)) => border.test(&a),
+            _ => self.condition.value(m, sample),
+        }
+    }
+
+    /// Borders g at the orbit with monodromy `m`: its M ∓ I's singular vectors.
+    fn rebase(&self, m: &DMatrix<f64>) {
+        *self.border.borrow_mut() = self.condition.critical(m).and_then(|a| Border::of(&a));
+    }
+
+    /// The scale of g against which its residual is judged: 1 + max |μ_i| (as ‖M ∓ I‖) for
+    /// the bordered functions, ∏(|μ_i| + 1) for Neimark–Sacker, the backlash for grazing.
     fn condition_scale(&self, orbit_monodromy: &DMatrix<f64>) -> f64 {
+        let mu = multipliers(orbit_monodromy);
         match self.condition {
             Condition::Grazing { .. } => 1.0,
-            _ => multipliers(orbit_monodromy)
-                .iter()
-                .fold(1.0, |p, m| p * (m.norm() + 1.0)),
+            Condition::NeimarkSacker => mu.iter().fold(1.0, |p, m| p * (m.norm() + 1.0)),
+            Condition::Fold | Condition::PeriodDoubling => {
+                1.0 + mu.iter().fold(0.0_f64, |r, m| r.max(m.norm()))
+            }
         }
     }
 
@@ -383,6 +418,7 @@ pub fn curves(
         dim: seed.orbit.state.len(),
         condition: seed.condition,
         samples: spec.samples,
+        border: RefCell::new(None),
     };
     let on = |curves: &[Curve], seed: &Seed| {
         curves.iter().any(|c| {
@@ -495,6 +531,7 @@ fn follow(
         .push(seed.x / problem.scale.0)
         .push(seed.y / problem.scale.1);
     // The seed corrected with ỹ held: on the hyperplane normal to ỹ's axis.
+    problem.rebase(&seed.orbit.monodromy);
     let held = axis(problem.dim + 2, problem.dim + 1, 1.0);
     let Some(start) = correct(problem, &steps(10.0 * spec.step), &guess, &held, &[])? else {
         return Ok(None);
@@ -536,28 +573,22 @@ fn walk_curve(
         tangent: &start.tangent * direction,
         ..start.clone()
     };
-    let end = walk(
-        problem,
-        &steps(10.0 * spec.step),
-        first,
-        monitor,
-        |_, next, ds| {
-            let point = problem.curve_point(next)?;
-            let (x, y) = (point.x, point.y);
-            points.push(point);
-            Ok(
-                if points.len() > 8 && (&next.x - &start.x).norm() < 0.75 * ds {
-                    Some("closes on itself".to_string())
-                } else if !inside(x, spec.x) || !inside(y, spec.y) {
-                    Some("the plane's edge".to_string())
-                } else if points.len() >= max {
-                    Some(format!("{max} points"))
-                } else {
-                    None
-                },
-            )
-        },
-    )?;
+    let steps = steps(10.0 * spec.step);
+    problem.rebase(&start.orbit.monodromy);
+    let end = walk(problem, &steps, first, monitor, |_, next, ds| {
+        problem.rebase(&next.orbit.monodromy);
+        let point = problem.curve_point(next)?;
+        let outside = !inside(point.x, spec.x) || !inside(point.y, spec.y);
+        points.push(point);
+        let closed = points.len() > 8 && (&next.x - &start.x).norm() < 0.75 * ds;
+        Ok(if closed {
+            Some("closes on itself".to_string())
+        } else if outside {
+            Some("the plane's edge".to_string())
+        } else {
+            (points.len() >= max).then(|| format!("{max} points"))
+        })
+    })?;
     Ok((points, end))
 }
 

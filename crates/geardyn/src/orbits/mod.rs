@@ -6,6 +6,7 @@
 //! has the equations.
 
 mod arclength;
+mod bordered;
 pub mod continuation;
 pub mod curves;
 pub mod flow;
