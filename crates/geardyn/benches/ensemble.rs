@@ -35,7 +35,34 @@ fn members() -> Vec<Member<8, 2>> {
         .collect()
 }
 
+/// The flops of one member-step of each model shape (`geardyn::ensemble::flops`): with the
+/// member-steps per second below, the kernel's flop rate.
+fn print_flops() {
+    use geardyn::ensemble::flops::per_step_of;
+    let shapes: [(&str, &[&str]); 4] = [
+        ("paper-fig4", &[]),
+        ("paper-fig4", &["supports=rigid", "observable=z1"]),
+        ("paper-fig4-uncoupled", &[]),
+        ("jump-phenomenon", &[]),
+    ];
+    for (name, changes) in shapes {
+        let changes: Vec<String> = changes.iter().map(|c| (*c).to_string()).collect();
+        let scenario = preset(name)
+            .and_then(|s| s.with_assignments(&changes))
+            .expect("preset");
+        let model = build(&Coefficients::new(&scenario.params));
+        let ops = per_step_of(&model, 256);
+        eprintln!(
+            "{name} {changes:?} ({} coordinates, {} meshes): {} flops a member-step ({ops:?})",
+            model.coordinates().len(),
+            model.mesh_count(),
+            ops.flops()
+        );
+    }
+}
+
 fn ensemble(c: &mut Criterion) {
+    print_flops();
     let members = members();
     let steps = members[0].steps as u64 * PERIODS;
     let mut group = c.benchmark_group("ensemble_coupled");

@@ -15,6 +15,7 @@
 use pulp::Arch;
 
 mod batch;
+pub mod flops;
 mod members;
 
 pub use batch::{Batch, Settle, lock_step, settle_batch, with_trains};
@@ -23,7 +24,7 @@ pub use members::LaneBatch;
 use crate::model::train::{Equations, MAX_COORDINATES};
 use crate::model::{GearTrain, MeshForcing, Structure, structure};
 use crate::solver::lanes::{Lanes, Real};
-use crate::solver::rk4::{StepSize, step};
+use crate::solver::rk4::{Node, StepSize, step};
 use crate::solver::{PeriodicForcing, SolverError};
 
 /// Members per batch: 8 f64 lanes fill one AVX-512 register (two AVX2 ones).
@@ -64,67 +65,100 @@ pub enum EnsembleError {
     },
 }
 
-/// [`LANES`] trains' coefficients, one train per lane.
+/// A train's coefficients over the number type `R` with its shape's [`structure`]: for
+/// [`LANES`] trains, one per lane (the kernel), or for one train counted ([`flops`]).
 #[derive(Debug, Clone)]
-struct LaneTrain<const N: usize, const NM: usize> {
-    support: [Lane; MAX_COORDINATES],
-    force_map: [[Lane; NM]; MAX_COORDINATES],
-    gap_map: [[Lane; MAX_COORDINATES]; NM],
-    load: [Lane; MAX_COORDINATES],
-    damping: [Lane; NM],
-    backlash: [Lane; NM],
+struct StructuredTrain<R, const N: usize, const NM: usize> {
+    support: [R; MAX_COORDINATES],
+    force_map: [[R; NM]; MAX_COORDINATES],
+    gap_map: [[R; MAX_COORDINATES]; NM],
+    load: [R; MAX_COORDINATES],
+    damping: [R; NM],
+    backlash: [R; NM],
 }
 
-impl<const N: usize, const NM: usize> LaneTrain<N, NM> {
-    /// Lane `k` holds `systems[k]`.
-    fn new(systems: &[&GearTrain<N, NM>; LANES]) -> Self {
-        let lane = |f: &dyn Fn(&GearTrain<N, NM>) -> f64| Lane::from_fn(|k| f(systems[k]));
+impl<R, const N: usize, const NM: usize> StructuredTrain<R, N, NM> {
+    /// Each coefficient as `number` makes it of the coefficient's value in a train.
+    fn new(number: impl Fn(&dyn Fn(&GearTrain<N, NM>) -> f64) -> R) -> Self {
         Self {
-            support: std::array::from_fn(|j| lane(&|s| s.support[j])),
+            support: std::array::from_fn(|j| number(&|s| s.support[j])),
             force_map: std::array::from_fn(|j| {
-                std::array::from_fn(|i| lane(&|s| s.force_map[j][i]))
+                std::array::from_fn(|i| number(&|s| s.force_map[j][i]))
             }),
-            gap_map: std::array::from_fn(|i| std::array::from_fn(|j| lane(&|s| s.gap_map[i][j]))),
-            load: std::array::from_fn(|j| lane(&|s| s.load[j])),
-            damping: std::array::from_fn(|i| lane(&|s| s.meshes[i].damping)),
-            backlash: std::array::from_fn(|i| lane(&|s| s.meshes[i].backlash)),
+            gap_map: std::array::from_fn(|i| std::array::from_fn(|j| number(&|s| s.gap_map[i][j]))),
+            load: std::array::from_fn(|j| number(&|s| s.load[j])),
+            damping: std::array::from_fn(|i| number(&|s| s.meshes[i].damping)),
+            backlash: std::array::from_fn(|i| number(&|s| s.meshes[i].backlash)),
         }
     }
 }
 
-impl<const N: usize, const NM: usize> Equations<N, NM> for LaneTrain<N, NM> {
-    type Real = Lane;
+impl<R: Real, const N: usize, const NM: usize> Equations<N, NM> for StructuredTrain<R, N, NM> {
+    type Real = R;
     const STRUCTURE: Structure = structure(N / 2, NM);
 
     #[inline(always)]
-    fn support(&self, j: usize) -> Lane {
+    fn support(&self, j: usize) -> R {
         self.support[j]
     }
 
     #[inline(always)]
-    fn force_map(&self, j: usize, i: usize) -> Lane {
+    fn force_map(&self, j: usize, i: usize) -> R {
         self.force_map[j][i]
     }
 
     #[inline(always)]
-    fn gap_map(&self, i: usize, j: usize) -> Lane {
+    fn gap_map(&self, i: usize, j: usize) -> R {
         self.gap_map[i][j]
     }
 
     #[inline(always)]
-    fn load(&self, j: usize) -> Lane {
+    fn load(&self, j: usize) -> R {
         self.load[j]
     }
 
     #[inline(always)]
-    fn damping(&self, i: usize) -> Lane {
+    fn damping(&self, i: usize) -> R {
         self.damping[i]
     }
 
     #[inline(always)]
-    fn backlash(&self, i: usize) -> Lane {
+    fn backlash(&self, i: usize) -> R {
         self.backlash[i]
     }
+}
+
+/// |y|₁, the magnitude the kernel bounds after every step.
+#[inline(always)]
+fn magnitude<R: Real, const N: usize>(y: &[R; N]) -> R {
+    let mut sum = R::splat(0.0);
+    for v in y {
+        sum += v.abs();
+    }
+    sum
+}
+
+/// One step of the kernel: RK4 on the tabulated excitation at its three nodes.
+#[inline(always)]
+fn kernel_step<R: Real, const N: usize, const NM: usize>(
+    train: &StructuredTrain<R, N, NM>,
+    y: &mut [R; N],
+    h: StepSize<R>,
+    [start, middle, end]: [&[MeshForcing<R>; NM]; 3],
+) {
+    step(
+        y,
+        h,
+        #[inline(always)]
+        |node, x, dx| {
+            let forcing = match node {
+                Node::Start => start,
+                Node::Middle => middle,
+                Node::End => end,
+            };
+            train.derivative(x, forcing, dx);
+        },
+    );
 }
 
 /// The loop of [`Ensemble::advance`] as pulp runs it: inlined into a function compiled for
@@ -149,7 +183,7 @@ impl<const N: usize, const NM: usize, V: FnMut(&Ensemble<N, NM>)> pulp::WithSimd
 /// Up to [`LANES`] members advanced together on their step grids.
 #[derive(Clone)]
 pub struct Ensemble<const N: usize, const NM: usize> {
-    train: LaneTrain<N, NM>,
+    train: StructuredTrain<Lane, N, NM>,
     /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
     table: Vec<[MeshForcing<Lane>; NM]>,
     /// Every lane's step size (with its halves and sixths, computed once).
@@ -227,7 +261,7 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
             })
             .collect();
         Ok(Self {
-            train: LaneTrain::new(&systems),
+            train: StructuredTrain::new(|f| Lane::from_fn(|k| f(systems[k]))),
             table,
             h: StepSize::new(h),
             state: std::array::from_fn(|c| Lane::from_fn(|k| lane_member(k).state[c])),
@@ -342,26 +376,10 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
         let mut j = self.at;
         for n in first..first + count {
             let after = if j + 2 == len { 0 } else { j + 2 };
-            let (start, middle, end) = (&self.table[j], &self.table[j + 1], &self.table[after]);
+            let nodes = [&self.table[j], &self.table[j + 1], &self.table[after]];
             j = after;
-            let train = &self.train;
-            step(
-                &mut y,
-                self.h,
-                #[inline(always)]
-                |node, x, dx| {
-                    let forcing = match node {
-                        crate::solver::rk4::Node::Start => start,
-                        crate::solver::rk4::Node::Middle => middle,
-                        crate::solver::rk4::Node::End => end,
-                    };
-                    train.derivative(x, forcing, dx);
-                },
-            );
-            let mut magnitude = Lane::splat(0.0);
-            for v in &y {
-                magnitude += v.abs();
-            }
+            kernel_step(&self.train, &mut y, self.h, nodes);
+            let magnitude = magnitude(&y);
             let mut bounded = true;
             for m in magnitude.0 {
                 bounded &= m <= self.bound;
