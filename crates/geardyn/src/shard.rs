@@ -217,7 +217,7 @@ impl std::str::FromStr for Part {
 /// What a shard belongs to.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Header {
-    /// [`FORMAT`].
+    /// `FORMAT`.
     pub format: String,
     /// `map` or `sweep`.
     pub kind: String,

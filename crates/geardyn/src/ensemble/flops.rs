@@ -1,5 +1,5 @@
 //! The floating-point operations of one member's step in the lane kernel, counted by running
-//! the kernel's own code ([`super::kernel_step`] and the bound's [`super::magnitude`], with
+//! the kernel's own code (`ensemble::kernel_step` and the bound's `ensemble::magnitude`, with
 //! the model's structure) over [`Counted`], a number that counts what is done to it. The
 //! count is what one lane does per step; with the member-steps per second of a benchmark it
 //! gives the kernel's flop rate (README, "Performance").

@@ -184,7 +184,7 @@ impl Journal {
         ))
     }
 
-    /// Appends finished cells (durable within [`SYNC_EVERY`]).
+    /// Appends finished cells (durable within `SYNC_EVERY`).
     ///
     /// # Errors
     /// The write's.

@@ -2,7 +2,7 @@
 //! their linearisation.
 //!
 //! [`Params`] (SI) → [`Coefficients`] (dimensionless, docs/model.md §2) → [`Model`] (one of four
-//! [`GearTrain`] shapes). Generic code runs on a concrete train through [`with_model!`].
+//! [`GearTrain`] shapes). Generic code runs on a concrete train through [`crate::with_model!`].
 
 pub mod coupling;
 pub mod derived;

@@ -5,7 +5,7 @@
 //! The unknowns are x = (y, p̃): the orbit's Poincaré point and the parameter scaled by
 //! σ = |to − from| / 10, so a step counts state and parameter alike. The branch is the
 //! extended system F(y, p) = Pⁿ_p(y) − y = 0 with the Jacobian [M − I, ∂F/∂p̃] (the parameter
-//! derivative by a forward difference), walked by pseudo-arclength ([`super::arclength`], the
+//! derivative by a forward difference), walked by pseudo-arclength (`arclength.rs`, the
 //! walker the curves of special points go by too); a neutral direction u of M − I is held by
 //! u · (y − y_pred) = 0.
 //!

@@ -5,12 +5,12 @@
 //! The unknowns are X = (y, x̃, ỹ): the orbit's Poincaré point and the two keys scaled by
 //! σ = range / 10. The equations are the orbit's, F = Pⁿ(y) − y = 0, and the special point's
 //! condition g = 0: the bordered test function of M − I for a fold (a multiplier +1) and of
-//! M + I for period doubling (−1) ([`super::bordered`], its bordering vectors renewed at each
-//! curve point), ∏_{i<j}(μ_i μ_j − 1) for Neimark–Sacker (a complex pair on the unit circle), and for
-//! grazing the extreme of a mesh's deflection less the backlash it touches. The n + 1
-//! equations in n + 2 unknowns make a curve, walked by the pseudo-arclength walker the branches
-//! go by ([`super::arclength`]): the Jacobian [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns but M
-//! by forward differences), its null vector the tangent.
+//! M + I for period doubling (−1) (`bordered.rs`, its bordering vectors renewed at each curve
+//! point), ∏_{i<j}(μ_i μ_j − 1) for Neimark–Sacker (a complex pair on the unit circle), and
+//! for grazing the extreme of a mesh's deflection less the backlash it touches. The n + 1
+//! equations in n + 2 unknowns make a curve, walked by the pseudo-arclength walker the
+//! branches go by (`arclength.rs`): the Jacobian [M − I, ∂F/∂x̃, ∂F/∂ỹ; ∂g/∂X] (the columns
+//! but M by forward differences), its null vector the tangent.
 //!
 //! A curve ends at the plane's edge, where it closes on itself, or where no point corrects at
 //! the smallest step. Codimension-two points are reported where a test function changes sign

@@ -2,7 +2,7 @@
 //! matrix, Floquet multipliers and stability ([`shooting`]), pseudo-arclength continuation in
 //! any real scenario key through folds, with the special points located on the branch
 //! ([`continuation`]), and the special points followed through a plane of two keys as curves
-//! ([`curves`]), both walked by one pseudo-arclength walker (`arclength`). docs/model.md §10
+//! ([`curves`](mod@curves)), both walked by one pseudo-arclength walker (`arclength`). docs/model.md §10
 //! has the equations.
 
 mod arclength;

@@ -3,7 +3,7 @@
 //! [`Key`] gives uniform, typed access to it. A value is set by key as a typed
 //! [`Value`] ([`Scenario::set`], [`Scenario::with`]): checked against the key's type and range,
 //! so a wrong one is an error that names the key, the value and the range. Text comes in only
-//! at the edges: files ([`toml`](self::toml)) and `--set KEY=VALUE` ([`text`]).
+//! at the edges: files ([`toml`]) and `--set KEY=VALUE` ([`text`]).
 
 mod keys;
 mod plane;

@@ -335,7 +335,7 @@ impl<M: Members> Staged<M> {
         (self.members, self.outcomes.unwrap_or_default())
     }
 
-    /// Drives the stages to their end, [`CHUNK_STEPS`] at a time while `monitor` does not
+    /// Drives the stages to their end, `CHUNK_STEPS` at a time while `monitor` does not
     /// cancel (the results do not depend on the chunks); whether it got there.
     pub fn drive(&mut self, monitor: &dyn super::Monitor) -> bool {
         while self.outcomes.is_none() {
