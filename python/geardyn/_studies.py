@@ -160,9 +160,10 @@ def sweep(
     ``param`` is the key (default: the scenario's ``study_key``), ``from_`` and ``to`` the
     range in its SI unit (default: ``study_from``, ``study_to``); ``steps`` values (200);
     ``transient`` and ``record`` mesh periods per value (the scenario's);
-    ``direction`` ``up`` (default), ``down`` or ``both``; ``start`` ``continuation``
-    (default: each value from the previous one's end state) or ``equilibrium`` (each from
-    the static equilibrium, in parallel)."""
+    ``direction`` ``up`` (default), ``down`` or ``both`` (the two passes in parallel, each
+    from the equilibrium at its first value); ``start`` ``continuation`` (default: each
+    value from the previous one's end state) or ``equilibrium`` (each from the static
+    equilibrium, in parallel)."""
     fields = request(range=request(param=param, **{"from": from_}, to=to), steps=steps,
                      transient=transient, record=record, direction=direction, start=start)
     return Sweep(_study(_geardyn.sweep, preset, params, set, keys, fields, progress))

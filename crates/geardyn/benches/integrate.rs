@@ -191,6 +191,29 @@ fn speed_sweep(c: &mut Criterion) {
             },
         );
     }
+    // A continuation sweep both ways (its passes in parallel) against its two passes in
+    // turn, what it cost before: 200 values each way.
+    let each_way = |direction| SweepSpec {
+        key: Key::PAPER_SPEED,
+        from: 0.5,
+        to: 8.0,
+        steps: 200,
+        direction,
+        start: Start::Continuation,
+    };
+    group.bench_function("200_speeds_both_ways/PassesInTurn", |b| {
+        b.iter(|| {
+            let up = sweep(&scenario, &each_way(Direction::Up), &Quiet).expect("sweeps");
+            let down = sweep(&scenario, &each_way(Direction::Down), &Quiet).expect("sweeps");
+            black_box(up.len() + down.len())
+        });
+    });
+    group.bench_function("200_speeds_both_ways/PassesInParallel", |b| {
+        b.iter(|| {
+            let both = sweep(&scenario, &each_way(Direction::Both), &Quiet).expect("sweeps");
+            black_box(both.len())
+        });
+    });
     // The scalar parallel sweep the ensemble replaced: each value on its own through the
     // engine's Integration (what `sweep` did per value before), the values in parallel.
     let key = Key::PAPER_SPEED;

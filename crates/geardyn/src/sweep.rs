@@ -4,8 +4,10 @@
 //!
 //! Two modes: independent values in parallel (rayon), each from the static equilibrium, or
 //! continuation, each value starting from the previous value's end state, swept up, down or
-//! both, so coexisting branches, jumps and hysteresis show. Memory: a value keeps only its
-//! Poincaré points and two numbers, never a time history.
+//! both, so coexisting branches, jumps and hysteresis show. The passes of a sweep both ways
+//! are independent, each from the static equilibrium at its first value (`both` is `up`
+//! followed by `down`, number for number), and run in parallel. Memory: a value keeps only
+//! its Poincaré points and two numbers, never a time history.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -134,21 +136,42 @@ pub fn sweep(
     if spec.start == Start::Equilibrium {
         return from_equilibrium(base, spec.key, &values, monitor);
     }
-    let total = values.len();
-    let mut points = Vec::with_capacity(total);
-    // Continuation carries the end state across values and from the upward pass into the
-    // downward one, so the two passes can settle on different branches.
+    let (up, down) = values.split_at(values.partition_point(|&(_, downward)| !downward));
+    let done = AtomicUsize::new(0);
+    let pass = |values| continued(base, spec.key, values, (&done, up.len() + down.len()), monitor);
+    let (up, down) = rayon::join(|| pass(up), || pass(down));
+    let mut points = up?;
+    points.extend(down?);
+    Ok(points)
+}
+
+/// One pass of a continuation sweep over `values` (each a value of `key` and whether it is
+/// on the downward pass), the first from the static equilibrium, each after it from the
+/// previous one's end state (or from the equilibrium again after a divergence); `progress`
+/// counts the values done of a total. A cancelled pass returns the values it finished.
+///
+/// # Errors
+/// As [`sweep`].
+fn continued(
+    base: &Scenario,
+    key: Key,
+    values: &[(f64, bool)],
+    (done, total): (&AtomicUsize, usize),
+    monitor: &dyn Monitor,
+) -> Result<Vec<SweepPoint>, RunError> {
+    let mut points = Vec::with_capacity(values.len());
     let mut state: Option<(Vec<f64>, u64)> = None;
-    for (k, &(value, downward)) in values.iter().enumerate() {
+    for &(value, downward) in values {
         if monitor.cancelled() {
             break;
         }
-        let settled = value_from(&base.with_value(spec.key, value)?, state.as_ref())?;
+        let settled = value_from(&base.with_value(key, value)?, state.as_ref())?;
         let end = settled.end.clone();
         let point = SweepPoint::of(settled, value, downward);
         state = point.diverged.is_none().then_some(end);
         points.push(point);
-        monitor.progress(Stage::Record, (k + 1) as f64 / total as f64);
+        let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
+        monitor.progress(Stage::Record, finished as f64 / total.max(1) as f64);
     }
     Ok(points)
 }
@@ -222,6 +245,35 @@ fn value_from(scenario: &Scenario, start: Option<&(Vec<f64>, u64)>) -> Result<Se
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A continuation sweep both ways is the sweep up followed by the sweep down, number for
+    /// number (its passes run in parallel, each from the equilibrium at its first value), and
+    /// its downward pass stays on the impacting branch below the jump.
+    #[test]
+    fn a_sweep_both_ways_is_the_sweep_up_then_the_sweep_down() {
+        let base = crate::scenario::preset("jump-phenomenon")
+            .and_then(|s| s.with_assignments(&["transient_periods=60", "record_periods=10"]))
+            .expect("preset");
+        let run = |direction| {
+            let spec = SweepSpec {
+                key: Key::SPEED,
+                from: 0.6,
+                to: 1.3,
+                steps: 15,
+                direction,
+                start: Start::Continuation,
+            };
+            sweep(&base, &spec, &crate::simulation::Quiet).expect("sweeps")
+        };
+        let both = run(Direction::Both);
+        let mut apart = run(Direction::Up);
+        apart.extend(run(Direction::Down));
+        assert_eq!(both.len(), 30);
+        assert_eq!(both, apart);
+        let rms = |downward: bool| both.iter().find(|p| p.downward == downward && p.value < 0.61);
+        let (up, down) = (rms(false).expect("up").dte_rms, rms(true).expect("down").dte_rms);
+        assert!(down > 3.0 * up, "at 0.6 down {down} against up {up}");
+    }
 
     /// The batched sweep from the equilibrium gives each value what the value gives on its
     /// own (the scalar path), number for number.

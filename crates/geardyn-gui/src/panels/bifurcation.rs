@@ -267,7 +267,7 @@ fn controls(ui: &mut Ui, settings: &mut SweepSettings, snap: &Snapshot<'_>) -> C
     if ui
         .checkbox(&mut continuation, "continuation")
         .on_hover_text(
-            "Each value starts from the previous one's end state (shows jumps and hysteresis); off: each from the equilibrium, in parallel",
+            "Each value starts from the previous one's end state (shows jumps and hysteresis; up and down run in parallel, each from the equilibrium at its first value); off: each from the equilibrium, in parallel",
         )
         .changed()
     {
