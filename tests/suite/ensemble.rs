@@ -12,7 +12,7 @@ use geardyn::scenario::{Scenario, preset};
 use geardyn::simulation::{
     Integration, Monitor, Plan, Quiet, Session, Settled, Staged, grid_steps, settle_watching,
 };
-use geardyn::solver::lanes::Real;
+use geardyn::solver::SolverError;
 use proptest::prelude::*;
 
 /// A member's variation: speed, half backlash (m), mesh damping (N s/m), start offset (b_c).
@@ -64,15 +64,28 @@ fn compare<const N: usize, const NM: usize>(
     let mut ensemble = Ensemble::with_arch(&batch, 0, 1e6, arch).expect("a batch");
     let strobe = batch[0].steps as u64;
     let mut strobes: Vec<Vec<[f64; N]>> = vec![Vec::new(); batch.len()];
-    ensemble.advance(count, |e| {
-        if e.index() % strobe == 0 {
-            for (k, s) in strobes.iter_mut().enumerate() {
-                s.push(std::array::from_fn(|c| e.lanes()[c].lane(k)));
-            }
+    ensemble.record(count, strobe, |e| {
+        assert_eq!(e.index() % strobe, 0);
+        for (k, s) in strobes.iter_mut().enumerate() {
+            s.push(e.state(k));
         }
     });
+    // The kernel without the tally and the strobes ends where the recording one does.
+    let mut unrecorded = Ensemble::with_arch(&batch, 0, 1e6, arch).expect("a batch");
+    unrecorded.run(count);
+    assert_eq!(unrecorded.index(), ensemble.index());
     let (mut compared, mut exact) = (0, 0);
     for (k, (member, (_, scenario, _))) in batch.iter().zip(members).enumerate() {
+        assert_eq!(
+            unrecorded.state(k),
+            ensemble.state(k),
+            "member {k} unrecorded"
+        );
+        assert_eq!(
+            ensemble.recorded(k).dte.count(),
+            count,
+            "member {k} tallied"
+        );
         let mut scalar = Integration::new(member.system.clone(), &scenario.run, member.state, 0);
         let mut points = Vec::new();
         scalar
@@ -173,17 +186,43 @@ fn a_diverging_member_stops_alone_and_the_others_go_on() {
             state,
         }
     };
-    // Member 1 starts far out: beyond the bound after its first step.
-    let batch = [member(0.5), member(5e5), member(-0.5)];
-    let mut ensemble = Ensemble::new(&batch, 0, 1e5).expect("a batch");
-    ensemble.advance(600, |_| {});
-    assert!(ensemble.diverged(1).is_some(), "member 1 diverged");
-    assert_eq!(ensemble.state(1), batch[1].state, "its last bounded state");
-    for k in [0, 2] {
-        assert!(ensemble.diverged(k).is_none());
-        let mut scalar = Integration::new(system.clone(), &scenario.run, batch[k].state, 0);
-        scalar.advance(600, |_, _| {}).expect("bounded");
-        assert_eq!(&ensemble.state(k), scalar.state());
+    // Members 1 and 6 start far out: beyond the bound after their first step.
+    let offsets = [0.5, 5e5, -0.5, 0.2, -0.1, 0.3, -7e5];
+    let batch: Vec<_> = offsets.iter().map(|&o| member(o)).collect();
+    for arch in arches() {
+        let mut recorded = Ensemble::with_arch(&batch, 0, 1e5, arch).expect("a batch");
+        recorded.record(600, steps as u64, |_| {});
+        let mut run = Ensemble::with_arch(&batch, 0, 1e5, arch).expect("a batch");
+        run.run(600);
+        for (k, &offset) in offsets.iter().enumerate() {
+            // A member that diverged keeps the record window it had: here none.
+            let steps = if offset.abs() > 1e5 { 0 } else { 600 };
+            assert_eq!(
+                recorded.recorded(k).dte.count(),
+                steps,
+                "{arch:?} member {k}"
+            );
+        }
+        for ensemble in [&recorded, &run] {
+            assert_eq!(ensemble.stopped(), 2, "{arch:?}");
+            for (k, &offset) in offsets.iter().enumerate() {
+                if offset.abs() > 1e5 {
+                    let Some(SolverError::Diverged { t, magnitude, .. }) = ensemble.diverged(k)
+                    else {
+                        panic!("member {k} diverged");
+                    };
+                    assert_eq!(*t, ensemble.step_size(k), "after its first step");
+                    assert!(*magnitude > 1e5);
+                    assert_eq!(ensemble.state(k), batch[k].state, "its last bounded state");
+                } else {
+                    assert!(ensemble.diverged(k).is_none());
+                    let mut scalar =
+                        Integration::new(system.clone(), &scenario.run, batch[k].state, 0);
+                    scalar.advance(600, |_, _| {}).expect("bounded");
+                    assert_eq!(&ensemble.state(k), scalar.state(), "{arch:?} member {k}");
+                }
+            }
+        }
     }
 }
 

@@ -87,11 +87,25 @@ fn ensemble(c: &mut Criterion) {
     arches.push(("ensemble_baseline", pulp::Arch::Scalar));
     for (name, arch) in arches {
         let batch = Ensemble::with_arch(&members, 0, 1e9, arch).expect("a batch");
+        // The kernel on its own (`run`), and with the record window's tally at every grid
+        // point and a strobe a period (`record`, a study's record window).
         group.bench_function(name, |b| {
             b.iter_batched(
                 || batch.clone(),
                 |mut batch| {
-                    batch.advance(steps, |_| {});
+                    batch.run(steps);
+                    black_box(batch.state(0))
+                },
+                BatchSize::LargeInput,
+            );
+        });
+        group.bench_function(format!("{name}/recorded"), |b| {
+            b.iter_batched(
+                || batch.clone(),
+                |mut batch| {
+                    batch.record(steps, members[0].steps as u64, |e| {
+                        black_box(e.state(0));
+                    });
                     black_box(batch.state(0))
                 },
                 BatchSize::LargeInput,

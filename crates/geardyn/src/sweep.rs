@@ -138,7 +138,15 @@ pub fn sweep(
     }
     let (up, down) = values.split_at(values.partition_point(|&(_, downward)| !downward));
     let done = AtomicUsize::new(0);
-    let pass = |values| continued(base, spec.key, values, (&done, up.len() + down.len()), monitor);
+    let pass = |values| {
+        continued(
+            base,
+            spec.key,
+            values,
+            (&done, up.len() + down.len()),
+            monitor,
+        )
+    };
     let (up, down) = rayon::join(|| pass(up), || pass(down));
     let mut points = up?;
     points.extend(down?);
@@ -270,8 +278,14 @@ mod tests {
         apart.extend(run(Direction::Down));
         assert_eq!(both.len(), 30);
         assert_eq!(both, apart);
-        let rms = |downward: bool| both.iter().find(|p| p.downward == downward && p.value < 0.61);
-        let (up, down) = (rms(false).expect("up").dte_rms, rms(true).expect("down").dte_rms);
+        let rms = |downward: bool| {
+            both.iter()
+                .find(|p| p.downward == downward && p.value < 0.61)
+        };
+        let (up, down) = (
+            rms(false).expect("up").dte_rms,
+            rms(true).expect("down").dte_rms,
+        );
         assert!(down > 3.0 * up, "at 0.6 down {down} against up {up}");
     }
 

@@ -204,7 +204,7 @@ mod tests {
             state: system.equilibrium,
         };
         let mut ensemble = Ensemble::new(&[member], 0, 1e9).expect("a batch");
-        ensemble.advance(1, |_| {});
+        ensemble.run(1);
         assert_eq!(ensemble.state(0), counted);
         assert!(ops.flops() > 150 && ops.flops() < 400, "{ops:?}");
     }

@@ -1,34 +1,31 @@
 //! A batch of members in SIMD lanes driven through the stages of a run: [`LaneBatch`], the
 //! [`Members`] that map cells, sweep values and basin cells share. The transient and the
-//! record window run in lanes, the record's [`Tally`] in lanes too (a member that diverges
-//! keeps the tally it had); the Lyapunov stretch, when the plan has one, runs member by member
+//! record window run in lanes, the record's tally in lanes too, inside the kernel's loop
+//! ([`Ensemble::record`]; a member that diverges keeps the tally it had); the Lyapunov stretch, when the plan has one, runs member by member
 //! on the scalar path ([`Integration`]) from the member's state, with the same tangent as a
 //! session's. Each member finds what it finds alone, number for number.
 
 use crate::analysis::LyapunovEstimate;
 use crate::model::GearTrain;
 use crate::scenario::{RunSettings, Scenario};
-use crate::simulation::window::{Record, Tally};
+use crate::simulation::window::Record;
 use crate::simulation::{Integration, Members, RunError, Tallying, grid_step, observable_index};
 use crate::solver::SolverError;
-use crate::solver::lanes::Real;
 
-use super::{Ensemble, LANES, Lane, lock_step};
+use super::{Ensemble, lock_step};
 
-/// Up to [`LANES`] members of one shape in one [`Ensemble`], with their record windows.
+/// Up to [`LANES`](super::LANES) members of one shape in one [`Ensemble`], with their record windows.
 pub struct LaneBatch<const N: usize, const NM: usize> {
     ensemble: Ensemble<N, NM>,
     systems: Vec<GearTrain<N, NM>>,
     runs: Vec<RunSettings>,
-    /// Each lane's half backlash b_i.
-    backlash: [Lane; NM],
     /// Each member's F̃ (for the observable at a strobe).
     static_forces: Vec<f64>,
     /// Index of the scenarios' observable.
     observable: usize,
     /// Grid steps per strobe.
     strobe: u64,
-    window: Window<N, NM>,
+    window: Window,
     retired: Vec<bool>,
     /// The Lyapunov stretch: each running member on its own, with its tangent.
     tangents: Vec<Option<Integration<N, NM>>>,
@@ -36,37 +33,15 @@ pub struct LaneBatch<const N: usize, const NM: usize> {
     late: Vec<Option<SolverError>>,
 }
 
-/// The record windows of a batch's members.
-struct Window<const N: usize, const NM: usize> {
-    /// Every lane's tally.
-    tally: Tally<Lane, N, NM>,
-    /// The tally each stopped member had when it stopped.
-    stopped: [Option<Tally<Lane, N, NM>>; LANES],
-    /// [`Ensemble::stopped`] when the stops were last noted.
-    seen: usize,
+/// The strobes of a batch's members' record windows.
+struct Window {
     strobes: Vec<Vec<Vec<f64>>>,
     poincare: Vec<Vec<f64>>,
 }
 
-impl<const N: usize, const NM: usize> Window<N, NM> {
-    /// Keeps the tally of the members that stopped since the last call (a member that
-    /// diverged keeps the record it had, as on its own).
-    #[inline(always)]
-    fn note_stops(&mut self, ensemble: &Ensemble<N, NM>) {
-        if ensemble.stopped() == self.seen {
-            return;
-        }
-        self.seen = ensemble.stopped();
-        for (k, slot) in self.stopped.iter_mut().enumerate() {
-            if slot.is_none() && !ensemble.alive(k) {
-                *slot = Some(self.tally);
-            }
-        }
-    }
-
+impl Window {
     /// Keeps every recording member's strobe: its state and the observable.
-    #[cold]
-    fn strobe(
+    fn strobe<const N: usize, const NM: usize>(
         &mut self,
         ensemble: &Ensemble<N, NM>,
         systems: &[GearTrain<N, NM>],
@@ -75,10 +50,10 @@ impl<const N: usize, const NM: usize> Window<N, NM> {
         row: &mut [f64],
     ) {
         for (k, system) in systems.iter().enumerate() {
-            if self.stopped[k].is_some() {
+            if !ensemble.alive(k) {
                 continue;
             }
-            let y: [f64; N] = std::array::from_fn(|c| ensemble.lanes()[c].lane(k));
+            let y = ensemble.state(k);
             system.observe_forced(&y, &ensemble.member_forcing(k), static_forces[k], row);
             self.strobes[k].push(y.to_vec());
             self.poincare[k].push(row[observable]);
@@ -106,21 +81,14 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
             return Ok(None);
         };
         let members = systems.len();
-        let backlash = std::array::from_fn(|i| {
-            Lane::from_fn(|k| systems[k.min(members - 1)].meshes[i].backlash)
-        });
         Ok(Some(Self {
             ensemble,
             static_forces: systems.iter().map(GearTrain::static_mesh_force).collect(),
             runs: scenarios.iter().map(|s| s.run.clone()).collect(),
             systems,
-            backlash,
             observable,
             strobe,
             window: Window {
-                tally: Tally::default(),
-                stopped: [None; LANES],
-                seen: usize::MAX,
                 strobes: vec![Vec::new(); members],
                 poincare: vec![Vec::new(); members],
             },
@@ -135,32 +103,16 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
         let Self {
             ensemble,
             systems,
-            backlash,
             static_forces,
             observable,
             strobe,
             window,
             ..
         } = self;
-        window.note_stops(ensemble);
-        let strobe = *strobe;
-        // Grid points to the next strobe (a countdown: no division a step).
-        let mut to_strobe = strobe - ensemble.index() % strobe;
         let mut row = vec![0.0; N + 3 * NM + 1];
-        ensemble.advance(
-            steps,
-            #[inline(always)]
-            |e| {
-                window.note_stops(e);
-                let deflections: [Lane; NM] = std::array::from_fn(|i| e.deflection(i));
-                window.tally.push(e.lanes(), &deflections, backlash);
-                to_strobe -= 1;
-                if to_strobe == 0 {
-                    to_strobe = strobe;
-                    window.strobe(e, systems, static_forces, *observable, &mut row);
-                }
-            },
-        );
+        ensemble.record(steps, *strobe, |e| {
+            window.strobe(e, systems, static_forces, *observable, &mut row);
+        });
     }
 
     fn alive(&self, k: usize) -> bool {
@@ -186,7 +138,7 @@ impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
                 }
             }
         } else if tallying == Tallying::Off {
-            self.ensemble.advance(steps, |_| {});
+            self.ensemble.run(steps);
         } else {
             self.record_window(steps);
         }
@@ -232,11 +184,7 @@ impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
     }
 
     fn tallied(&self, k: usize) -> Record {
-        let window = &self.window;
-        window.stopped[k]
-            .as_ref()
-            .unwrap_or(&window.tally)
-            .member(k)
+        self.ensemble.recorded(k)
     }
 
     fn strobes(&self, k: usize) -> &[Vec<f64>] {

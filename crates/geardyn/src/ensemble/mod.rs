@@ -10,7 +10,10 @@
 //! the model's structural zeros and add the terms of its ±1 ([`structure`]), which changes
 //! no value (at most the sign of an exact zero). The backlash is branch-free
 //! (x − clamp(x, −b, b)). The loop is compiled for AVX-512, AVX2 + FMA and baseline x86-64
-//! and the best the CPU has is chosen at run time (pulp's [`Arch`]).
+//! and the best the CPU has is chosen at run time (pulp's [`Arch`]); below AVX-512 the
+//! batch runs as two halves of four lanes, each through a whole stretch of steps in turn
+//! (`Kernel`). The record window's tally (docs/model.md §8) is added up inside the loop,
+//! in the lanes ([`Ensemble::record`]); members meet only at the strobes.
 
 use pulp::Arch;
 
@@ -23,6 +26,7 @@ pub use members::LaneBatch;
 
 use crate::model::train::{Equations, MAX_COORDINATES};
 use crate::model::{GearTrain, MeshForcing, Structure, structure};
+use crate::simulation::window::{Record, Tally};
 use crate::solver::lanes::{Lanes, Real};
 use crate::solver::rk4::{Node, StepSize, step};
 use crate::solver::{PeriodicForcing, SolverError};
@@ -161,12 +165,281 @@ fn kernel_step<R: Real, const N: usize, const NM: usize>(
     );
 }
 
-/// The loop of [`Ensemble::advance`] as pulp runs it: inlined into a function compiled for
-/// the chosen instruction set.
+/// `T` on a cache line of its own (64 bytes), so no eight-lane value in it straddles two.
+#[derive(Clone, Copy)]
+#[repr(C, align(64))]
+struct Line<T>(T);
+
+/// The lanes of a kernel pass: `L` members' coefficients, step sizes, states, record
+/// windows and excitation table (its lane values on cache-line boundaries: `repr(C)`, the
+/// table last).
+#[derive(Clone)]
+#[repr(C, align(64))]
+struct Core<const N: usize, const NM: usize, const L: usize> {
+    train: StructuredTrain<Lanes<L>, N, NM>,
+    /// Every lane's step size (with its halves and sixths, computed once).
+    h: StepSize<Lanes<L>>,
+    /// Every lane's state.
+    y: [Lanes<L>; N],
+    /// Every lane's record window.
+    tally: Tally<Lanes<L>, N, NM>,
+    /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
+    table: Vec<Line<[MeshForcing<Lanes<L>>; NM]>>,
+}
+
+impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
+    /// The core of `members` (one a lane) on `steps` steps per excitation period: the grid
+    /// of [`crate::solver::rk4::Rk4Grid`], h = T / steps and the excitation at every half
+    /// step.
+    fn new(members: [&Member<N, NM>; L], steps: usize) -> Self {
+        let systems = members.map(|m| &m.system);
+        let h = Lanes::from_fn(|k| systems[k].forcing_period() / steps as f64);
+        let table = (0..2 * steps)
+            .map(|j| {
+                let at: [[MeshForcing; NM]; L] =
+                    std::array::from_fn(|k| systems[k].forcing(j as f64 * 0.5 * h.lane(k)));
+                Line(std::array::from_fn(|i| MeshForcing {
+                    stiffness: Lanes::from_fn(|k| at[k][i].stiffness),
+                    error: Lanes::from_fn(|k| at[k][i].error),
+                    error_rate: Lanes::from_fn(|k| at[k][i].error_rate),
+                }))
+            })
+            .collect();
+        Self {
+            train: StructuredTrain::new(|f| Lanes::from_fn(|k| f(systems[k]))),
+            h: StepSize::new(h),
+            y: std::array::from_fn(|c| Lanes::from_fn(|k| members[k].state[c])),
+            tally: Tally::default(),
+            table,
+        }
+    }
+
+    /// Steps its lanes from `at` (a grid point and its table index) to grid point `end`, or
+    /// to the first grid point where a lane's magnitude is beyond `bound`, tallying each
+    /// grid point it passes (before that one) when `TALLIED`: the grid point reached and,
+    /// at a stop, the magnitude there and the state before it.
+    #[inline(always)]
+    fn run<const TALLIED: bool>(
+        &mut self,
+        (mut n, mut j): (u64, usize),
+        end: u64,
+        bound: f64,
+    ) -> ((u64, usize), Option<Beyond<N, L>>) {
+        let len = self.table.len();
+        let (mut y, mut tally) = (self.y, self.tally);
+        let mut beyond = None;
+        while n < end {
+            let before = y;
+            let after = if j + 2 == len { 0 } else { j + 2 };
+            let nodes = [&self.table[j].0, &self.table[j + 1].0, &self.table[after].0];
+            kernel_step(&self.train, &mut y, self.h, nodes);
+            let magnitude = magnitude(&y);
+            (n, j) = (n + 1, after);
+            if !within(magnitude, bound) {
+                beyond = Some(Beyond { magnitude, before });
+                break;
+            }
+            if TALLIED {
+                self.push(&mut tally, &y, j);
+            }
+        }
+        (self.y, self.tally) = (y, tally);
+        ((n, j), beyond)
+    }
+
+    /// Adds the state `y` at table index `j` to `tally`.
+    #[inline(always)]
+    fn push(&self, tally: &mut Tally<Lanes<L>, N, NM>, y: &[Lanes<L>; N], j: usize) {
+        let deflections: [Lanes<L>; NM] =
+            std::array::from_fn(|i| self.train.mesh(i, y, &self.table[j].0[i]).deflection);
+        tally.push(y, &deflections, &self.train.backlash);
+    }
+
+    /// Lane `k`'s state.
+    fn state(&self, k: usize) -> [f64; N] {
+        std::array::from_fn(|c| self.y[c].lane(k))
+    }
+
+    /// Lane `k`'s excitation at table index `j`.
+    fn forcing(&self, k: usize, j: usize) -> [MeshForcing; NM] {
+        self.table[j].0.map(|f| MeshForcing {
+            stiffness: f.stiffness.lane(k),
+            error: f.error.lane(k),
+            error_rate: f.error_rate.lane(k),
+        })
+    }
+}
+
+/// Runs `core`'s lanes (lanes `offset ..` of the batch) from `start` (a grid point and its
+/// table index) to grid point `end`, tallying each grid point when `TALLIED` and stopping in
+/// `stops` the members that diverge (`h` every lane's step size); the grid point reached.
+#[inline(always)]
+fn run_lanes<const TALLIED: bool, const N: usize, const NM: usize, const L: usize>(
+    core: &mut Core<N, NM, L>,
+    (start, end): ((u64, usize), u64),
+    (stops, offset, h): (&mut Stops<N>, usize, &Lane),
+) -> (u64, usize) {
+    let mut at = start;
+    loop {
+        let (reached, beyond) = core.run::<TALLIED>(at, end, stops.bound);
+        at = reached;
+        let Some(beyond) = beyond else {
+            return at;
+        };
+        stops.stop((offset, h), at.0, core, &beyond);
+        if TALLIED {
+            let mut tally = core.tally;
+            core.push(&mut tally, &core.y, at.1);
+            core.tally = tally;
+        }
+    }
+}
+
+/// Lanes that left the bound: their magnitude, and the state of every lane the step before.
+struct Beyond<const N: usize, const L: usize> {
+    magnitude: Lanes<L>,
+    before: [Lanes<L>; N],
+}
+
+/// Whether every lane of `magnitude` is within `bound` (false for NaN).
+#[inline(always)]
+fn within<const L: usize>(magnitude: Lanes<L>, bound: f64) -> bool {
+    let mut bounded = true;
+    for m in magnitude.0 {
+        bounded &= m <= bound;
+    }
+    bounded
+}
+
+/// A member that left the bound: why and where, its last bounded state and the record
+/// window it had then.
+#[derive(Debug, Clone)]
+struct Stopped<const N: usize> {
+    error: SolverError,
+    last: [f64; N],
+    record: Record,
+}
+
+/// The members that diverged.
+#[derive(Clone)]
+struct Stops<const N: usize> {
+    /// Each member's stop, if it diverged (its lane then runs on from rest, unread).
+    members: [Option<Stopped<N>>; LANES],
+    /// How many members have diverged.
+    count: usize,
+    /// The bound on |y|₁.
+    bound: f64,
+}
+
+impl<const N: usize> Stops<N> {
+    /// Stops the members in `core`'s lanes (lanes `offset ..` of the batch) that left the
+    /// bound at grid point `n` (`beyond`): keeps their last bounded state and record window
+    /// and lets their lanes run on from rest (zero), which stays bounded. `h` is every
+    /// lane's step size.
+    #[cold]
+    fn stop<const NM: usize, const L: usize>(
+        &mut self,
+        (offset, h): (usize, &Lane),
+        n: u64,
+        core: &mut Core<N, NM, L>,
+        beyond: &Beyond<N, L>,
+    ) {
+        for k in 0..L {
+            let magnitude = beyond.magnitude.lane(k);
+            if magnitude <= self.bound {
+                continue;
+            }
+            let member = offset + k;
+            if self.members[member].is_none() {
+                self.members[member] = Some(Stopped {
+                    error: SolverError::Diverged {
+                        t: n as f64 * h.lane(member),
+                        magnitude,
+                        bound: self.bound,
+                    },
+                    last: std::array::from_fn(|c| beyond.before[c].lane(k)),
+                    record: core.tally.member(k),
+                });
+                self.count += 1;
+            }
+            for lane in &mut core.y {
+                lane.0[k] = 0.0;
+            }
+        }
+    }
+}
+
+/// Lanes per half of a batch.
+const HALF: usize = LANES / 2;
+
+/// How the lanes are stepped: all together where one SIMD register holds [`LANES`] f64
+/// (AVX-512), or in two halves of [`HALF`], each over a whole stretch of steps in turn,
+/// where it holds fewer (AVX2, SSE2): a half's state then stays in the 16 registers, where
+/// the whole batch's spills to the stack (1.3 × the member-steps a second with AVX2, `cargo
+/// bench --bench ensemble`). The arithmetic of a lane is the same either way.
+#[derive(Clone)]
+enum Kernel<const N: usize, const NM: usize> {
+    Whole(Box<Core<N, NM, LANES>>),
+    Halves(Box<[Core<N, NM, HALF>; 2]>),
+}
+
+/// `$body` with `$core` the core that holds member `$k` of `$kernel` and `$lane` its lane
+/// there.
+macro_rules! member_core {
+    ($kernel:expr, $k:expr, |$core:ident, $lane:ident| $body:expr) => {
+        match $kernel {
+            Kernel::Whole($core) => {
+                let $lane = $k;
+                $body
+            }
+            Kernel::Halves(halves) => {
+                let ($core, $lane) = (&halves[$k / HALF], $k % HALF);
+                $body
+            }
+        }
+    };
+}
+
+impl<const N: usize, const NM: usize> Kernel<N, NM> {
+    /// The kernel for `members` (one a lane) on the instruction set `arch`.
+    fn new(members: [&Member<N, NM>; LANES], steps: usize, arch: Arch) -> Self {
+        if wide(arch) {
+            Self::Whole(Box::new(Core::new(members, steps)))
+        } else {
+            let halves = [0, 1]
+                .map(|which| Core::new(std::array::from_fn(|k| members[which * HALF + k]), steps));
+            Self::Halves(Box::new(halves))
+        }
+    }
+}
+
+/// Whether one SIMD register of `arch` holds [`LANES`] f64.
+fn wide(arch: Arch) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        matches!(arch, Arch::V4(_))
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = arch;
+        false
+    }
+}
+
+/// What [`Ensemble::run`] and [`Ensemble::record`] ask of the loop.
+enum Job<'a, V> {
+    /// Steps only.
+    Run,
+    /// Steps tallied, `at_strobe` called at every multiple of `strobe`.
+    Record { strobe: u64, at_strobe: &'a mut V },
+}
+
+/// The loop as pulp runs it: inlined into a function compiled for the chosen instruction
+/// set.
 struct Advance<'a, const N: usize, const NM: usize, V> {
     ensemble: &'a mut Ensemble<N, NM>,
     count: u64,
-    visit: &'a mut V,
+    job: Job<'a, V>,
 }
 
 impl<const N: usize, const NM: usize, V: FnMut(&Ensemble<N, NM>)> pulp::WithSimd
@@ -176,29 +449,26 @@ impl<const N: usize, const NM: usize, V: FnMut(&Ensemble<N, NM>)> pulp::WithSimd
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _simd: S) {
-        self.ensemble.advance_here(self.count, self.visit);
+        match self.job {
+            Job::Run => self.ensemble.run_here::<false>(self.count),
+            Job::Record { strobe, at_strobe } => {
+                self.ensemble.record_here(self.count, strobe, at_strobe);
+            }
+        }
     }
 }
 
 /// Up to [`LANES`] members advanced together on their step grids.
 #[derive(Clone)]
 pub struct Ensemble<const N: usize, const NM: usize> {
-    train: StructuredTrain<Lane, N, NM>,
-    /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
-    table: Vec<[MeshForcing<Lane>; NM]>,
-    /// Every lane's step size (with its halves and sixths, computed once).
-    h: StepSize<Lane>,
-    state: [Lane; N],
+    kernel: Kernel<N, NM>,
+    /// Every lane's step size h (τ).
+    h: Lane,
     index: u64,
-    bound: f64,
-    members: usize,
-    /// A diverged member's error and its last bounded state (its lane then runs on from
-    /// rest, unread).
-    diverged: [Option<(SolverError, [f64; N])>; LANES],
-    /// How many members have diverged.
-    stopped: usize,
     /// Table index of the current grid point.
     at: usize,
+    members: usize,
+    stops: Stops<N>,
     arch: Arch,
 }
 
@@ -243,34 +513,20 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
             return Err(EnsembleError::Structure(member));
         }
         // Lanes past the members repeat member 0 (and are never read).
-        let lane_member = |k: usize| &members[if k < members.len() { k } else { 0 }];
-        let systems: [&GearTrain<N, NM>; LANES] = std::array::from_fn(|k| &lane_member(k).system);
+        let lanes: [&Member<N, NM>; LANES] =
+            std::array::from_fn(|k| &members[if k < members.len() { k } else { 0 }]);
         let steps = first.steps.max(1);
-        // The grid of Rk4Grid: h = T / steps, the excitation at every half step.
-        let steps_of = |s: &GearTrain<N, NM>| s.forcing_period() / steps as f64;
-        let h = Lane::from_fn(|k| steps_of(systems[k]));
-        let table = (0..2 * steps)
-            .map(|j| {
-                let at: [[MeshForcing; NM]; LANES] =
-                    std::array::from_fn(|k| systems[k].forcing(j as f64 * 0.5 * h.lane(k)));
-                std::array::from_fn(|i| MeshForcing {
-                    stiffness: Lane::from_fn(|k| at[k][i].stiffness),
-                    error: Lane::from_fn(|k| at[k][i].error),
-                    error_rate: Lane::from_fn(|k| at[k][i].error_rate),
-                })
-            })
-            .collect();
         Ok(Self {
-            train: StructuredTrain::new(|f| Lane::from_fn(|k| f(systems[k]))),
-            table,
-            h: StepSize::new(h),
-            state: std::array::from_fn(|c| Lane::from_fn(|k| lane_member(k).state[c])),
+            kernel: Kernel::new(lanes, steps, arch),
+            h: Lane::from_fn(|k| lanes[k].system.forcing_period() / steps as f64),
             index,
-            bound,
-            members: members.len(),
-            diverged: std::array::from_fn(|_| None),
-            stopped: 0,
             at: (2 * (index % steps as u64)) as usize,
+            members: members.len(),
+            stops: Stops {
+                members: std::array::from_fn(|_| None),
+                count: 0,
+                bound,
+            },
             arch,
         })
     }
@@ -290,130 +546,106 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     /// Member `k`'s step size h (τ).
     #[must_use]
     pub fn step_size(&self, k: usize) -> f64 {
-        self.h.h().lane(k)
+        self.h.lane(k)
     }
 
     /// Member `k`'s state (its last bounded one, if it diverged).
     #[must_use]
     pub fn state(&self, k: usize) -> [f64; N] {
-        match &self.diverged[k] {
-            Some((_, last)) => *last,
-            None => std::array::from_fn(|c| self.state[c].lane(k)),
+        match &self.stops.members[k] {
+            Some(stopped) => stopped.last,
+            None => member_core!(&self.kernel, k, |core, lane| core.state(lane)),
         }
-    }
-
-    /// Every lane's state now.
-    #[must_use]
-    pub fn lanes(&self) -> &[Lane; N] {
-        &self.state
-    }
-
-    /// Every lane's excitation now.
-    #[must_use]
-    pub fn forcing(&self) -> &[MeshForcing<Lane>; NM] {
-        &self.table[self.at]
-    }
-
-    /// Mesh `i`'s deflection δ_i in every lane now.
-    #[must_use]
-    #[inline(always)]
-    pub fn deflection(&self, i: usize) -> Lane {
-        self.train
-            .mesh(i, &self.state, &self.forcing()[i])
-            .deflection
-    }
-
-    /// Whether member `k` is still running (has not diverged).
-    #[must_use]
-    pub fn alive(&self, k: usize) -> bool {
-        self.diverged[k].is_none()
     }
 
     /// Member `k`'s excitation now.
     #[must_use]
     pub fn member_forcing(&self, k: usize) -> [MeshForcing; NM] {
-        std::array::from_fn(|i| {
-            let f = &self.forcing()[i];
-            MeshForcing {
-                stiffness: f.stiffness.lane(k),
-                error: f.error.lane(k),
-                error_rate: f.error_rate.lane(k),
-            }
-        })
+        member_core!(&self.kernel, k, |core, lane| core.forcing(lane, self.at))
     }
 
-    /// How many members have diverged so far (a cheap test for a change of [`Self::alive`]).
+    /// Member `k`'s record window: every grid point [`Self::record`] passed (up to where it
+    /// diverged, if it did).
+    #[must_use]
+    pub fn recorded(&self, k: usize) -> Record {
+        match &self.stops.members[k] {
+            Some(stopped) => stopped.record.clone(),
+            None => member_core!(&self.kernel, k, |core, lane| core.tally.member(lane)),
+        }
+    }
+
+    /// Whether member `k` is still running (has not diverged).
+    #[must_use]
+    pub fn alive(&self, k: usize) -> bool {
+        self.stops.members[k].is_none()
+    }
+
+    /// How many members have diverged so far.
     #[must_use]
     pub fn stopped(&self) -> usize {
-        self.stopped
+        self.stops.count
     }
 
     /// Why member `k` stopped, if it diverged.
     #[must_use]
     pub fn diverged(&self, k: usize) -> Option<&SolverError> {
-        self.diverged[k].as_ref().map(|(e, _)| e)
+        self.stops.members[k].as_ref().map(|s| &s.error)
     }
 
-    /// Advances every member `count` grid points, calling `visit(self)` at each new grid
-    /// point (read [`Self::index`], [`Self::lanes`], [`Self::forcing`], [`Self::alive`]). A member that leaves the
-    /// bound (or turns non-finite) is stopped at its last bounded state and reported by
-    /// [`Self::diverged`]; the others go on (its lane's values are then meaningless).
-    pub fn advance(&mut self, count: u64, mut visit: impl FnMut(&Self)) {
+    /// Advances every member `count` grid points. A member that leaves the bound (or turns
+    /// non-finite) is stopped at its last bounded state and reported by [`Self::diverged`];
+    /// the others go on (its lane's values are then meaningless).
+    pub fn run(&mut self, count: u64) {
+        let arch = self.arch;
+        arch.dispatch(Advance::<N, NM, fn(&Self)> {
+            ensemble: self,
+            count,
+            job: Job::Run,
+        });
+    }
+
+    /// [`Self::run`] with every grid point it reaches tallied into each member's record
+    /// window ([`Self::recorded`]), and `at_strobe(self)` called at each one that is a
+    /// multiple of `strobe` grid steps (read [`Self::index`], [`Self::state`],
+    /// [`Self::member_forcing`], [`Self::alive`]).
+    pub fn record(&mut self, count: u64, strobe: u64, mut at_strobe: impl FnMut(&Self)) {
         let arch = self.arch;
         arch.dispatch(Advance {
             ensemble: self,
             count,
-            visit: &mut visit,
+            job: Job::Record {
+                strobe: strobe.max(1),
+                at_strobe: &mut at_strobe,
+            },
         });
     }
 
     #[inline(always)]
-    fn advance_here(&mut self, count: u64, visit: &mut impl FnMut(&Self)) {
-        let first = self.index;
-        let len = self.table.len();
-        let mut y = self.state;
-        // The table index of grid point n, advanced by two half steps a step (no division).
-        let mut j = self.at;
-        for n in first..first + count {
-            let after = if j + 2 == len { 0 } else { j + 2 };
-            let nodes = [&self.table[j], &self.table[j + 1], &self.table[after]];
-            j = after;
-            kernel_step(&self.train, &mut y, self.h, nodes);
-            let magnitude = magnitude(&y);
-            let mut bounded = true;
-            for m in magnitude.0 {
-                bounded &= m <= self.bound;
+    fn record_here(&mut self, count: u64, strobe: u64, at_strobe: &mut impl FnMut(&Self)) {
+        let end = self.index + count;
+        while self.index < end {
+            let next = end.min((self.index / strobe + 1) * strobe);
+            self.run_here::<true>(next - self.index);
+            if next.is_multiple_of(strobe) {
+                at_strobe(self);
             }
-            if !bounded {
-                self.stop_diverged(n + 1, &mut y, magnitude);
-            }
-            self.state = y;
-            self.index = n + 1;
-            self.at = j;
-            visit(self);
         }
     }
 
-    /// Stops the members whose lanes left the bound at grid point `n`: keeps their last
-    /// bounded state and lets their lanes run on from rest (zero), which stays bounded.
-    #[cold]
-    fn stop_diverged(&mut self, n: u64, y: &mut [Lane; N], magnitude: Lane) {
-        for k in 0..LANES {
-            if !(magnitude.lane(k) <= self.bound) {
-                if self.diverged[k].is_none() {
-                    let error = SolverError::Diverged {
-                        t: n as f64 * self.h.h().lane(k),
-                        magnitude: magnitude.lane(k),
-                        bound: self.bound,
-                    };
-                    let last = std::array::from_fn(|c| self.state[c].lane(k));
-                    self.diverged[k] = Some((error, last));
-                    self.stopped += 1;
-                }
-                for lane in y.iter_mut() {
-                    lane.0[k] = 0.0;
-                }
+    /// `count` steps, each half of the lanes in turn where they run in halves.
+    #[inline(always)]
+    fn run_here<const TALLIED: bool>(&mut self, count: u64) {
+        let stretch = ((self.index, self.at), self.index + count);
+        let stops = &mut self.stops;
+        (self.index, self.at) = match &mut self.kernel {
+            Kernel::Whole(core) => {
+                run_lanes::<TALLIED, N, NM, LANES>(core, stretch, (stops, 0, &self.h))
             }
-        }
+            Kernel::Halves(halves) => {
+                let [low, high] = &mut **halves;
+                run_lanes::<TALLIED, N, NM, HALF>(low, stretch, (stops, 0, &self.h));
+                run_lanes::<TALLIED, N, NM, HALF>(high, stretch, (stops, HALF, &self.h))
+            }
+        };
     }
 }
