@@ -377,10 +377,13 @@ const HALF: usize = LANES / 2;
 /// where it holds fewer (AVX2, SSE2): a half's state then stays in the 16 registers, where
 /// the whole batch's spills to the stack (1.3 × the member-steps a second with AVX2, `cargo
 /// bench --bench ensemble`). The arithmetic of a lane is the same either way.
+/// Each variant is compiled for the instruction sets it runs on only (the whole batch for
+/// AVX-512, the halves for the others): one kernel an instruction set in the engine's build.
 #[derive(Clone)]
 enum Kernel<const N: usize, const NM: usize> {
-    Whole(Box<Core<N, NM, LANES>>),
-    Halves(Box<[Core<N, NM, HALF>; 2]>),
+    #[cfg(target_arch = "x86_64")]
+    Whole(Box<[Core<N, NM, LANES>; 1]>, pulp::x86::V4),
+    Halves(Box<[Core<N, NM, HALF>; 2]>, Arch),
 }
 
 /// `$body` with `$core` the core that holds member `$k` of `$kernel` and `$lane` its lane
@@ -388,12 +391,13 @@ enum Kernel<const N: usize, const NM: usize> {
 macro_rules! member_core {
     ($kernel:expr, $k:expr, |$core:ident, $lane:ident| $body:expr) => {
         match $kernel {
-            Kernel::Whole($core) => {
-                let $lane = $k;
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Whole(cores, _) => {
+                let ($core, $lane) = (&cores[$k / LANES], $k % LANES);
                 $body
             }
-            Kernel::Halves(halves) => {
-                let ($core, $lane) = (&halves[$k / HALF], $k % HALF);
+            Kernel::Halves(cores, _) => {
+                let ($core, $lane) = (&cores[$k / HALF], $k % HALF);
                 $body
             }
         }
@@ -403,58 +407,59 @@ macro_rules! member_core {
 impl<const N: usize, const NM: usize> Kernel<N, NM> {
     /// The kernel for `members` (one a lane) on the instruction set `arch`.
     fn new(members: [&Member<N, NM>; LANES], steps: usize, arch: Arch) -> Self {
-        if wide(arch) {
-            Self::Whole(Box::new(Core::new(members, steps)))
-        } else {
-            let halves = [0, 1]
-                .map(|which| Core::new(std::array::from_fn(|k| members[which * HALF + k]), steps));
-            Self::Halves(Box::new(halves))
+        #[cfg(target_arch = "x86_64")]
+        if let Arch::V4(v4) = arch {
+            return Self::Whole(Box::new([Core::new(members, steps)]), v4);
         }
+        let halves = [0, 1]
+            .map(|which| Core::new(std::array::from_fn(|k| members[which * HALF + k]), steps));
+        Self::Halves(Box::new(halves), arch)
     }
 }
 
-/// Whether one SIMD register of `arch` holds [`LANES`] f64.
-fn wide(arch: Arch) -> bool {
+/// A stretch of steps of `G` cores of `L` lanes each, one core after the other, tallied when
+/// `T`, as pulp runs it: inlined into a function compiled for the chosen instruction set.
+struct Stretch<'a, const N: usize, const NM: usize, const L: usize, const G: usize, const T: bool> {
+    cores: &'a mut [Core<N, NM, L>; G],
+    /// From a grid point and its table index to a grid point.
+    from: (u64, usize),
+    end: u64,
+    stops: &'a mut Stops<N>,
+    /// Every lane's step size.
+    h: &'a Lane,
+}
+
+impl<const N: usize, const NM: usize, const L: usize, const G: usize, const T: bool> pulp::WithSimd
+    for Stretch<'_, N, NM, L, G, T>
+{
+    /// The grid point reached.
+    type Output = (u64, usize);
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> (u64, usize) {
+        let mut reached = self.from;
+        for (which, core) in self.cores.iter_mut().enumerate() {
+            let lanes = (&mut *self.stops, which * L, self.h);
+            reached = run_lanes::<T, N, NM, L>(core, (self.from, self.end), lanes);
+        }
+        reached
+    }
+}
+
+/// Runs `op` on the halves' instruction set `arch` (never AVX-512: the batch runs whole
+/// there).
+#[inline(always)]
+fn on_halves_arch<Op: pulp::WithSimd>(arch: Arch, op: Op) -> Op::Output {
     #[cfg(target_arch = "x86_64")]
     {
-        matches!(arch, Arch::V4(_))
+        match arch {
+            Arch::V3(v3) => pulp::Simd::vectorize(v3, op),
+            _ => pulp::Simd::vectorize(pulp::Scalar::new(), op),
+        }
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
-        let _ = arch;
-        false
-    }
-}
-
-/// What [`Ensemble::run`] and [`Ensemble::record`] ask of the loop.
-enum Job<'a, V> {
-    /// Steps only.
-    Run,
-    /// Steps tallied, `at_strobe` called at every multiple of `strobe`.
-    Record { strobe: u64, at_strobe: &'a mut V },
-}
-
-/// The loop as pulp runs it: inlined into a function compiled for the chosen instruction
-/// set.
-struct Advance<'a, const N: usize, const NM: usize, V> {
-    ensemble: &'a mut Ensemble<N, NM>,
-    count: u64,
-    job: Job<'a, V>,
-}
-
-impl<const N: usize, const NM: usize, V: FnMut(&Ensemble<N, NM>)> pulp::WithSimd
-    for Advance<'_, N, NM, V>
-{
-    type Output = ();
-
-    #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _simd: S) {
-        match self.job {
-            Job::Run => self.ensemble.run_here::<false>(self.count),
-            Job::Record { strobe, at_strobe } => {
-                self.ensemble.record_here(self.count, strobe, at_strobe);
-            }
-        }
+        arch.dispatch(op)
     }
 }
 
@@ -469,7 +474,6 @@ pub struct Ensemble<const N: usize, const NM: usize> {
     at: usize,
     members: usize,
     stops: Stops<N>,
-    arch: Arch,
 }
 
 impl<const N: usize, const NM: usize> Ensemble<N, NM> {
@@ -527,7 +531,6 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
                 count: 0,
                 bound,
             },
-            arch,
         })
     }
 
@@ -596,12 +599,7 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     /// non-finite) is stopped at its last bounded state and reported by [`Self::diverged`];
     /// the others go on (its lane's values are then meaningless).
     pub fn run(&mut self, count: u64) {
-        let arch = self.arch;
-        arch.dispatch(Advance::<N, NM, fn(&Self)> {
-            ensemble: self,
-            count,
-            job: Job::Run,
-        });
+        self.stretch::<false>(count);
     }
 
     /// [`Self::run`] with every grid point it reaches tallied into each member's record
@@ -609,42 +607,43 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     /// multiple of `strobe` grid steps (read [`Self::index`], [`Self::state`],
     /// [`Self::member_forcing`], [`Self::alive`]).
     pub fn record(&mut self, count: u64, strobe: u64, mut at_strobe: impl FnMut(&Self)) {
-        let arch = self.arch;
-        arch.dispatch(Advance {
-            ensemble: self,
-            count,
-            job: Job::Record {
-                strobe: strobe.max(1),
-                at_strobe: &mut at_strobe,
-            },
-        });
-    }
-
-    #[inline(always)]
-    fn record_here(&mut self, count: u64, strobe: u64, at_strobe: &mut impl FnMut(&Self)) {
+        let strobe = strobe.max(1);
         let end = self.index + count;
         while self.index < end {
             let next = end.min((self.index / strobe + 1) * strobe);
-            self.run_here::<true>(next - self.index);
+            self.stretch::<true>(next - self.index);
             if next.is_multiple_of(strobe) {
                 at_strobe(self);
             }
         }
     }
 
-    /// `count` steps, each half of the lanes in turn where they run in halves.
-    #[inline(always)]
-    fn run_here<const TALLIED: bool>(&mut self, count: u64) {
-        let stretch = ((self.index, self.at), self.index + count);
-        let stops = &mut self.stops;
+    /// `count` steps, tallied when `TALLIED`, each half of the lanes in turn where they run
+    /// in halves.
+    fn stretch<const TALLIED: bool>(&mut self, count: u64) {
+        let (from, end) = ((self.index, self.at), self.index + count);
+        let (stops, h) = (&mut self.stops, &self.h);
         (self.index, self.at) = match &mut self.kernel {
-            Kernel::Whole(core) => {
-                run_lanes::<TALLIED, N, NM, LANES>(core, stretch, (stops, 0, &self.h))
+            #[cfg(target_arch = "x86_64")]
+            Kernel::Whole(cores, v4) => {
+                let op = Stretch::<N, NM, LANES, 1, TALLIED> {
+                    cores,
+                    from,
+                    end,
+                    stops,
+                    h,
+                };
+                pulp::Simd::vectorize(*v4, op)
             }
-            Kernel::Halves(halves) => {
-                let [low, high] = &mut **halves;
-                run_lanes::<TALLIED, N, NM, HALF>(low, stretch, (stops, 0, &self.h));
-                run_lanes::<TALLIED, N, NM, HALF>(high, stretch, (stops, HALF, &self.h))
+            Kernel::Halves(cores, arch) => {
+                let op = Stretch::<N, NM, HALF, 2, TALLIED> {
+                    cores,
+                    from,
+                    end,
+                    stops,
+                    h,
+                };
+                on_halves_arch(*arch, op)
             }
         };
     }
