@@ -272,12 +272,12 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
 
 /// Runs `core`'s lanes (lanes `offset ..` of the batch) from `start` (a grid point and its
 /// table index) to grid point `end`, tallying each grid point when `TALLIED` and stopping in
-/// `stops` the members that diverge (`h` every lane's step size); the grid point reached.
+/// `stops` the members that diverge; the grid point reached.
 #[inline(always)]
 fn run_lanes<const TALLIED: bool, const N: usize, const NM: usize, const L: usize>(
     core: &mut Core<N, NM, L>,
     (start, end): ((u64, usize), u64),
-    (stops, offset, h): (&mut Stops<N>, usize, &Lane),
+    (stops, offset): (&mut Stops<N>, usize),
 ) -> (u64, usize) {
     let mut at = start;
     loop {
@@ -286,7 +286,7 @@ fn run_lanes<const TALLIED: bool, const N: usize, const NM: usize, const L: usiz
         let Some(beyond) = beyond else {
             return at;
         };
-        stops.stop((offset, h), at.0, core, &beyond);
+        stops.stop(offset, at.0, core, &beyond);
         if TALLIED {
             let mut tally = core.tally;
             core.push(&mut tally, &core.y, at.1);
@@ -334,12 +334,11 @@ struct Stops<const N: usize> {
 impl<const N: usize> Stops<N> {
     /// Stops the members in `core`'s lanes (lanes `offset ..` of the batch) that left the
     /// bound at grid point `n` (`beyond`): keeps their last bounded state and record window
-    /// and lets their lanes run on from rest (zero), which stays bounded. `h` is every
-    /// lane's step size.
+    /// and lets their lanes run on from rest (zero), which stays bounded.
     #[cold]
     fn stop<const NM: usize, const L: usize>(
         &mut self,
-        (offset, h): (usize, &Lane),
+        offset: usize,
         n: u64,
         core: &mut Core<N, NM, L>,
         beyond: &Beyond<N, L>,
@@ -353,7 +352,7 @@ impl<const N: usize> Stops<N> {
             if self.members[member].is_none() {
                 self.members[member] = Some(Stopped {
                     error: SolverError::Diverged {
-                        t: n as f64 * h.lane(member),
+                        t: n as f64 * core.h.h().lane(k),
                         magnitude,
                         bound: self.bound,
                     },
@@ -377,6 +376,7 @@ const HALF: usize = LANES / 2;
 /// where it holds fewer (AVX2, SSE2): a half's state then stays in the 16 registers, where
 /// the whole batch's spills to the stack (1.3 × the member-steps a second with AVX2, `cargo
 /// bench --bench ensemble`). The arithmetic of a lane is the same either way.
+///
 /// Each variant is compiled for the instruction sets it runs on only (the whole batch for
 /// AVX-512, the halves for the others): one kernel an instruction set in the engine's build.
 #[derive(Clone)]
@@ -425,8 +425,6 @@ struct Stretch<'a, const N: usize, const NM: usize, const L: usize, const G: usi
     from: (u64, usize),
     end: u64,
     stops: &'a mut Stops<N>,
-    /// Every lane's step size.
-    h: &'a Lane,
 }
 
 impl<const N: usize, const NM: usize, const L: usize, const G: usize, const T: bool> pulp::WithSimd
@@ -439,7 +437,7 @@ impl<const N: usize, const NM: usize, const L: usize, const G: usize, const T: b
     fn with_simd<S: pulp::Simd>(self, _simd: S) -> (u64, usize) {
         let mut reached = self.from;
         for (which, core) in self.cores.iter_mut().enumerate() {
-            let lanes = (&mut *self.stops, which * L, self.h);
+            let lanes = (&mut *self.stops, which * L);
             reached = run_lanes::<T, N, NM, L>(core, (self.from, self.end), lanes);
         }
         reached
@@ -467,8 +465,6 @@ fn on_halves_arch<Op: pulp::WithSimd>(arch: Arch, op: Op) -> Op::Output {
 #[derive(Clone)]
 pub struct Ensemble<const N: usize, const NM: usize> {
     kernel: Kernel<N, NM>,
-    /// Every lane's step size h (τ).
-    h: Lane,
     index: u64,
     /// Table index of the current grid point.
     at: usize,
@@ -522,7 +518,6 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
         let steps = first.steps.max(1);
         Ok(Self {
             kernel: Kernel::new(lanes, steps, arch),
-            h: Lane::from_fn(|k| lanes[k].system.forcing_period() / steps as f64),
             index,
             at: (2 * (index % steps as u64)) as usize,
             members: members.len(),
@@ -549,7 +544,7 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     /// Member `k`'s step size h (τ).
     #[must_use]
     pub fn step_size(&self, k: usize) -> f64 {
-        self.h.lane(k)
+        member_core!(&self.kernel, k, |core, lane| core.h.h().lane(lane))
     }
 
     /// Member `k`'s state (its last bounded one, if it diverged).
@@ -622,7 +617,7 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
     /// in halves.
     fn stretch<const TALLIED: bool>(&mut self, count: u64) {
         let (from, end) = ((self.index, self.at), self.index + count);
-        let (stops, h) = (&mut self.stops, &self.h);
+        let stops = &mut self.stops;
         (self.index, self.at) = match &mut self.kernel {
             #[cfg(target_arch = "x86_64")]
             Kernel::Whole(cores, v4) => {
@@ -631,7 +626,6 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
                     from,
                     end,
                     stops,
-                    h,
                 };
                 pulp::Simd::vectorize(*v4, op)
             }
@@ -641,7 +635,6 @@ impl<const N: usize, const NM: usize> Ensemble<N, NM> {
                     from,
                     end,
                     stops,
-                    h,
                 };
                 on_halves_arch(*arch, op)
             }
