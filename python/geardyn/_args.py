@@ -3,8 +3,12 @@ progress callback, and the command line's flag names in messages worded as keywo
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
+import numbers
 import re
+import typing
 from collections.abc import Callable, Mapping
 from typing import Any, Optional, TypeVar, Union
 
@@ -53,6 +57,47 @@ def _number(x: float) -> str:
     if math.isinf(x):
         return "inf" if x > 0 else "-inf"
     return repr(x)
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def typed(function: F) -> F:
+    """``function`` with its arguments annotated ``Optional[int]`` and ``Optional[float]``
+    checked by name before they become a request: a whole number (an ``int`` or a NumPy
+    integer, not a bool) and a finite real number, else one line naming the argument and the
+    value. NumPy numbers become Python's, which JSON takes. The ranges are the engine's check,
+    whose message names them."""
+    hints = typing.get_type_hints(function)
+    kinds = {name: _KINDS[hint] for name, hint in hints.items() if hint in _KINDS}
+    signature = inspect.signature(function)
+
+    @functools.wraps(function)
+    def checked(*args: Any, **kwargs: Any) -> Any:
+        bound = signature.bind(*args, **kwargs)
+        for name, value in bound.arguments.items():
+            if name in kinds and value is not None:
+                bound.arguments[name] = kinds[name](name, value)
+        return function(*bound.args, **bound.kwargs)
+
+    return typing.cast(F, checked)
+
+
+def _whole(name: str, value: Any) -> int:
+    if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
+        return int(value)
+    raise InputError(f"{name} = {value!r}: expected a whole number")
+
+
+def _real(name: str, value: Any) -> float:
+    if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
+        if math.isfinite(value):
+            return float(value)
+        raise InputError(f"{name} = {value!r}: expected a finite number")
+    raise InputError(f"{name} = {value!r}: expected a number")
+
+
+_KINDS: dict[Any, Callable[[str, Any], Any]] = {Optional[int]: _whole, Optional[float]: _real}
 
 
 def request(**fields: Any) -> dict[str, Any]:

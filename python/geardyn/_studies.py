@@ -11,7 +11,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _geardyn
-from ._args import Progress, assignments, progress_of, request, worded_as_keywords
+from ._args import Progress, assignments, progress_of, request, typed, worded_as_keywords
 from ._table import Table
 
 
@@ -139,6 +139,7 @@ def _study(function: Any, preset: Optional[str], params: Optional[str],
             lambda: function(preset, params, assignments(set, keys), text, callback))
 
 
+@typed
 def sweep(
     preset: Optional[str] = None,
     params: Optional[str] = None,
@@ -169,6 +170,7 @@ def sweep(
     return Sweep(_study(_geardyn.sweep, preset, params, set, keys, fields, progress))
 
 
+@typed
 def continue_orbits(
     preset: Optional[str] = None,
     params: Optional[str] = None,
@@ -204,6 +206,7 @@ def _plane(x: Optional[str], x_from: Optional[float], x_to: Optional[float],
                    y_to=y_to, y_steps=y_steps)
 
 
+@typed
 def map(
     preset: Optional[str] = None,
     params: Optional[str] = None,
@@ -238,6 +241,7 @@ def map(
     return Map(_study(_geardyn.map, preset, params, set, keys, fields, progress))
 
 
+@typed
 def basins(
     preset: Optional[str] = None,
     params: Optional[str] = None,

@@ -137,6 +137,15 @@ def test_basins_are_the_command_lines_with_their_attractors(tmp_path, geardyn_cl
         (geardyn.map, {"x": "coupled", "x_from": 0, "x_to": 1}, ["x coupled", "real-valued"]),
         (geardyn.map, {"x": "backlash", "x_to": 1e-4}, ["no x_from", "plane_x_from"]),
         (geardyn.map, {"x_steps": 1}, ["x"]),
+        (geardyn.map, {"x_steps": -3}, ["x_steps = -3 is outside the allowed range [2, 8388608]"]),
+        (geardyn.map, {"transient": -1}, ["transient_periods = -1", "[0, 1000000]"]),
+        (geardyn.continue_orbits, {"max_points": -1, "from_": 0.5, "to": 1.0},
+         ["max_points = -1", "[2, 100000]"]),
+        (geardyn.sweep, {"steps": 2.5, "from_": 0.5, "to": 1.0},
+         ["steps = 2.5: expected a whole number"]),
+        (geardyn.map, {"y_steps": True}, ["y_steps = True: expected a whole number"]),
+        (geardyn.map, {"x_from": "abc"}, ["x_from = 'abc': expected a number"]),
+        (geardyn.basins, {"x_to": float("nan")}, ["x_to = nan: expected a finite number"]),
         (geardyn.basins, {"preset": "coexisting-attractors", "x": "delta9", "x_from": 0, "x_to": 1},
          ["x delta9", "not a state coordinate"]),
         (geardyn.map, {"backlash": -1.0}, ["backlash", "outside the allowed range"]),
@@ -150,6 +159,15 @@ def test_a_bad_study_is_an_input_error_worded_as_keywords(study, kwargs, words):
     assert "\n" not in message and "--" not in message, message
     for word in words:
         assert word in message, f"{word!r} not in {message!r}"
+
+
+def test_numpy_numbers_are_arguments_as_pythons_are():
+    given = dict(preset="regime-map", transient=20, record=10, divergence_bound=2.0)
+    mine = geardyn.map(x_steps=np.int64(3), y_steps=np.int32(2), x_from=np.float32(0.5),
+                       **given)
+    plain = geardyn.map(x_steps=3, y_steps=2, x_from=float(np.float32(0.5)), **given)
+    assert mine.shape == (2, 3)
+    np.testing.assert_array_equal(mine.x, plain.x)
 
 
 def test_a_diverging_map_cell_is_a_cell_not_an_error():

@@ -394,6 +394,10 @@ fn curves_writes_its_csv_and_json_and_bad_input_is_one_line() {
             "--seeds = 0 is outside the allowed range [1, 100]",
         ),
         (
+            with(&[("--max-points", "-1")]),
+            "--max-points = -1 is outside the allowed range [10, 20000]",
+        ),
+        (
             with(&[("--kind", "cusp")]),
             "invalid value 'cusp' for '--kind <KIND>'",
         ),

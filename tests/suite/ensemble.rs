@@ -167,6 +167,21 @@ proptest! {
         let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
         check(base, &variations, 1500);
     }
+
+    /// Members at two speeds only (as a basin picture's, all at one, or a map's column):
+    /// lanes excited alike share one excitation column, and each still follows its own
+    /// trajectory.
+    #[test]
+    fn members_excited_alike_share_a_column_and_follow_their_own_trajectories(
+        variations in prop::collection::vec(
+            (prop::sample::select(vec![0.6, 1.3]), 10e-6f64..100e-6, 100.0f64..2000.0, -3.0f64..3.0),
+            2..=LANES,
+        ),
+        shape in 0usize..4,
+    ) {
+        let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
+        check(base, &variations, 1500);
+    }
 }
 
 #[test]

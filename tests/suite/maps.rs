@@ -241,6 +241,10 @@ fn bad_planes_exit_2_naming_the_problem() {
             "--x-steps = 0",
         ),
         (
+            base("speed", "0.5", "0.7", "-3", "input_torque"),
+            "--x-steps = -3 is outside the allowed range [2, 8388608]",
+        ),
+        (
             base("speed", "0.5", "0.7", "100000", "input_torque"),
             "cells is more than",
         ),

@@ -194,14 +194,14 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     fn new(members: [&Member<N, NM>; L], steps: usize) -> Self {
         let systems = members.map(|m| &m.system);
         let h = Lanes::from_fn(|k| systems[k].forcing_period() / steps as f64);
+        let (columns, column_of) = excitation_columns(systems, h, steps);
         let table = (0..2 * steps)
             .map(|j| {
-                let at: [[MeshForcing; NM]; L] =
-                    std::array::from_fn(|k| systems[k].forcing(j as f64 * 0.5 * h.lane(k)));
+                let at = |k: usize, i: usize| columns[column_of[k]][j][i];
                 Line(std::array::from_fn(|i| MeshForcing {
-                    stiffness: Lanes::from_fn(|k| at[k][i].stiffness),
-                    error: Lanes::from_fn(|k| at[k][i].error),
-                    error_rate: Lanes::from_fn(|k| at[k][i].error_rate),
+                    stiffness: Lanes::from_fn(|k| at(k, i).stiffness),
+                    error: Lanes::from_fn(|k| at(k, i).error),
+                    error_rate: Lanes::from_fn(|k| at(k, i).error_rate),
                 }))
             })
             .collect();
@@ -268,6 +268,41 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
             error_rate: f.error_rate.lane(k),
         })
     }
+}
+
+/// The excitation at every half step of one period (τ = j·h/2, j = 0 .. 2·steps) of each
+/// distinct excitation among `systems` (step sizes `h`), and which of them each lane has:
+/// lanes whose meshes are excited alike ([`crate::model::Mesh::same_forcing`]) on the same
+/// step share one column, computed once (a basin picture's batch: one for eight lanes).
+fn excitation_columns<const N: usize, const NM: usize, const L: usize>(
+    systems: [&GearTrain<N, NM>; L],
+    h: Lanes<L>,
+    steps: usize,
+) -> (Vec<Vec<[MeshForcing; NM]>>, [usize; L]) {
+    let alike = |a: usize, b: usize| {
+        h.lane(a).to_bits() == h.lane(b).to_bits()
+            && (systems[a].meshes.iter())
+                .zip(&systems[b].meshes)
+                .all(|(x, y)| x.same_forcing(y))
+    };
+    let mut firsts: Vec<usize> = Vec::new();
+    let column_of = std::array::from_fn(|k| {
+        firsts
+            .iter()
+            .position(|&first| alike(first, k))
+            .unwrap_or_else(|| {
+                firsts.push(k);
+                firsts.len() - 1
+            })
+    });
+    let columns = (firsts.iter())
+        .map(|&k| {
+            (0..2 * steps)
+                .map(|j| systems[k].forcing(j as f64 * 0.5 * h.lane(k)))
+                .collect()
+        })
+        .collect();
+    (columns, column_of)
 }
 
 /// Runs `core`'s lanes (lanes `offset ..` of the batch) from `start` (a grid point and its

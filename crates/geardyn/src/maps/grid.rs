@@ -6,6 +6,8 @@ use serde::{Deserialize, Serialize};
 /// Most cells of one grid (4096 × 4096): a cell keeps about 64 bytes, so a full grid stays
 /// near 1 GB; a map of a million cells well under 200 MB.
 pub const MAX_CELLS: usize = 1 << 24;
+/// Most values along one axis (a grid of two values on the other holds [`MAX_CELLS`]).
+pub const MAX_AXIS_STEPS: usize = MAX_CELLS / 2;
 
 /// One axis: `steps` values from `from` to `to` inclusive.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -86,11 +88,11 @@ impl Grid {
             return Err(GridError::SameAxis(x.name));
         }
         for (axis, a) in [("x", &x), ("y", &y)] {
-            if !(2..=MAX_CELLS / 2).contains(&a.steps) {
+            if !(2..=MAX_AXIS_STEPS).contains(&a.steps) {
                 return Err(GridError::Steps {
                     axis,
                     steps: a.steps,
-                    max: MAX_CELLS / 2,
+                    max: MAX_AXIS_STEPS,
                 });
             }
             if !(a.from.is_finite() && a.to.is_finite()) || a.from == a.to {

@@ -23,7 +23,7 @@ pub use basins::{
 pub use cell::{Cell, settle};
 pub use colour::{Colouring, Legend, Rgb, paint, paint_basins};
 pub use cost::CellCost;
-pub use grid::{Axis, Grid, GridError, MAX_CELLS, fnv1a};
+pub use grid::{Axis, Grid, GridError, MAX_AXIS_STEPS, MAX_CELLS, fnv1a};
 pub use journal::{Journal, JournalError};
 pub use regime::{MapSpec, map};
 pub use table::{RowError, Table};

@@ -239,6 +239,18 @@ impl Model {
     pub fn excitation_period(&self) -> f64 {
         with_model!(self, sys => sys.excitation_period)
     }
+
+    /// Whether `other`'s meshes are excited as this model's, bit for bit, over the same
+    /// period ([`Mesh::same_forcing`]): their excitation tables are one.
+    #[must_use]
+    pub fn same_forcing(&self, other: &Self) -> bool {
+        let meshes = |m: &Self| with_model!(m, sys => sys.meshes.to_vec());
+        self.excitation_period().to_bits() == other.excitation_period().to_bits()
+            && meshes(self).len() == meshes(other).len()
+            && (meshes(self).iter())
+                .zip(&meshes(other))
+                .all(|(a, b)| a.same_forcing(b))
+    }
 }
 
 #[cfg(test)]

@@ -74,6 +74,17 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// Whether `other`'s [`Self::forcing`] is this one's at every τ, bit for bit: the same
+    /// frequency, mean stiffness and harmonics (damping and backlash may differ).
+    #[must_use]
+    pub fn same_forcing(&self, other: &Self) -> bool {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        self.frequency.to_bits() == other.frequency.to_bits()
+            && self.stiffness.to_bits() == other.stiffness.to_bits()
+            && bits(&self.stiffness_harmonics) == bits(&other.stiffness_harmonics)
+            && bits(&self.error_harmonics) == bits(&other.error_harmonics)
+    }
+
     /// k_i(τ) = κ + Σ κε_h cos(hΩτ), e_i(τ) = Σ ẽ_h sin(hΩτ) and e_i'(τ).
     #[must_use]
     pub fn forcing(&self, tau: f64) -> MeshForcing {

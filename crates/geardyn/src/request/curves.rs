@@ -5,7 +5,7 @@ use crate::orbits::{CurveSpec, SpecialKind};
 use crate::scenario::Scenario;
 
 use super::studies::MAX_ORBIT_PERIOD;
-use super::{Plane, RequestError, real_key, within};
+use super::{Plane, RequestError, Whole, count, real_key, within};
 
 /// Seeds when a request gives no number.
 pub const SEEDS: usize = 5;
@@ -73,14 +73,19 @@ pub struct CurvesRequest {
     #[cfg_attr(feature = "clap", arg(long, default_value = "fold", value_parser = crate::schema::choice_parser::<CurveKinds>()))]
     pub kind: CurveKinds,
     /// Values of y, from y-from to y-to, whose continuations in x give the curves' seeds.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = SEEDS))]
-    pub seeds: usize,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        default_value_t = SEEDS as Whole))]
+    pub seeds: Whole,
     /// Period of the seeds' start orbits, in excitation periods.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = 1))]
-    pub period: u32,
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, allow_negative_numbers = true, default_value_t = 1)
+    )]
+    pub period: Whole,
     /// Most points per curve.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = CURVE_POINTS))]
-    pub max_points: usize,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        default_value_t = CURVE_POINTS as Whole))]
+    pub max_points: Whole,
     /// Largest step along a curve, as a fraction of each key's range (smaller: more points,
     /// finer curves).
     #[cfg_attr(feature = "clap", arg(long, default_value_t = CURVE_STEP))]
@@ -97,9 +102,9 @@ impl Default for CurvesRequest {
             y_from: None,
             y_to: None,
             kind: CurveKinds::Fold,
-            seeds: SEEDS,
+            seeds: SEEDS as Whole,
             period: 1,
-            max_points: CURVE_POINTS,
+            max_points: CURVE_POINTS as Whole,
             step: CURVE_STEP,
         }
     }
@@ -135,9 +140,9 @@ impl CurvesRequest {
         ] {
             scenario.with_value(key, value).map_err(RequestError::of)?;
         }
-        let seeds = within("--seeds", self.seeds, 1..=100)?;
-        let period = within("--period", self.period, 1..=MAX_ORBIT_PERIOD)?;
-        let max_points = within("--max-points", self.max_points, 10..=20_000)?;
+        let seeds = count("--seeds", self.seeds, 1..=100)?;
+        let period = count("--period", self.period, 1..=MAX_ORBIT_PERIOD)?;
+        let max_points = count("--max-points", self.max_points, 10..=20_000)?;
         let step = within("--step", self.step, 1e-4..=0.1)?;
         let coefficients = Coefficients::new(&scenario.params);
         Ok(CurveSpec {

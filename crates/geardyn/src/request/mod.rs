@@ -13,13 +13,18 @@ mod plane;
 mod studies;
 
 pub use curves::{CURVE_POINTS, CURVE_STEP, CurveKinds, CurvesRequest, SEEDS};
-pub use plane::{CellLengths, Plane};
+pub use plane::{CellLengths, DEFAULT_STEPS, Plane};
 pub use studies::{
     BRANCH_POINTS, BasinsRequest, ContinuationRequest, MapRequest, SweepRequest, map_spec,
 };
 
 use crate::scenario::{Key, Scenario};
 use crate::schema::{Shape, Value};
+
+/// A whole number as a client gives it (a flag's digits, a Python int): signed, so that a
+/// negative count reaches its request's range check and is reported with the allowed range,
+/// not as a parse error of an unsigned type.
+pub type Whole = i64;
 
 /// A request that does not fit the scenario or its own ranges, in one line.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -100,11 +105,11 @@ pub fn real_key(flag: &str, name: &str, why: &str) -> Result<Key, RequestError> 
 /// A length outside its key's range.
 pub fn with_periods(
     scenario: &Scenario,
-    lengths: &[(Key, Option<u32>)],
+    lengths: &[(Key, Option<Whole>)],
 ) -> Result<Scenario, RequestError> {
     let assignments: Vec<(Key, Value)> = lengths
         .iter()
-        .filter_map(|(key, periods)| periods.map(|p| (*key, Value::Integer(p.into()))))
+        .filter_map(|(key, periods)| periods.map(|p| (*key, Value::Integer(p))))
         .collect();
     scenario.with(&assignments).map_err(RequestError::of)
 }
@@ -121,10 +126,33 @@ fn within<T: PartialOrd + std::fmt::Display + Copy>(
     if range.contains(&value) {
         Ok(value)
     } else {
-        Err(RequestError(format!(
-            "{flag} = {value} is outside the allowed range [{}, {}]",
-            range.start(),
-            range.end()
-        )))
+        Err(outside(flag, value, &range))
     }
+}
+
+/// The count `value` of `flag` as a `T`, checked to lie in `range`.
+///
+/// # Errors
+/// A value outside the range (a negative one among them), with it.
+fn count<T>(flag: &str, value: Whole, range: std::ops::RangeInclusive<T>) -> Result<T, RequestError>
+where
+    T: PartialOrd + std::fmt::Display + TryFrom<Whole>,
+{
+    match T::try_from(value) {
+        Ok(count) if range.contains(&count) => Ok(count),
+        _ => Err(outside(flag, value, &range)),
+    }
+}
+
+/// The error of `value` of `flag` outside `range`.
+fn outside<T: std::fmt::Display>(
+    flag: &str,
+    value: impl std::fmt::Display,
+    range: &std::ops::RangeInclusive<T>,
+) -> RequestError {
+    RequestError(format!(
+        "{flag} = {value} is outside the allowed range [{}, {}]",
+        range.start(),
+        range.end()
+    ))
 }

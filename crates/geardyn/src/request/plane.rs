@@ -1,13 +1,13 @@
 //! The plane of a map or a basin picture and the stage lengths of its cells, as a request
 //! gives them.
 
-use crate::maps::{Axis, Grid};
+use crate::maps::{Axis, Grid, MAX_AXIS_STEPS};
 use crate::scenario::{Key, PlaneAxis, Scenario};
 
-use super::{RequestError, with_periods};
+use super::{RequestError, Whole, count, with_periods};
 
 /// Values along an axis when a request gives no number.
-pub const DEFAULT_STEPS: usize = 100;
+pub const DEFAULT_STEPS: Whole = 100;
 
 /// A plane of two axes; what it leaves out comes from the scenario's `plane_*` keys.
 #[derive(Debug, Clone, PartialEq, serde::Deserialize)]
@@ -24,8 +24,9 @@ pub struct Plane {
     #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
     pub x_to: Option<f64>,
     /// Number of x values.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = DEFAULT_STEPS))]
-    pub x_steps: usize,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        default_value_t = DEFAULT_STEPS))]
+    pub x_steps: Whole,
     /// What varies along y (default: the scenario's plane_y).
     #[cfg_attr(feature = "clap", arg(long))]
     pub y: Option<String>,
@@ -36,8 +37,9 @@ pub struct Plane {
     #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
     pub y_to: Option<f64>,
     /// Number of y values.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = DEFAULT_STEPS))]
-    pub y_steps: usize,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        default_value_t = DEFAULT_STEPS))]
+    pub y_steps: Whole,
 }
 
 impl Default for Plane {
@@ -56,7 +58,7 @@ impl Default for Plane {
 }
 
 /// One axis as a request gives it: name, ends, steps.
-type Given<'a> = (&'a Option<String>, Option<f64>, Option<f64>, usize);
+type Given<'a> = (&'a Option<String>, Option<f64>, Option<f64>, Whole);
 
 /// One axis as the scenario's plane keys give it: name, ends.
 type Preset = (Option<PlaneAxis>, Option<f64>, Option<f64>);
@@ -107,7 +109,7 @@ fn axis(
         from: end(from, preset_from, "from")?,
         to: end(to, preset_to, "to")?,
         name: name.to_string(),
-        steps,
+        steps: count(&format!("--{flag}-steps"), steps, 2..=MAX_AXIS_STEPS)?,
     })
 }
 
@@ -118,17 +120,20 @@ fn axis(
 pub struct CellLengths {
     /// Transient mesh periods per cell (default: the scenario's; a basin cell stops early once
     /// it is on an attractor already found).
-    #[cfg_attr(feature = "clap", arg(long))]
-    pub transient: Option<u32>,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
+    pub transient: Option<Whole>,
     /// Recorded mesh periods per cell (default: the scenario's).
-    #[cfg_attr(feature = "clap", arg(long))]
-    pub record: Option<u32>,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
+    pub record: Option<Whole>,
     /// Mesh periods of the Lyapunov stretch per cell (0: not computed, and a cell that is not
     /// periodic cannot be told chaotic: "aperiodic" in a map, "unsettled" in basins). It
     /// costs: a λ period takes about seven plain ones where cells run in SIMD lanes, about one
     /// on the scalar path of `--start continuation`.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = 0))]
-    pub lyapunov: u32,
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, allow_negative_numbers = true, default_value_t = 0)
+    )]
+    pub lyapunov: Whole,
 }
 
 impl CellLengths {

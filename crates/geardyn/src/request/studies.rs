@@ -9,7 +9,7 @@ use crate::schema::short_number;
 use crate::simulation::Monitor;
 use crate::sweep::{Direction, Start, SweepSpec};
 
-use super::{CellLengths, Plane, RequestError, StudyRange, real_key, with_periods, within};
+use super::{CellLengths, Plane, RequestError, StudyRange, Whole, count, real_key, with_periods};
 
 /// Values of a sweep when a request gives no number.
 pub const SWEEP_STEPS: usize = 200;
@@ -31,14 +31,15 @@ pub struct SweepRequest {
     #[cfg_attr(feature = "clap", command(flatten))]
     pub range: StudyRange,
     /// Number of values.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = SWEEP_STEPS))]
-    pub steps: usize,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        default_value_t = SWEEP_STEPS as Whole))]
+    pub steps: Whole,
     /// Transient mesh periods per value (default: the scenario's).
-    #[cfg_attr(feature = "clap", arg(long))]
-    pub transient: Option<u32>,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
+    pub transient: Option<Whole>,
     /// Recorded mesh periods per value (default: the scenario's).
-    #[cfg_attr(feature = "clap", arg(long))]
-    pub record: Option<u32>,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
+    pub record: Option<Whole>,
     /// Sweep direction: up, down or both.
     #[cfg_attr(feature = "clap", arg(long, default_value_t = Direction::Up,
         value_parser = crate::schema::choice_parser::<Direction>()))]
@@ -53,7 +54,7 @@ impl Default for SweepRequest {
     fn default() -> Self {
         Self {
             range: StudyRange::default(),
-            steps: SWEEP_STEPS,
+            steps: SWEEP_STEPS as Whole,
             transient: None,
             record: None,
             direction: Direction::Up,
@@ -75,7 +76,7 @@ impl SweepRequest {
         sharded: bool,
     ) -> Result<(Scenario, SweepSpec), RequestError> {
         let (key, from, to) = self.range.resolve(scenario)?;
-        let steps = within("--steps", self.steps, 2..=MAX_SWEEP_STEPS)?;
+        let steps = count("--steps", self.steps, 2..=MAX_SWEEP_STEPS)?;
         if sharded && self.start != Start::Equilibrium {
             return Err(RequestError(
                 "--shard: a sweep by continuation walks its values in order; shard it with --start equilibrium"
@@ -111,11 +112,15 @@ pub struct ContinuationRequest {
     #[cfg_attr(feature = "clap", command(flatten))]
     pub range: StudyRange,
     /// Period of the start orbit, in excitation periods.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = 1))]
-    pub period: u32,
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, allow_negative_numbers = true, default_value_t = 1)
+    )]
+    pub period: Whole,
     /// Most points per branch.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = BRANCH_POINTS))]
-    pub max_points: usize,
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        default_value_t = BRANCH_POINTS as Whole))]
+    pub max_points: Whole,
     /// First step, in the key's units (default: 1/100 of the range).
     #[cfg_attr(feature = "clap", arg(long))]
     pub step: Option<f64>,
@@ -126,7 +131,7 @@ impl Default for ContinuationRequest {
         Self {
             range: StudyRange::default(),
             period: 1,
-            max_points: BRANCH_POINTS,
+            max_points: BRANCH_POINTS as Whole,
             step: None,
         }
     }
@@ -144,8 +149,8 @@ impl ContinuationRequest {
         scenario: &Scenario,
     ) -> Result<(Scenario, ContinuationSpec), RequestError> {
         let (key, from, to) = self.range.resolve(scenario)?;
-        let max_points = within("--max-points", self.max_points, 2..=MAX_BRANCH_POINTS)?;
-        within("--period", self.period, 1..=MAX_ORBIT_PERIOD)?;
+        let max_points = count("--max-points", self.max_points, 2..=MAX_BRANCH_POINTS)?;
+        self.period()?;
         let base = scenario.with_value(key, from).map_err(RequestError::of)?;
         scenario.with_value(key, to).map_err(RequestError::of)?;
         let coefficients = Coefficients::new(&base.params);
@@ -171,17 +176,21 @@ impl ContinuationRequest {
         monitor: &dyn Monitor,
     ) -> Result<(Scenario, ContinuationSpec, Vec<Branch>), RequestError> {
         let (base, spec) = self.prepare(scenario)?;
-        let branches =
-            continue_range(scenario, &spec, self.period, monitor).map_err(|e| match e {
-                OrbitError::Run(e) => RequestError::of(e),
-                e => RequestError(format!(
-                    "no period-{} orbit where a run settles at {} = {}: {e}",
-                    self.period,
-                    spec.key.name(),
-                    short_number(spec.from)
-                )),
-            })?;
+        let period = self.period()?;
+        let branches = continue_range(scenario, &spec, period, monitor).map_err(|e| match e {
+            OrbitError::Run(e) => RequestError::of(e),
+            e => RequestError(format!(
+                "no period-{period} orbit where a run settles at {} = {}: {e}",
+                spec.key.name(),
+                short_number(spec.from)
+            )),
+        })?;
         Ok((base, spec, branches))
+    }
+
+    /// The start orbit's period, checked.
+    fn period(&self) -> Result<u32, RequestError> {
+        count("--period", self.period, 1..=MAX_ORBIT_PERIOD)
     }
 }
 

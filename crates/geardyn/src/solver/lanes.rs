@@ -26,9 +26,14 @@ pub trait Real:
     fn one_if_greater(self, other: Self) -> Self;
     /// |x|.
     fn abs(self) -> Self;
-    /// The smaller of the two ([`f64::min`]).
+    /// The smaller of the two: `other` where it is below `self`, else `self`: x86's `minpd`,
+    /// one instruction a lane register, where `f64::min` adds two to check for NaN (with the
+    /// record window's sixteen a step, a tallied ensemble step cost 1.47 × a plain one in a
+    /// sweep's profile, 1.35 × with this). A NaN `other` leaves `self`, as in `f64::min`;
+    /// the tally, the one user, never sees one (a member stops before its state is
+    /// tallied).
     fn min(self, other: Self) -> Self;
-    /// The larger of the two ([`f64::max`]).
+    /// The larger of the two: `other` where it is above `self`, else `self` (as [`Self::min`]).
     fn max(self, other: Self) -> Self;
     /// RK4's combination `y += h/6·((k1 + 2·(k2 + k3)) + k4)` of a state, given h/6: the
     /// same operations in the same order for every number type, in the loop form that
@@ -73,12 +78,12 @@ impl Real for f64 {
 
     #[inline(always)]
     fn min(self, other: Self) -> Self {
-        f64::min(self, other)
+        if other < self { other } else { self }
     }
 
     #[inline(always)]
     fn max(self, other: Self) -> Self {
-        f64::max(self, other)
+        if other > self { other } else { self }
     }
 
     /// One loop of the whole expression (12 % faster than [`Lanes`]' form for one system).
@@ -215,12 +220,12 @@ impl<const L: usize> Real for Lanes<L> {
 
     #[inline(always)]
     fn min(self, other: Self) -> Self {
-        self.map2(other, f64::min)
+        self.map2(other, <f64 as Real>::min)
     }
 
     #[inline(always)]
     fn max(self, other: Self) -> Self {
-        self.map2(other, f64::max)
+        self.map2(other, <f64 as Real>::max)
     }
 
     /// In loops of one or two operations, which LLVM unrolls whole: one loop of the whole
@@ -286,5 +291,23 @@ mod tests {
         let x = Lanes([1.0, 2.0, 3.0, f64::NAN]);
         assert_eq!(x.one_if_greater(Lanes::splat(2.0)).0, [0.0, 0.0, 1.0, 0.0]);
         assert_eq!(2.5_f64.one_if_greater(2.0), 1.0);
+    }
+
+    /// `min` and `max` are `f64`'s for numbers (infinities among them), in lanes as in `f64`,
+    /// and a NaN value leaves the accumulator, as `f64::min` does.
+    #[test]
+    fn min_and_max_are_f64s_for_numbers_and_pass_over_nan() {
+        let values = [-f64::INFINITY, -2.5, -1e-300, 0.5, 3.0, f64::INFINITY];
+        for a in values {
+            for b in values {
+                assert_eq!(Real::min(a, b), f64::min(a, b), "min({a}, {b})");
+                assert_eq!(Real::max(a, b), f64::max(a, b), "max({a}, {b})");
+                let (la, lb) = (Lanes([a, b]), Lanes([b, a]));
+                assert_eq!(la.min(lb).0, [f64::min(a, b); 2]);
+                assert_eq!(la.max(lb).0, [f64::max(a, b); 2]);
+            }
+            assert_eq!(Real::min(a, f64::NAN), a);
+            assert_eq!(Real::max(a, f64::NAN), a);
+        }
     }
 }
