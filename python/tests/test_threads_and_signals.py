@@ -62,7 +62,10 @@ LONG = {
 def test_ctrl_c_stops_a_long_call_within_a_second(call):
     script = textwrap.dedent(
         f"""
-        import sys, time
+        import signal, sys, time
+        # Python's own Ctrl-C handler, as in a terminal, even where this test was started
+        # with SIGINT ignored (a shell's background job), which Python then keeps.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         import geardyn
         print("started", flush=True)
         try:
@@ -75,12 +78,17 @@ def test_ctrl_c_stops_a_long_call_within_a_second(call):
         """
     )
     child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
-    assert child.stdout.readline().strip() == "started"
-    time.sleep(1.0)
-    sent = time.monotonic()
-    child.send_signal(signal.SIGINT)
-    out, _ = child.communicate(timeout=10)
-    elapsed = time.monotonic() - sent
+    try:
+        assert child.stdout.readline().strip() == "started"
+        time.sleep(1.0)
+        sent = time.monotonic()
+        child.send_signal(signal.SIGINT)
+        out, _ = child.communicate(timeout=10)
+        elapsed = time.monotonic() - sent
+    finally:
+        # A child that did not stop is not left running the long call.
+        child.kill()
+        child.wait()
     assert child.returncode == 0, out
     assert "interrupted" in out
     assert elapsed < 1.0, f"{elapsed:.2f} s from SIGINT to exit"

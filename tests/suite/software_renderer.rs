@@ -55,7 +55,9 @@ impl TestRenderer for SoftwareRenderer {
         let ppp = ctx.pixels_per_point();
         let size = ctx.content_rect().size() * ppp;
         let (width, height) = (size.x.round() as usize, size.y.round() as usize);
-        let mut frame: Vec<Pixel> = vec![[0.0; 4]; width * height];
+        // The window's clear: the panels' colour (they have no fill of their own).
+        let clear = premultiplied(geardyn_gui::background(&ctx.global_style().visuals));
+        let mut frame: Vec<Pixel> = vec![clear; width * height];
         for clipped in ctx.tessellate(output.shapes.clone(), ppp) {
             let Primitive::Mesh(mesh) = clipped.primitive else {
                 return Err("paint callbacks are not supported".into());

@@ -26,7 +26,7 @@ pub mod worker;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-pub use app::{App, AppOptions, MIN_PRESENTATION_TEXT_PX, Settings, SettingsFile};
+pub use app::{App, AppOptions, MIN_PRESENTATION_TEXT_PX, Settings, SettingsFile, background};
 pub use command::{Command, PanelId};
 pub use dialog::{FileDialog, FileFilter, RfdDialog};
 pub use views::Snapshot;

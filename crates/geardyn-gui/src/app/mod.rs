@@ -401,8 +401,24 @@ impl App {
                     font.size = font.size.max(MIN_PRESENTATION_TEXT_PX / zoom);
                 }
             }
+            // The frame's clear paints the panels' colour ([`background`]); a fill of their
+            // own shaded every pixel of the window once more: on Mesa's llvmpipe 7 ms of a
+            // live frame's 23 ms interval (`benches/window.sh live 20 default`).
+            style.visuals.panel_fill = egui::Color32::TRANSPARENT;
         });
     }
+}
+
+/// The window's background: its theme's panel colour, which the clear of each frame paints
+/// (the panels have no fill of their own).
+#[must_use]
+pub fn background(visuals: &egui::Visuals) -> egui::Color32 {
+    let theme = if visuals.dark_mode {
+        egui::Visuals::dark()
+    } else {
+        egui::Visuals::light()
+    };
+    theme.panel_fill
 }
 
 /// What the panels draw from: the app's state, read-only.
@@ -489,6 +505,10 @@ impl eframe::App for App {
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         App::ui(self, ui, frame.info().cpu_usage);
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        background(visuals).to_normalized_gamma_f32()
     }
 
     fn save(&mut self, _storage: &mut dyn eframe::Storage) {
