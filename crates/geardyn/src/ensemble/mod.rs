@@ -271,20 +271,16 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
 }
 
 /// The excitation at every half step of one period (τ = j·h/2, j = 0 .. 2·steps) of each
-/// distinct excitation among `systems` (step sizes `h`), and which of them each lane has:
-/// lanes whose meshes are excited alike ([`crate::model::Mesh::same_forcing`]) on the same
-/// step share one column, computed once (a basin picture's batch: one for eight lanes).
+/// distinct excitation among `systems` (step sizes `h`, all on `steps` steps a period), and
+/// which of them each lane has: lanes excited alike ([`GearTrain::same_forcing`]: the same
+/// period, so the same step) share one column, computed once (a basin picture's batch: one
+/// for eight lanes).
 fn excitation_columns<const N: usize, const NM: usize, const L: usize>(
     systems: [&GearTrain<N, NM>; L],
     h: Lanes<L>,
     steps: usize,
 ) -> (Vec<Vec<[MeshForcing; NM]>>, [usize; L]) {
-    let alike = |a: usize, b: usize| {
-        h.lane(a).to_bits() == h.lane(b).to_bits()
-            && (systems[a].meshes.iter())
-                .zip(&systems[b].meshes)
-                .all(|(x, y)| x.same_forcing(y))
-    };
+    let alike = |a: usize, b: usize| systems[a].same_forcing(systems[b]);
     let mut firsts: Vec<usize> = Vec::new();
     let column_of = std::array::from_fn(|k| {
         firsts

@@ -72,6 +72,7 @@ pub fn map(
     let left = (0..grid.len()).filter(|&c| !done(c)).count();
     let mut tracker = Tracker::new(monitor, grid.len() - left, grid.len());
     let lanes = |cells: &Vec<usize>| in_lanes(base, spec, cells, monitor);
+    let columns = spec.start == Start::Equilibrium && by_columns(base, spec)?;
     let levels = match spec.start {
         Start::Equilibrium => grid.coarse_to_fine(),
         Start::Continuation => grid.rows_coarse_to_fine(),
@@ -80,7 +81,7 @@ pub fn map(
         let finished = match spec.start {
             Start::Equilibrium => {
                 let mut left: Vec<usize> = level.into_iter().filter(|&c| !done(c)).collect();
-                if by_columns(base, spec)? {
+                if columns {
                     left.sort_by_key(|&c| (c % grid.x.steps, c / grid.x.steps));
                 }
                 let batches: Vec<Vec<usize>> = left.chunks(LANES).map(<[usize]>::to_vec).collect();

@@ -244,12 +244,13 @@ impl Model {
     /// period ([`Mesh::same_forcing`]): their excitation tables are one.
     #[must_use]
     pub fn same_forcing(&self, other: &Self) -> bool {
-        let meshes = |m: &Self| with_model!(m, sys => sys.meshes.to_vec());
-        self.excitation_period().to_bits() == other.excitation_period().to_bits()
-            && meshes(self).len() == meshes(other).len()
-            && (meshes(self).iter())
-                .zip(&meshes(other))
-                .all(|(a, b)| a.same_forcing(b))
+        match (self, other) {
+            (Self::Single(a), Self::Single(b)) => a.same_forcing(b),
+            (Self::SingleRigid(a), Self::SingleRigid(b)) => a.same_forcing(b),
+            (Self::Coupled(a), Self::Coupled(b)) => a.same_forcing(b),
+            (Self::CoupledRigid(a), Self::CoupledRigid(b)) => a.same_forcing(b),
+            _ => false,
+        }
     }
 }
 

@@ -78,11 +78,16 @@ impl Mesh {
     /// frequency, mean stiffness and harmonics (damping and backlash may differ).
     #[must_use]
     pub fn same_forcing(&self, other: &Self) -> bool {
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        self.frequency.to_bits() == other.frequency.to_bits()
-            && self.stiffness.to_bits() == other.stiffness.to_bits()
-            && bits(&self.stiffness_harmonics) == bits(&other.stiffness_harmonics)
-            && bits(&self.error_harmonics) == bits(&other.error_harmonics)
+        let same = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .map(|x| x.to_bits())
+                .eq(b.iter().map(|x| x.to_bits()))
+        };
+        same(
+            &[self.frequency, self.stiffness],
+            &[other.frequency, other.stiffness],
+        ) && same(&self.stiffness_harmonics, &other.stiffness_harmonics)
+            && same(&self.error_harmonics, &other.error_harmonics)
     }
 
     /// k_i(τ) = κ + Σ κε_h cos(hΩτ), e_i(τ) = Σ ẽ_h sin(hΩτ) and e_i'(τ).
@@ -358,6 +363,16 @@ impl<const N: usize, const NM: usize> Equations<N, NM> for GearTrain<N, NM> {
 }
 
 impl<const N: usize, const NM: usize> GearTrain<N, NM> {
+    /// Whether `other`'s meshes are excited as this train's, bit for bit, over the same
+    /// period ([`Mesh::same_forcing`]): on the same steps, their excitation tables are one.
+    #[must_use]
+    pub fn same_forcing(&self, other: &Self) -> bool {
+        self.excitation_period.to_bits() == other.excitation_period.to_bits()
+            && (self.meshes.iter())
+                .zip(&other.meshes)
+                .all(|(a, b)| a.same_forcing(b))
+    }
+
     /// δ_i, δ_i' and F_i of mesh `i` for state `y` under `forcing`.
     #[inline(always)]
     #[must_use]

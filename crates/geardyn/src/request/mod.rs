@@ -13,7 +13,7 @@ mod plane;
 mod studies;
 
 pub use curves::{CURVE_POINTS, CURVE_STEP, CurveKinds, CurvesRequest, SEEDS};
-pub use plane::{CellLengths, DEFAULT_STEPS, Plane};
+pub use plane::{CellLengths, Plane};
 pub use studies::{
     BRANCH_POINTS, BasinsRequest, ContinuationRequest, MapRequest, SweepRequest, map_spec,
 };
