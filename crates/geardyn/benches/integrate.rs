@@ -6,11 +6,15 @@
 //! RK4 that evaluates sin/cos at every stage. Criterion reports steps per second for each.
 //! `record` is what the live view streams: a session's chunk with every observable at every
 //! step, against `advance` (the same steps with nothing recorded) in the same run.
+//! `spectrum` is the window's live spectrum (every 250 ms) and a run's: records of a power of
+//! two, of whole periods (2⁵·3·5³) and of a prime length, against one plain pass over the same
+//! samples in the same run.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use geardyn::analysis::decimate::per_column;
+use geardyn::analysis::{Window, amplitude_spectrum};
 use geardyn::model::{Coefficients, GearTrain, Model, Params, build};
 use geardyn::scenario::{Key, preset};
 use geardyn::simulation::{Integration, Quiet, Session};
@@ -272,6 +276,24 @@ fn decimate(c: &mut Criterion) {
     group.finish();
 }
 
+fn spectrum(c: &mut Criterion) {
+    let mut group = c.benchmark_group("spectrum");
+    for len in [16_384, 12_000, 10_007] {
+        let y: Vec<f64> = (0..len)
+            .map(|i| (i as f64 * 0.013).sin() + 0.1 * (i as f64 * 0.17).cos())
+            .collect();
+        group.throughput(Throughput::Elements(len as u64));
+        group.bench_function(BenchmarkId::new("hann", len), |b| {
+            b.iter(|| black_box(amplitude_spectrum(&y, 0.01, Window::Hann, true)))
+        });
+        // Baseline: one plain pass over the same samples (their sum).
+        group.bench_function(BenchmarkId::new("baseline_one_pass", len), |b| {
+            b.iter(|| black_box(y.iter().sum::<f64>()))
+        });
+    }
+    group.finish();
+}
+
 fn record(c: &mut Criterion) {
     const CHUNK: u64 = 256 * 8;
     let scenario = preset("paper-fig4").expect("preset");
@@ -288,5 +310,5 @@ fn record(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rk4, speed_sweep, decimate, record);
+criterion_group!(benches, rk4, speed_sweep, decimate, spectrum, record);
 criterion_main!(benches);
