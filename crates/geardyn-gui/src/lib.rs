@@ -71,6 +71,27 @@ pub enum LaunchError {
     Failed(String),
 }
 
+/// Keeps the memory the frames free in the process for the next frames to reuse. A live
+/// frame allocates and frees megabytes (Mesa's buffers of every mesh drawn, the rasterized
+/// series' images); by default glibc's malloc gives large freed blocks back to the kernel,
+/// which hands them out again zeroed, one page fault per 4 KiB: 32 000 faults a second in the
+/// default live view (`/proc/PID/stat`), a fifth of the UI thread's time (`perf record`).
+/// With the thresholds raised (blocks up to 32 MiB from the heap, which keeps up to 256 MiB
+/// free at its top): 30 a second, 9 MB more resident; frame time 0.68-0.94 x, frame interval
+/// 0.82-0.98 x (`benches/window.sh live 15 default`, six pairs in turn).
+/// Whether malloc took both values (always true where it is not glibc's: nothing to set).
+fn retain_freed_memory() -> bool {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt takes malloc's lock and sets one of its parameters, nothing else; it
+    // refuses a value out of its range (returning 0).
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20) == 1
+            && libc::mallopt(libc::M_TRIM_THRESHOLD, 256 << 20) == 1
+    }
+    #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+    true
+}
+
 /// Opens the window (or, with a screenshot, opens it, runs the frames, saves the PNG and
 /// exits).
 ///
@@ -96,6 +117,7 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
         geardyn::lessons::Lesson::shipped(name)
             .map_err(|e| LaunchError::Input(format!("--lesson: {e}")))?;
     }
+    let _ = retain_freed_memory();
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size(launch.size.unwrap_or([1280.0, 820.0]))
@@ -146,5 +168,42 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
     match failure {
         Some(message) => Err(LaunchError::Failed(message)),
         None => Ok(()),
+    }
+}
+
+#[cfg(all(test, target_os = "linux", target_env = "gnu"))]
+mod tests {
+    /// Page faults of the calling thread so far.
+    fn minor_faults() -> i64 {
+        // SAFETY: rusage is plain integers (all zero is a value of it); getrusage writes the
+        // struct it is given.
+        unsafe {
+            let mut usage: libc::rusage = std::mem::zeroed();
+            assert_eq!(libc::getrusage(libc::RUSAGE_THREAD, &mut usage), 0);
+            usage.ru_minflt
+        }
+    }
+
+    /// Blocks of 900 KiB, 2.6 MiB in all, written and freed as a frame's buffers are: freed
+    /// at the heap's top, more than malloc's default threshold keeps, so by default they go
+    /// back to the kernel and fault in again, 675 pages a round.
+    fn frame_buffers() {
+        let blocks: Vec<Vec<u8>> = (0..3).map(|_| vec![1; 900 << 10]).collect();
+        std::hint::black_box(&blocks);
+    }
+
+    #[test]
+    fn freed_buffers_are_reused_without_page_faults() {
+        assert!(super::retain_freed_memory());
+        frame_buffers();
+        let before = minor_faults();
+        for _ in 0..5 {
+            frame_buffers();
+        }
+        let faults = minor_faults() - before;
+        assert!(
+            faults < 100,
+            "{faults} page faults in 5 rounds of 675 pages"
+        );
     }
 }
