@@ -79,6 +79,7 @@ pub enum LaunchError {
 /// With the thresholds raised (blocks up to 32 MiB from the heap, which keeps up to 256 MiB
 /// free at its top): 30 a second, 9 MB more resident; frame time 0.68-0.94 x, frame interval
 /// 0.82-0.98 x (`benches/window.sh live 15 default`, six pairs in turn).
+///
 /// Whether malloc took both values (always true where it is not glibc's: nothing to set).
 fn retain_freed_memory() -> bool {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
@@ -117,6 +118,7 @@ pub fn launch(launch: &Launch) -> Result<(), LaunchError> {
         geardyn::lessons::Lesson::shipped(name)
             .map_err(|e| LaunchError::Input(format!("--lesson: {e}")))?;
     }
+    // A refusal costs only speed.
     let _ = retain_freed_memory();
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
