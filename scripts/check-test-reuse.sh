@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Holds the quick start's promise that the second command does not build the window again:
 # after `cargo build --release`, `cargo test --release --no-run` must reuse the release build's
-# winit, egui, eframe and egui_plot, nalgebra and the figure stack, and the geardyn binary the
-# integration tests run (compile only the test targets and the dev-dependencies' own crates). A feature that a dev-dependency switches on
-# in a shared crate breaks it (see the build-unification dependencies in Cargo.toml). Exit 1
-# naming the crates it compiled again.
+# winit, egui, eframe and egui_plot, nalgebra and the figure stack, and the geardyn binary
+# the integration tests run (compile only the test targets and the dev-dependencies' own
+# crates). A feature that a dev-dependency switches on in a shared crate breaks it (see the
+# build-unification dependencies in Cargo.toml), and so does a build script that reruns
+# (build.rs). Exit 1 naming what it compiled again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet
