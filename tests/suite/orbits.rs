@@ -99,6 +99,27 @@ fn the_multipliers_multiply_to_liouvilles_volume_on_impacting_orbits() {
     }
 }
 
+/// A run that settles on chaos (the regime map's light load) gives no orbit from its settled
+/// state, but the strobe points after it pass near the attractor's unstable period-1 orbit:
+/// `settled_orbit` finds it, a fixed point of the map with a multiplier outside the circle.
+#[test]
+fn a_chaotic_run_gives_its_unstable_period_1_orbit() {
+    let s = scenario("regime-map", &["input_torque=10", "speed=0.5"]);
+    let flow = flow_of_scenario(&s);
+    let settled = settled_state(&s).expect("settles");
+    assert!(
+        find_orbit(flow.as_ref(), &settled, 1).is_err(),
+        "the settled state itself was expected to be too far from the orbit"
+    );
+    let orbit = settled_orbit(&s, 1).expect("an orbit");
+    let image = flow.flow(&orbit.state, 1).expect("integrates");
+    let scale = orbit.state.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+    for (a, b) in image.iter().zip(&orbit.state) {
+        assert!((a - b).abs() <= 1e-9 * scale, "P(y) = {a} against y = {b}");
+    }
+    assert!(orbit.multipliers[0].norm() > 1.5, "{:?}", orbit.multipliers[0]);
+}
+
 #[test]
 fn the_monodromy_matches_finite_differences_on_a_double_sided_impact_orbit() {
     let s = scenario(

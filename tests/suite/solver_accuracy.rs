@@ -1,11 +1,12 @@
 //! Integrators against closed forms: convergence orders, tolerances, event location, the linear
 //! gear model's harmonic steady state, RK4 against DOPRI5 on gear cases, energy conservation.
 
-use geardyn::model::{Coefficients, GearTrain, Model, Params, Supports, build};
+use geardyn::model::{Coefficients, GearTrain, MeshForcing, Model, Params, Supports, build};
 use geardyn::scenario::{Integrator, RunSettings};
 use geardyn::simulation::Integration;
 use geardyn::solver::dopri5::{Dopri5, Tolerances, fixed_step};
 use geardyn::solver::rk4::rk4_integrate;
+use geardyn::solver::turn::Turn;
 use geardyn::solver::{OdeSystem, PeriodicForcing};
 
 use super::linear::{Steady, linear};
@@ -308,8 +309,8 @@ fn lagrange_form_conserves_energy_without_damping_and_excitation() {
     assert!(drift < 1e-8, "relative energy drift {drift:e}");
 }
 
-#[test]
-fn forcing_table_matches_direct_evaluation() {
+/// The default coupled elastic train with one stiffness and one error harmonic.
+fn coupled_with_one_harmonic() -> GearTrain<8, 2> {
     let c = Coefficients::new(&Params {
         stiffness_harmonics: vec![1e7],
         error_harmonics: vec![2e-6],
@@ -318,6 +319,12 @@ fn forcing_table_matches_direct_evaluation() {
     let Model::Coupled(sys) = build(&c) else {
         panic!("coupled elastic")
     };
+    sys
+}
+
+#[test]
+fn forcing_table_matches_direct_evaluation() {
+    let sys = coupled_with_one_harmonic();
     let tau = 1.2345;
     let direct = sys.forcing(tau);
     let mut by_rhs = [0.0; 8];
@@ -326,4 +333,50 @@ fn forcing_table_matches_direct_evaluation() {
     sys.rhs(tau, &y, &mut by_rhs);
     sys.rhs_forced(&y, &direct, &mut by_forcing);
     assert_eq!(by_rhs, by_forcing);
+}
+
+/// The grid's excitation (the tables of RK4 on its grid, scalar and lanes alike) is the
+/// excitation at its grid times, its phases exact fractions of the period: each mesh repeats
+/// over its own period and is odd (e) or even (k) about τ = 0 bit for bit, where the
+/// evaluation at τ = j·T/n rounds Ω·τ and breaks both.
+#[test]
+fn grid_forcing_is_the_excitation_at_exact_phases() {
+    let sys = coupled_with_one_harmonic();
+    let cycles = sys.meshes.each_ref().map(|m| m.cycles);
+    assert_eq!(cycles, [8, 7], "48 and 42 teeth: 8 and 7 mesh periods in the common one");
+    let n = 512_u64;
+    let turn = Turn::new(n as usize);
+    let period = sys.forcing_period();
+    let direct = |j: u64| sys.forcing(j as f64 * period / n as f64);
+    let grid = |j: u64| sys.grid_forcing(&turn, j);
+    let parts = |f: MeshForcing| [f.stiffness, f.error, f.error_rate];
+    // Each quantity's largest magnitude over the period, the scale of the direct evaluation's
+    // rounding (of Ω_i and T, and of Ω_i τ up to 2π·8 ≈ 50, whose ulp is 7e-15).
+    let mut scale = [[0.0_f64; 3]; 2];
+    for j in 0..n {
+        for i in 0..2 {
+            for (s, x) in scale[i].iter_mut().zip(parts(direct(j)[i])) {
+                *s = s.max(x.abs());
+            }
+        }
+    }
+    let mut direct_broken = 0;
+    for j in 0..n {
+        for i in 0..2 {
+            let (g, d) = (parts(grid(j)[i]), parts(direct(j)[i]));
+            for k in 0..3 {
+                let close = (g[k] - d[k]).abs() <= 1e-12 * scale[i][k];
+                assert!(close, "j = {j}, mesh {i}: {} against {}", g[k], d[k]);
+            }
+            let mirror = |f: &dyn Fn(u64) -> [MeshForcing; 2]| {
+                let (a, b) = (f(j)[i], f((n - j) % n)[i]);
+                a.stiffness == b.stiffness && a.error == -b.error && a.error_rate == b.error_rate
+            };
+            assert!(mirror(&grid), "grid, j = {j}, mesh {i}");
+            direct_broken += usize::from(!mirror(&direct));
+        }
+        // Pair 1's own period is n/8 grid points.
+        assert_eq!(grid(j)[0], grid(j + n / 8)[0], "j = {j}");
+    }
+    assert!(direct_broken > 0, "the direct evaluation was expected to round");
 }

@@ -4,20 +4,22 @@
 //! another through the engine's `Rk4Grid`; `ensemble_best` is the batch on the best
 //! instruction set the CPU has (AVX-512 here), `ensemble_avx2` on AVX2 + FMA only and
 //! `ensemble_baseline` on baseline x86-64 (SSE2). Throughput counts member-steps.
+//! `study_per_core`: a sweep on one core against the kernel through the same stages.
 
 use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use geardyn::ensemble::{Ensemble, LANES, Member};
 use geardyn::model::{Coefficients, GearTrain, Model, build};
-use geardyn::scenario::preset;
-use geardyn::simulation::grid_steps;
+use geardyn::scenario::{Key, Scenario, preset};
+use geardyn::simulation::{Quiet, grid_steps};
+use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 use geardyn::solver::rk4::Rk4Grid;
 
 const PERIODS: u64 = 20;
 
-fn members() -> Vec<Member<8, 2>> {
-    let base = preset("paper-fig4").expect("preset");
+/// Eight members of `base` (paper-fig4) at speeds 4.0, 4.25, … 5.75, from their equilibria.
+fn members_of(base: &Scenario) -> Vec<Member<8, 2>> {
     (0..LANES)
         .map(|k| {
             let scenario = base
@@ -33,6 +35,10 @@ fn members() -> Vec<Member<8, 2>> {
             }
         })
         .collect()
+}
+
+fn members() -> Vec<Member<8, 2>> {
+    members_of(&preset("paper-fig4").expect("preset"))
 }
 
 /// The flops of one member-step of each model shape (`geardyn::ensemble::flops`): with the
@@ -115,5 +121,48 @@ fn ensemble(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, ensemble);
+/// A study against its kernel, per core: a sweep of the eight members' speeds from the
+/// equilibrium (one batch, so one core: `sweep_8_speeds`) against the same eight members
+/// through the same stages in the bare kernel (`kernel_same_stages`: the transient, then the
+/// record window tallied with a strobe each excitation period). Both count the same
+/// member-steps; their ratio is the study's share of the kernel's rate (the tables, the
+/// scenarios' models, the stages' bookkeeping and the points around it).
+fn study_per_core(c: &mut Criterion) {
+    let base = preset("paper-fig4")
+        .and_then(|s| s.with_assignments(&["transient_periods=100", "record_periods=40"]))
+        .expect("preset");
+    let members = members_of(&base);
+    let per_period = u64::from(base.run.steps_per_period);
+    let (transient, record) = (
+        per_period * u64::from(base.run.transient_periods),
+        per_period * u64::from(base.run.record_periods),
+    );
+    let strobe = members[0].steps as u64;
+    let mut group = c.benchmark_group("study_per_core");
+    group.throughput(Throughput::Elements((transient + record) * LANES as u64));
+    group.bench_function("kernel_same_stages", |b| {
+        b.iter(|| {
+            let mut batch = Ensemble::new(&members, 0, 1e9).expect("a batch");
+            batch.run(transient);
+            batch.record(record, strobe, |e| {
+                black_box(e.state(0));
+            });
+            black_box(batch.recorded(0))
+        });
+    });
+    let spec = SweepSpec {
+        key: Key::PAPER_SPEED,
+        from: 4.0,
+        to: 5.75,
+        steps: LANES,
+        direction: Direction::Up,
+        start: Start::Equilibrium,
+    };
+    group.bench_function("sweep_8_speeds", |b| {
+        b.iter(|| black_box(sweep(&base, &spec, &Quiet).expect("sweeps")));
+    });
+    group.finish();
+}
+
+criterion_group!(benches, ensemble, study_per_core);
 criterion_main!(benches);

@@ -12,6 +12,7 @@ use crate::model::{GearTrain, MeshForcing, Model};
 use crate::solver::PeriodicForcing;
 use crate::solver::lanes::Real;
 use crate::solver::rk4::StepSize;
+use crate::solver::turn::Turn;
 
 /// Operations by kind.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -139,8 +140,9 @@ pub fn per_step<const N: usize, const NM: usize>(
 ) -> (Operations, [f64; N]) {
     let train = StructuredTrain::<Counted, N, NM>::new(|f| Counted(f(system)));
     let h = system.forcing_period() / steps.max(1) as f64;
-    let node = |j: usize| {
-        system.forcing(j as f64 * 0.5 * h).map(|m| MeshForcing {
+    let turn = Turn::new(2 * steps.max(1));
+    let node = |j: u64| {
+        system.mesh_grid_forcing(&turn, j).map(|m| MeshForcing {
             stiffness: Counted(m.stiffness),
             error: Counted(m.error),
             error_rate: Counted(m.error_rate),

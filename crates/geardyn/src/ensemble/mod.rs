@@ -29,6 +29,7 @@ use crate::model::{GearTrain, MeshForcing, Structure, structure};
 use crate::simulation::window::{Record, Tally};
 use crate::solver::lanes::{Lanes, Real};
 use crate::solver::rk4::{Node, StepSize, step};
+use crate::solver::turn::Turn;
 use crate::solver::{PeriodicForcing, SolverError};
 
 /// Members per batch: 8 f64 lanes fill one AVX-512 register (two AVX2 ones).
@@ -194,7 +195,7 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     fn new(members: [&Member<N, NM>; L], steps: usize) -> Self {
         let systems = members.map(|m| &m.system);
         let h = Lanes::from_fn(|k| systems[k].forcing_period() / steps as f64);
-        let (columns, column_of) = excitation_columns(systems, h, steps);
+        let (columns, column_of) = excitation_columns(systems, steps);
         let table = (0..2 * steps)
             .map(|j| {
                 let at = |k: usize, i: usize| columns[column_of[k]][j][i];
@@ -250,8 +251,12 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     /// Adds the state `y` at table index `j` to `tally`.
     #[inline(always)]
     fn push(&self, tally: &mut Tally<Lanes<L>, N, NM>, y: &[Lanes<L>; N], j: usize) {
-        let deflections: [Lanes<L>; NM] =
-            std::array::from_fn(|i| self.train.mesh(i, y, &self.table[j].0[i]).deflection);
+        // A loop, not `array::from_fn`: std's closure was not inlined into the AVX-512 loop
+        // (a call a tallied step).
+        let mut deflections = [Lanes::splat(0.0); NM];
+        for (i, deflection) in deflections.iter_mut().enumerate() {
+            *deflection = self.train.mesh(i, y, &self.table[j].0[i]).deflection;
+        }
         tally.push(y, &deflections, &self.train.backlash);
     }
 
@@ -271,13 +276,13 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
 }
 
 /// The excitation at every half step of one period (τ = j·h/2, j = 0 .. 2·steps) of each
-/// distinct excitation among `systems` (step sizes `h`, all on `steps` steps a period), and
-/// which of them each lane has: lanes excited alike ([`GearTrain::same_forcing`]: the same
-/// period, so the same step) share one column, computed once (a basin picture's batch: one
-/// for eight lanes).
+/// distinct excitation among `systems` (all on `steps` steps a period), and which of them each
+/// lane has: lanes excited alike ([`GearTrain::same_forcing`]: the same period, so the same
+/// step) share one column, computed once (a basin picture's batch: one for eight lanes).
+/// Every column reads its phases off one [`Turn`] ([`GearTrain::mesh_grid_forcing`]), the
+/// same for every speed: no sin or cos a column.
 fn excitation_columns<const N: usize, const NM: usize, const L: usize>(
     systems: [&GearTrain<N, NM>; L],
-    h: Lanes<L>,
     steps: usize,
 ) -> (Vec<Vec<[MeshForcing; NM]>>, [usize; L]) {
     let alike = |a: usize, b: usize| systems[a].same_forcing(systems[b]);
@@ -291,10 +296,11 @@ fn excitation_columns<const N: usize, const NM: usize, const L: usize>(
                 firsts.len() - 1
             })
     });
+    let turn = Turn::new(2 * steps);
     let columns = (firsts.iter())
         .map(|&k| {
-            (0..2 * steps)
-                .map(|j| systems[k].forcing(j as f64 * 0.5 * h.lane(k)))
+            (0..turn.parts() as u64)
+                .map(|j| systems[k].mesh_grid_forcing(&turn, j))
                 .collect()
         })
         .collect();

@@ -42,9 +42,12 @@ macro_rules! with_model {
     };
 }
 
-fn mesh(c: &MeshCoefficients) -> Mesh {
+fn mesh(c: &MeshCoefficients, excitation_period: f64) -> Mesh {
     Mesh {
         frequency: c.frequency,
+        // Ω_i T / 2π: an integer by the choice of T (pair 1's period times
+        // common_period_meshes), up to the rounding of Ω_i and T.
+        cycles: (c.frequency * excitation_period / std::f64::consts::TAU).round() as u32,
         stiffness: c.stiffness,
         stiffness_harmonics: c
             .stiffness_harmonics
@@ -139,7 +142,7 @@ pub const fn structure(coordinates: usize, meshes: usize) -> Structure {
 pub fn build(c: &Coefficients) -> Model {
     let elastic = c.model.supports == Supports::Elastic;
     let excitation_period = c.mesh_period() * f64::from(c.common_period_meshes);
-    let mesh1 = mesh(&c.meshes[0]);
+    let mesh1 = mesh(&c.meshes[0], excitation_period);
     // Static equilibrium (docs/model.md §3, "Initial state"): F1 = F̃ at mean stiffness, δ2 = 0, at rest.
     let (y1p, y1g) = if elastic {
         (-c.fm / c.ks, c.fm / c.ks)
@@ -176,7 +179,7 @@ pub fn build(c: &Coefficients) -> Model {
             })
         };
     }
-    let mesh2 = mesh(&c.meshes[1]);
+    let mesh2 = mesh(&c.meshes[1], excitation_period);
     let (torsion, shafts_feel_idle_mesh) = match (c.model.form, c.mz) {
         (CouplingForm::Lagrange, Some(mz)) => (Torsion::lagrange(mz, c.fm), 1.0),
         _ => (Torsion::paper(c), 0.0),
@@ -258,9 +261,11 @@ impl Model {
 mod tests {
     use super::*;
     use crate::scenario::{PRESETS, preset};
+    use std::f64::consts::TAU;
 
     /// Every shape the builder makes, in both coupling forms and at every preset's
-    /// parameters (and some others), has the coefficients [`structure`] declares.
+    /// parameters (and some others), has the coefficients [`structure`] declares, and each
+    /// mesh the whole number of periods in the excitation's period its `cycles` says.
     #[test]
     fn every_built_model_has_its_declared_structure() {
         let mut shapes = std::collections::BTreeSet::new();
@@ -286,6 +291,10 @@ mod tests {
                     let built = build(&Coefficients::new(&scenario.params));
                     let admitted = crate::with_model!(&built, train => {
                         shapes.insert(train.coordinates.len() * 10 + train.meshes.len());
+                        for mesh in &train.meshes {
+                            let cycles = mesh.frequency * train.excitation_period / TAU;
+                            assert!((cycles - f64::from(mesh.cycles)).abs() < 1e-9, "{name}");
+                        }
                         structure(train.coordinates.len(), train.meshes.len()).admits(train)
                     });
                     assert!(admitted, "{name} {model} {extra}");

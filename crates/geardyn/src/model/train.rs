@@ -14,6 +14,7 @@
 //! this file only evaluates them. The state is `[q, q']`, `N = 2·dim q`, with `NM` meshes.
 
 use crate::solver::lanes::Real;
+use crate::solver::turn::Turn;
 use crate::solver::{Linearized, LinearizedForcing, OdeSystem, PeriodicForcing};
 
 /// Largest number of coordinates of any model (y1p, y1g, z1, z2).
@@ -61,6 +62,9 @@ pub struct MeshForcing<S = f64> {
 pub struct Mesh {
     /// Mesh frequency Ω_i.
     pub frequency: f64,
+    /// Mesh periods in one period T of the train's excitation: Ω_i T / 2π, an integer (8 and 7
+    /// for pairs of 8 and 7 mesh periods in their common period, docs/model.md §6 item 2).
+    pub cycles: u32,
     /// Mean stiffness κ_i.
     pub stiffness: f64,
     /// Absolute stiffness amplitudes κ_i ε_h of harmonics h = 1, 2, …
@@ -83,16 +87,32 @@ impl Mesh {
                 .map(|x| x.to_bits())
                 .eq(b.iter().map(|x| x.to_bits()))
         };
-        same(
-            &[self.frequency, self.stiffness],
-            &[other.frequency, other.stiffness],
-        ) && same(&self.stiffness_harmonics, &other.stiffness_harmonics)
+        self.cycles == other.cycles
+            && same(
+                &[self.frequency, self.stiffness],
+                &[other.frequency, other.stiffness],
+            )
+            && same(&self.stiffness_harmonics, &other.stiffness_harmonics)
             && same(&self.error_harmonics, &other.error_harmonics)
     }
 
     /// k_i(τ) = κ + Σ κε_h cos(hΩτ), e_i(τ) = Σ ẽ_h sin(hΩτ) and e_i'(τ).
     #[must_use]
     pub fn forcing(&self, tau: f64) -> MeshForcing {
+        self.harmonics(|h| (h as f64 * self.frequency * tau).sin_cos())
+    }
+
+    /// [`Self::forcing`] at τ = j·T/n on a grid of n = `turn.parts()` points a period T of the
+    /// train's excitation: harmonic h's phase hΩτ = 2π·(h·cycles·j)/n, reduced exactly in
+    /// integers and read off the shared `turn` (no rounding of Ω·τ, no sin or cos computed).
+    #[must_use]
+    pub fn grid_forcing(&self, turn: &Turn, j: u64) -> MeshForcing {
+        self.harmonics(|h| turn.at(h as u64 * u64::from(self.cycles) * j))
+    }
+
+    /// The excitation given (sin, cos) of each harmonic h's phase hΩτ by `phase`.
+    #[inline]
+    fn harmonics(&self, phase: impl Fn(usize) -> (f64, f64)) -> MeshForcing {
         let mut out = MeshForcing {
             stiffness: self.stiffness,
             ..MeshForcing::default()
@@ -103,7 +123,7 @@ impl Mesh {
             .max(self.error_harmonics.len());
         for h in 1..=harmonics {
             let frequency = h as f64 * self.frequency;
-            let (sin, cos) = (frequency * tau).sin_cos();
+            let (sin, cos) = phase(h);
             let k = self.stiffness_harmonics.get(h - 1).copied().unwrap_or(0.0);
             let e = self.error_harmonics.get(h - 1).copied().unwrap_or(0.0);
             out.stiffness += k * cos;
@@ -385,6 +405,12 @@ impl<const N: usize, const NM: usize> GearTrain<N, NM> {
     pub fn mesh_forcing(&self, tau: f64) -> [MeshForcing; NM] {
         std::array::from_fn(|i| self.meshes[i].forcing(tau))
     }
+
+    /// The excitation of every mesh at grid point `j` of `turn` ([`Mesh::grid_forcing`]).
+    #[must_use]
+    pub fn mesh_grid_forcing(&self, turn: &Turn, j: u64) -> [MeshForcing; NM] {
+        std::array::from_fn(|i| self.meshes[i].grid_forcing(turn, j))
+    }
 }
 
 impl<const N: usize, const NM: usize> OdeSystem<N> for GearTrain<N, NM> {
@@ -417,6 +443,10 @@ impl<const N: usize, const NM: usize> PeriodicForcing<N> for GearTrain<N, NM> {
 
     fn forcing(&self, t: f64) -> Self::Forcing {
         self.mesh_forcing(t)
+    }
+
+    fn grid_forcing(&self, turn: &Turn, j: u64) -> Self::Forcing {
+        self.mesh_grid_forcing(turn, j)
     }
 
     #[inline(always)]

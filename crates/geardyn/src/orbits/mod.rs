@@ -57,14 +57,22 @@ pub fn flow_of_scenario(scenario: &Scenario) -> Box<dyn Flow> {
 /// # Errors
 /// The scenario cannot run, or the run diverged.
 pub fn settled_state(scenario: &Scenario) -> Result<Vec<f64>, OrbitError> {
+    Ok(settled_session(scenario)?.0.state())
+}
+
+/// The session of [`settled_state`], at its state, and the steps of an excitation period.
+fn settled_session(scenario: &Scenario) -> Result<(Session, u64), OrbitError> {
     let mut session = Session::new(scenario)?;
     let per_period = u64::from(scenario.run.steps_per_period);
     let excitation = session.strobe_steps(crate::analysis::Strobe::Common);
     let transient = per_period * u64::from(scenario.run.transient_periods);
     let steps = transient.div_ceil(excitation).max(1) * excitation;
     session.advance(steps).map_err(OrbitError::Diverged)?;
-    Ok(session.state())
+    Ok((session, excitation))
 }
+
+/// Guesses [`settled_orbit`] tries: the settled state and the strobe points after it.
+const SETTLED_GUESSES: usize = 16;
 
 /// The frequency response of one parameter range: the branch through the orbit a run settles
 /// on at `spec.from` (period `period`); if it turns back out of the range before reaching
@@ -121,15 +129,25 @@ pub fn continue_range(
     Ok(branches)
 }
 
-/// The period-`period` orbit a run of `scenario` settles near.
+/// The period-`period` orbit a run of `scenario` settles near: shooting from the settled
+/// state, or where a run settles on no such orbit (chaos, a longer period) from the next
+/// strobe points, up to [`SETTLED_GUESSES`] in all, one of which passes near one of the
+/// attractor's unstable period-`period` orbits.
 ///
 /// # Errors
-/// As [`settled_state`], or shooting failed.
+/// As [`settled_state`], or shooting failed from every guess (the first guess's error).
 pub fn settled_orbit(scenario: &Scenario, period: u32) -> Result<Orbit, OrbitError> {
-    let guess = settled_state(scenario)?;
-    Ok(find_orbit(
-        flow_of_scenario(scenario).as_ref(),
-        &guess,
-        period,
-    )?)
+    let (mut session, excitation) = settled_session(scenario)?;
+    let flow = flow_of_scenario(scenario);
+    let first_error = match find_orbit(flow.as_ref(), &session.state(), period) {
+        Ok(orbit) => return Ok(orbit),
+        Err(e) => e,
+    };
+    for _ in 1..SETTLED_GUESSES {
+        session.advance(excitation).map_err(OrbitError::Diverged)?;
+        if let Ok(orbit) = find_orbit(flow.as_ref(), &session.state(), period) {
+            return Ok(orbit);
+        }
+    }
+    Err(first_error.into())
 }

@@ -34,8 +34,13 @@ impl<R: Real, const N: usize, const NM: usize> Tally<R, N, NM> {
     /// Adds one step: the state `y`, each mesh's deflection δ_i and half backlash b_i.
     #[inline(always)]
     pub fn push(&mut self, y: &[R; N], deflections: &[R; NM], backlash: &[R; NM]) {
+        // Two loops of one operation each: one loop of both was vectorised across the
+        // state's components instead of across the lanes (gathers and scatters, a tallied
+        // AVX-512 step 4 × a plain one), as `Real::rk4_combine` says.
         for c in 0..N {
             self.low[c] = self.low[c].min(y[c]);
+        }
+        for c in 0..N {
             self.high[c] = self.high[c].max(y[c]);
         }
         self.dte.push(deflections[0]);

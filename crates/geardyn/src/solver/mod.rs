@@ -15,6 +15,7 @@
 pub mod dopri5;
 pub mod lanes;
 pub mod rk4;
+pub mod turn;
 
 use thiserror::Error;
 
@@ -50,6 +51,10 @@ pub trait PeriodicForcing<const N: usize>: OdeSystem<N> {
     fn forcing_period(&self) -> f64;
     /// The excitation at time `t`.
     fn forcing(&self, t: f64) -> Self::Forcing;
+    /// [`Self::forcing`] at `t = j·T/n` on a grid of `n = turn.parts()` points a period `T`,
+    /// its phases exact fractions of the `turn` (the tables of [`rk4::Rk4Grid`] and of the
+    /// lanes: the same values for any `T`, so one `turn` serves every speed).
+    fn grid_forcing(&self, turn: &turn::Turn, j: u64) -> Self::Forcing;
     /// `f(t, y)` given the excitation at `t`.
     fn rhs_forced(&self, y: &[f64; N], forcing: &Self::Forcing, dy: &mut [f64; N]);
 }

@@ -7,6 +7,7 @@
 //! paths that carry a tangent vector beside the state ([`WithTangent`]).
 
 use super::lanes::Real;
+use super::turn::Turn;
 use super::{LinearizedForcing, OdeSystem, PeriodicForcing, SolverError, check_bounded};
 
 /// Where in a step a stage evaluates the derivative: `t`, `t + h/2` (stages 2 and 3) or
@@ -179,7 +180,8 @@ pub fn rk4_integrate<const N: usize, S: OdeSystem<N> + ?Sized>(
 /// [`PeriodicForcing`] system tabulated at every half step of one excitation period `T`.
 pub struct Rk4Grid<const N: usize, S: PeriodicForcing<N>> {
     system: S,
-    /// Excitation at `t = j·h/2`, `j = 0 .. 2·steps_per_period` (one period, wrapping).
+    /// Excitation at `t = j·h/2`, `j = 0 .. 2·steps_per_period` (one period, wrapping; its
+    /// phases exact, [`PeriodicForcing::grid_forcing`]).
     table: Vec<S::Forcing>,
     steps_per_period: usize,
     step: f64,
@@ -193,8 +195,9 @@ impl<const N: usize, S: PeriodicForcing<N>> Rk4Grid<N, S> {
     pub fn new(system: S, steps_per_period: usize) -> Self {
         let steps_per_period = steps_per_period.max(1);
         let step = system.forcing_period() / steps_per_period as f64;
-        let table = (0..2 * steps_per_period)
-            .map(|j| system.forcing(j as f64 * 0.5 * step))
+        let turn = Turn::new(2 * steps_per_period);
+        let table = (0..turn.parts() as u64)
+            .map(|j| system.grid_forcing(&turn, j))
             .collect();
         Self {
             system,
