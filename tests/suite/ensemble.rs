@@ -125,11 +125,18 @@ fn arches() -> Vec<pulp::Arch> {
 }
 
 fn check(base: &str, variations: &[Variation], count: u64) {
+    check_edited(base, variations, count, |_, _| {});
+}
+
+/// [`check`] with member k's model edited by `edit(k, model)`.
+fn check_edited(base: &str, variations: &[Variation], count: u64, edit: impl Fn(usize, &mut Model)) {
     let base = preset(base).expect("preset");
     let models: Vec<(Model, Scenario, f64)> = variations
         .iter()
-        .map(|v| {
-            let (model, scenario) = member_model(&base, *v);
+        .enumerate()
+        .map(|(k, v)| {
+            let (mut model, scenario) = member_model(&base, *v);
+            edit(k, &mut model);
             (model, scenario, v.3)
         })
         .collect();
@@ -169,10 +176,9 @@ proptest! {
     }
 
     /// Members at two speeds only (as a basin picture's, all at one, or a map's column):
-    /// lanes excited alike share one excitation column, and each still follows its own
-    /// trajectory.
+    /// each follows its own trajectory.
     #[test]
-    fn members_excited_alike_share_a_column_and_follow_their_own_trajectories(
+    fn members_excited_alike_follow_their_own_trajectories(
         variations in prop::collection::vec(
             (prop::sample::select(vec![0.6, 1.3]), 10e-6f64..100e-6, 100.0f64..2000.0, -3.0f64..3.0),
             2..=LANES,
@@ -181,6 +187,40 @@ proptest! {
     ) {
         let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
         check(base, &variations, 1500);
+    }
+
+    /// Members with different numbers of harmonics (0 to 3 of the stiffness, of the error):
+    /// a lane's table adds zero amplitudes past its own last harmonic, and each member
+    /// still follows its own trajectory bit for bit.
+    #[test]
+    fn members_with_different_harmonics_follow_their_own_trajectories(
+        members in prop::collection::vec((variation(), 0usize..=3, 0usize..=3), 2..=LANES),
+        shape in 0usize..4,
+    ) {
+        let base = ["jump-phenomenon", "linear-resonance", "paper-fig4", "idle-rattle"][shape];
+        let variations: Vec<Variation> = members.iter().map(|m| m.0).collect();
+        check_edited(base, &variations, 1500, |k, model| {
+            let (_, stiffness, error) = members[k];
+            set_harmonics(model, stiffness, error);
+        });
+    }
+}
+
+/// Gives every mesh of `model` `stiffness` stiffness harmonics and `error` error harmonics
+/// (dimensionless: a few per cent of its mean stiffness, tenths of the length scale b_c).
+fn set_harmonics(model: &mut Model, stiffness: usize, error: usize) {
+    fn set<const N: usize, const NM: usize>(train: &mut GearTrain<N, NM>, s: usize, e: usize) {
+        for mesh in &mut train.meshes {
+            let mean = mesh.stiffness;
+            mesh.stiffness_harmonics = (1..=s).map(|h| mean * 0.04 / h as f64).collect();
+            mesh.error_harmonics = (1..=e).map(|h| 0.3 / h as f64).collect();
+        }
+    }
+    match model {
+        Model::Single(t) => set(t, stiffness, error),
+        Model::SingleRigid(t) => set(t, stiffness, error),
+        Model::Coupled(t) => set(t, stiffness, error),
+        Model::CoupledRigid(t) => set(t, stiffness, error),
     }
 }
 

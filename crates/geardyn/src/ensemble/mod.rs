@@ -24,7 +24,7 @@ mod members;
 pub use batch::{Batch, Settle, lock_step, settle_batch, with_trains};
 pub use members::LaneBatch;
 
-use crate::model::train::{Equations, MAX_COORDINATES};
+use crate::model::train::{Equations, MAX_COORDINATES, accumulate};
 use crate::model::{GearTrain, MeshForcing, Structure, structure};
 use crate::simulation::window::{Record, Tally};
 use crate::solver::lanes::{Lanes, Real};
@@ -195,17 +195,7 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     fn new(members: [&Member<N, NM>; L], steps: usize) -> Self {
         let systems = members.map(|m| &m.system);
         let h = Lanes::from_fn(|k| systems[k].forcing_period() / steps as f64);
-        let (columns, column_of) = excitation_columns(systems, steps);
-        let table = (0..2 * steps)
-            .map(|j| {
-                let at = |k: usize, i: usize| columns[column_of[k]][j][i];
-                Line(std::array::from_fn(|i| MeshForcing {
-                    stiffness: Lanes::from_fn(|k| at(k, i).stiffness),
-                    error: Lanes::from_fn(|k| at(k, i).error),
-                    error_rate: Lanes::from_fn(|k| at(k, i).error_rate),
-                }))
-            })
-            .collect();
+        let table = excitation_table(systems, steps);
         Self {
             train: StructuredTrain::new(|f| Lanes::from_fn(|k| f(systems[k]))),
             h: StepSize::new(h),
@@ -275,36 +265,49 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     }
 }
 
-/// The excitation at every half step of one period (τ = j·h/2, j = 0 .. 2·steps) of each
-/// distinct excitation among `systems` (all on `steps` steps a period), and which of them each
-/// lane has: lanes excited alike ([`GearTrain::same_forcing`]: the same period, so the same
-/// step) share one column, computed once (a basin picture's batch: one for eight lanes).
-/// Every column reads its phases off one [`Turn`] ([`GearTrain::mesh_grid_forcing`]), the
-/// same for every speed: no sin or cos a column.
-fn excitation_columns<const N: usize, const NM: usize, const L: usize>(
+/// The excitation of every lane at every half step of one period (τ = j·h/2, j = 0 ..
+/// 2·steps), computed in the lanes: each mesh's harmonics added up in order
+/// ([`accumulate`]: a lane's operations are [`crate::model::train::Mesh::grid_forcing`]'s
+/// for its train; a harmonic past a lane's last has amplitude 0, which changes no sum, as
+/// the sums start at κ > 0 or +0 and +0 + ±0 = +0), their phases 2π·(h·c·j mod n)/n read
+/// off one [`Turn`], h·c·j reduced by adding h·c mod n a point (no division).
+fn excitation_table<const N: usize, const NM: usize, const L: usize>(
     systems: [&GearTrain<N, NM>; L],
     steps: usize,
-) -> (Vec<Vec<[MeshForcing; NM]>>, [usize; L]) {
-    let alike = |a: usize, b: usize| systems[a].same_forcing(systems[b]);
-    let mut firsts: Vec<usize> = Vec::new();
-    let column_of = std::array::from_fn(|k| {
-        firsts
-            .iter()
-            .position(|&first| alike(first, k))
-            .unwrap_or_else(|| {
-                firsts.push(k);
-                firsts.len() - 1
-            })
-    });
+) -> Vec<Line<[MeshForcing<Lanes<L>>; NM]>> {
     let turn = Turn::new(2 * steps);
-    let columns = (firsts.iter())
-        .map(|&k| {
-            (0..turn.parts() as u64)
-                .map(|j| systems[k].mesh_grid_forcing(&turn, j))
-                .collect()
-        })
-        .collect();
-    (columns, column_of)
+    let n = turn.parts() as u64;
+    let mean = std::array::from_fn(|i| MeshForcing {
+        stiffness: Lanes::from_fn(|k| systems[k].meshes[i].stiffness),
+        error: Lanes::splat(0.0),
+        error_rate: Lanes::splat(0.0),
+    });
+    let mut table = vec![Line(mean); turn.parts()];
+    for i in 0..NM {
+        let meshes = systems.map(|s| &s.meshes[i]);
+        for h in 1..=meshes.iter().map(|m| m.harmonics()).max().unwrap_or(0) {
+            let amplitudes = meshes.map(|m| m.harmonic(h));
+            let amplitude = MeshForcing {
+                stiffness: Lanes::from_fn(|k| amplitudes[k].stiffness),
+                error: Lanes::from_fn(|k| amplitudes[k].error),
+                error_rate: Lanes::from_fn(|k| amplitudes[k].error_rate),
+            };
+            let stride = meshes.map(|m| h as u64 * u64::from(m.cycles) % n);
+            let mut phase = [0_u64; L];
+            for line in &mut table {
+                let at = phase.map(|p| turn.at(p));
+                let (sin, cos) = (Lanes::from_fn(|k| at[k].0), Lanes::from_fn(|k| at[k].1));
+                accumulate(&mut line.0[i], &amplitude, sin, cos);
+                for (p, stride) in phase.iter_mut().zip(stride) {
+                    *p += stride;
+                    if *p >= n {
+                        *p -= n;
+                    }
+                }
+            }
+        }
+    }
+    table
 }
 
 /// Runs `core`'s lanes (lanes `offset ..` of the batch) from `start` (a grid point and its

@@ -6,7 +6,6 @@ use crate::simulation::{Monitor, RunError};
 use crate::sweep::Start;
 
 use crate::ensemble::{LANES, Settle, settle_batch};
-use crate::model::{Coefficients, build};
 
 use super::cell::{Cell, settle};
 use super::driver::{self, Tracker};
@@ -72,7 +71,6 @@ pub fn map(
     let left = (0..grid.len()).filter(|&c| !done(c)).count();
     let mut tracker = Tracker::new(monitor, grid.len() - left, grid.len());
     let lanes = |cells: &Vec<usize>| in_lanes(base, spec, cells, monitor);
-    let columns = spec.start == Start::Equilibrium && by_columns(base, spec)?;
     let levels = match spec.start {
         Start::Equilibrium => grid.coarse_to_fine(),
         Start::Continuation => grid.rows_coarse_to_fine(),
@@ -80,10 +78,7 @@ pub fn map(
     for level in levels {
         let finished = match spec.start {
             Start::Equilibrium => {
-                let mut left: Vec<usize> = level.into_iter().filter(|&c| !done(c)).collect();
-                if columns {
-                    left.sort_by_key(|&c| (c % grid.x.steps, c / grid.x.steps));
-                }
+                let left: Vec<usize> = level.into_iter().filter(|&c| !done(c)).collect();
                 let batches: Vec<Vec<usize>> = left.chunks(LANES).map(<[usize]>::to_vec).collect();
                 driver::compute(&batches, LANES, lanes, &mut tracker, sink)?
             }
@@ -107,23 +102,6 @@ pub fn map(
         }
     }
     Ok(true)
-}
-
-/// Whether the map's lanes should take its cells column by column: where x changes the
-/// meshes' excitation and y does not (speed × backlash), a column's cells share one
-/// excitation table ([`crate::ensemble`] computes it once a batch); else row by row. The
-/// cells and their numbers are the same either way.
-///
-/// # Errors
-/// An invalid cell scenario.
-fn by_columns(base: &Scenario, spec: &MapSpec) -> Result<bool, ScenarioError> {
-    let nx = spec.grid.x.steps;
-    let model = |index| {
-        spec.scenario(base, index)
-            .map(|s| build(&Coefficients::new(&s.params)))
-    };
-    let first = model(0)?;
-    Ok(!first.same_forcing(&model(1)?) && first.same_forcing(&model(nx)?))
 }
 
 /// Cells `cells` (at most [`LANES`]) of the map from the equilibrium, run in one ensemble.

@@ -242,19 +242,6 @@ impl Model {
     pub fn excitation_period(&self) -> f64 {
         with_model!(self, sys => sys.excitation_period)
     }
-
-    /// Whether `other`'s meshes are excited as this model's, bit for bit, over the same
-    /// period ([`Mesh::same_forcing`]): their excitation tables are one.
-    #[must_use]
-    pub fn same_forcing(&self, other: &Self) -> bool {
-        match (self, other) {
-            (Self::Single(a), Self::Single(b)) => a.same_forcing(b),
-            (Self::SingleRigid(a), Self::SingleRigid(b)) => a.same_forcing(b),
-            (Self::Coupled(a), Self::Coupled(b)) => a.same_forcing(b),
-            (Self::CoupledRigid(a), Self::CoupledRigid(b)) => a.same_forcing(b),
-            _ => false,
-        }
-    }
 }
 
 #[cfg(test)]

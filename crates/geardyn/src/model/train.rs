@@ -78,28 +78,10 @@ pub struct Mesh {
 }
 
 impl Mesh {
-    /// Whether `other`'s [`Self::forcing`] is this one's at every τ, bit for bit: the same
-    /// frequency, mean stiffness and harmonics (damping and backlash may differ).
-    #[must_use]
-    pub fn same_forcing(&self, other: &Self) -> bool {
-        let same = |a: &[f64], b: &[f64]| {
-            a.iter()
-                .map(|x| x.to_bits())
-                .eq(b.iter().map(|x| x.to_bits()))
-        };
-        self.cycles == other.cycles
-            && same(
-                &[self.frequency, self.stiffness],
-                &[other.frequency, other.stiffness],
-            )
-            && same(&self.stiffness_harmonics, &other.stiffness_harmonics)
-            && same(&self.error_harmonics, &other.error_harmonics)
-    }
-
     /// k_i(τ) = κ + Σ κε_h cos(hΩτ), e_i(τ) = Σ ẽ_h sin(hΩτ) and e_i'(τ).
     #[must_use]
     pub fn forcing(&self, tau: f64) -> MeshForcing {
-        self.harmonics(|h| (h as f64 * self.frequency * tau).sin_cos())
+        self.with_phases(|h| (h as f64 * self.frequency * tau).sin_cos())
     }
 
     /// [`Self::forcing`] at τ = j·T/n on a grid of n = `turn.parts()` points a period T of the
@@ -107,31 +89,54 @@ impl Mesh {
     /// integers and read off the shared `turn` (no rounding of Ω·τ, no sin or cos computed).
     #[must_use]
     pub fn grid_forcing(&self, turn: &Turn, j: u64) -> MeshForcing {
-        self.harmonics(|h| turn.at(h as u64 * u64::from(self.cycles) * j))
+        self.with_phases(|h| turn.at(h as u64 * u64::from(self.cycles) * j))
     }
 
-    /// The excitation given (sin, cos) of each harmonic h's phase hΩτ by `phase`.
+    /// Number of harmonics of the excitation (of the stiffness or the error, whichever has
+    /// more).
+    #[must_use]
+    pub fn harmonics(&self) -> usize {
+        self.stiffness_harmonics
+            .len()
+            .max(self.error_harmonics.len())
+    }
+
+    /// Harmonic h's amplitudes (h = 1, 2, …; 0 past the last): κε_h of cos hΩτ in k_i,
+    /// ẽ_h of sin hΩτ in e_i and ẽ_h·hΩ of cos hΩτ in e_i'.
+    #[must_use]
+    pub fn harmonic(&self, h: usize) -> MeshForcing {
+        let e = self.error_harmonics.get(h - 1).copied().unwrap_or(0.0);
+        MeshForcing {
+            stiffness: self.stiffness_harmonics.get(h - 1).copied().unwrap_or(0.0),
+            error: e,
+            error_rate: e * (h as f64 * self.frequency),
+        }
+    }
+
+    /// The excitation given (sin, cos) of each harmonic h's phase hΩτ by `phase`: its
+    /// harmonics added up in order ([`accumulate`]).
     #[inline]
-    fn harmonics(&self, phase: impl Fn(usize) -> (f64, f64)) -> MeshForcing {
+    fn with_phases(&self, phase: impl Fn(usize) -> (f64, f64)) -> MeshForcing {
         let mut out = MeshForcing {
             stiffness: self.stiffness,
             ..MeshForcing::default()
         };
-        let harmonics = self
-            .stiffness_harmonics
-            .len()
-            .max(self.error_harmonics.len());
-        for h in 1..=harmonics {
-            let frequency = h as f64 * self.frequency;
+        for h in 1..=self.harmonics() {
             let (sin, cos) = phase(h);
-            let k = self.stiffness_harmonics.get(h - 1).copied().unwrap_or(0.0);
-            let e = self.error_harmonics.get(h - 1).copied().unwrap_or(0.0);
-            out.stiffness += k * cos;
-            out.error += e * sin;
-            out.error_rate += e * frequency * cos;
+            accumulate(&mut out, &self.harmonic(h), sin, cos);
         }
         out
     }
+}
+
+/// Adds one harmonic of amplitudes `amplitude` ([`Mesh::harmonic`]) at phase (sin, cos) to
+/// `out`: k += κε_h cos, e += ẽ_h sin, e' += ẽ_h·hΩ cos. The one form of the sum, for one
+/// train and for a train a lane alike (its operations f64's, in this order).
+#[inline(always)]
+pub fn accumulate<R: Real>(out: &mut MeshForcing<R>, amplitude: &MeshForcing<R>, sin: R, cos: R) {
+    out.stiffness += amplitude.stiffness * cos;
+    out.error += amplitude.error * sin;
+    out.error_rate += amplitude.error_rate * cos;
 }
 
 /// What a coefficient of G, B, s or c is in a model's structure, whatever the parameters: a
@@ -383,16 +388,6 @@ impl<const N: usize, const NM: usize> Equations<N, NM> for GearTrain<N, NM> {
 }
 
 impl<const N: usize, const NM: usize> GearTrain<N, NM> {
-    /// Whether `other`'s meshes are excited as this train's, bit for bit, over the same
-    /// period ([`Mesh::same_forcing`]): on the same steps, their excitation tables are one.
-    #[must_use]
-    pub fn same_forcing(&self, other: &Self) -> bool {
-        self.excitation_period.to_bits() == other.excitation_period.to_bits()
-            && (self.meshes.iter())
-                .zip(&other.meshes)
-                .all(|(a, b)| a.same_forcing(b))
-    }
-
     /// δ_i, δ_i' and F_i of mesh `i` for state `y` under `forcing`.
     #[inline(always)]
     #[must_use]

@@ -32,11 +32,12 @@ impl Turn {
         self.sin_cos.len()
     }
 
-    /// (sin, cos) of 2π·p/n, for any `p` (taken mod n).
+    /// (sin, cos) of 2π·p/n, for any `p` (taken mod n; no division for p < n).
     #[inline]
     #[must_use]
     pub fn at(&self, p: u64) -> (f64, f64) {
-        self.sin_cos[(p % self.sin_cos.len() as u64) as usize]
+        let n = self.sin_cos.len() as u64;
+        self.sin_cos[(if p < n { p } else { p % n }) as usize]
     }
 }
 
