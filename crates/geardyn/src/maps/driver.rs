@@ -1,5 +1,9 @@
-//! Computes the units of a grid (cells, or whole rows of a map walked along x) in parallel
-//! batches, handing each finished batch to a sink in order, with progress and cancellation.
+//! Computes the units of a grid (cells, or whole rows of a map walked along x) in parallel,
+//! handing each finished unit to a sink in order, with progress and cancellation.
+
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
 
 use rayon::prelude::*;
 
@@ -31,49 +35,68 @@ impl<'a> Tracker<'a> {
     }
 }
 
-/// Units per batch when a unit holds `cells` cells: about four cells per thread (at least a
-/// unit per thread), so a batch ends every few cell times (a progressive picture, a prompt
-/// cancel, a journal that loses little).
-pub(crate) fn batch_size(cells: usize) -> usize {
-    let threads = rayon::current_num_threads();
-    threads * (4 / cells.max(1)).max(1)
-}
-
-/// Computes `units` (each of about `cells` cells) in parallel batches of [`batch_size`]; each
-/// unit yields its cells, and each batch's cells go to `sink` in the order of `units`.
+/// Computes `units` (each of about `cells` cells) in parallel, each thread taking the next
+/// unit as it finishes one (no round that waits for its slowest unit: basin cells retire
+/// early, and a round of one unit a thread left a core idle at its end), and hands each
+/// unit's cells to `sink` in the order of `units` as soon as every unit before it is done:
+/// the picture fills and the journal grows unit by unit.
 ///
-/// Returns `false` when the monitor cancelled (the batch under way is dropped).
+/// Returns `false` when the monitor cancelled (units under way are dropped).
 ///
 /// # Errors
-/// A unit's [`RunError`] or the sink's I/O error.
+/// A unit's [`RunError`] or the sink's I/O error (the units under way then finish, no new
+/// one starts).
 pub(crate) fn compute<U: Sync, C: Send>(
     units: &[U],
-    cells: usize,
     compute: impl Fn(&U) -> Result<Vec<(usize, C)>, RunError> + Sync,
     tracker: &mut Tracker<'_>,
     sink: &mut dyn FnMut(Vec<(usize, C)>) -> std::io::Result<()>,
 ) -> Result<bool, MapError> {
-    for batch in units.chunks(batch_size(cells)) {
-        if tracker.monitor.cancelled() {
-            return Ok(false);
+    let monitor = tracker.monitor;
+    let stop = AtomicBool::new(false);
+    let halted = || stop.load(Ordering::Relaxed) || monitor.cancelled();
+    let (done, finished) = mpsc::channel();
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            units.iter().enumerate().par_bridge().for_each_with(done, |done, (k, unit)| {
+                // A closed channel: the receiver returned early; nothing is waiting.
+                let _ = done.send((k, (!halted()).then(|| compute(unit))));
+            });
+        });
+        let result = in_order(units.len(), &finished, tracker, sink);
+        stop.store(true, Ordering::Relaxed);
+        result
+    })
+}
+
+/// A unit's index and its cells, `None` when it did not run (stopped or cancelled).
+type Finished<C> = (usize, Option<Result<Vec<(usize, C)>, RunError>>);
+
+/// Takes the `count` units' results from `finished` (as their threads send them) and hands
+/// them to `sink` in order.
+fn in_order<C>(
+    count: usize,
+    finished: &mpsc::Receiver<Finished<C>>,
+    tracker: &mut Tracker<'_>,
+    sink: &mut dyn FnMut(Vec<(usize, C)>) -> std::io::Result<()>,
+) -> Result<bool, MapError> {
+    let mut waiting = BTreeMap::new();
+    let mut next = 0;
+    while next < count {
+        let Ok((k, result)) = finished.recv() else {
+            break;
+        };
+        waiting.insert(k, result);
+        while let Some(result) = waiting.remove(&next) {
+            let Some(cells) = result else {
+                return Ok(false);
+            };
+            let cells = cells?;
+            let count = cells.len();
+            sink(cells)?;
+            tracker.add(count);
+            next += 1;
         }
-        let results: Result<Vec<Vec<(usize, C)>>, RunError> = batch
-            .par_iter()
-            .map(|unit| {
-                if tracker.monitor.cancelled() {
-                    Ok(Vec::new())
-                } else {
-                    compute(unit)
-                }
-            })
-            .collect();
-        if tracker.monitor.cancelled() {
-            return Ok(false);
-        }
-        let cells: Vec<(usize, C)> = results?.into_iter().flatten().collect();
-        let count = cells.len();
-        sink(cells)?;
-        tracker.add(count);
     }
-    Ok(true)
+    Ok(next == count && !tracker.monitor.cancelled())
 }

@@ -21,8 +21,11 @@ impl Turn {
     #[must_use]
     pub fn new(n: usize) -> Self {
         let n = n.max(1) as u64;
+        // Each reduced point's sin and cos computed once (an eighth of the turn when 8 | n).
+        let mut base: Vec<Option<(f64, f64)>> = vec![None; n as usize / 2 + 1];
+        let mut sin_cos = |q: u64| *base[q as usize].get_or_insert_with(|| direct(q, n));
         Self {
-            sin_cos: (0..n).map(|p| reduced(p, n)).collect(),
+            sin_cos: (0..n).map(|p| reduced(p, n, &mut sin_cos)).collect(),
         }
     }
 
@@ -43,31 +46,36 @@ impl Turn {
 
 /// (sin, cos) of 2π·p/n for 0 ≤ p < n, by the reflections of the circle into its first octant
 /// where `n` allows them exactly (a half turn needs `n` even, a quarter turn 4 | n, an octant
-/// 8 | n).
-fn reduced(p: u64, n: u64) -> (f64, f64) {
+/// 8 | n), the reduced point's values from `base` (of a point q ≤ n/2).
+fn reduced(p: u64, n: u64, base: &mut impl FnMut(u64) -> (f64, f64)) -> (f64, f64) {
     // 2π − x: sin changes sign.
     if 2 * p > n {
-        let (s, c) = reduced(n - p, n);
+        let (s, c) = reduced(n - p, n, base);
         return (-s, c);
     }
     // π − x (p ≤ n/2 here): cos changes sign.
-    if n % 2 == 0 && 4 * p > n {
-        let (s, c) = reduced(n / 2 - p, n);
+    if n.is_multiple_of(2) && 4 * p > n {
+        let (s, c) = reduced(n / 2 - p, n, base);
         return (s, -c);
     }
     // π/2 − x (p ≤ n/4 here): sin and cos swap.
-    if n % 4 == 0 && 8 * p > n {
-        let (s, c) = reduced(n / 4 - p, n);
+    if n.is_multiple_of(4) && 8 * p > n {
+        let (s, c) = reduced(n / 4 - p, n, base);
         return (c, s);
     }
-    if p == 0 {
+    base(p)
+}
+
+/// (sin, cos) of 2π·q/n at a reduced point q, exact at 0 and at the octant's bisector.
+fn direct(q: u64, n: u64) -> (f64, f64) {
+    if q == 0 {
         return (0.0, 1.0);
     }
     // The octant's bisector: sin = cos exactly.
-    if 8 * p == n {
+    if 8 * q == n {
         return (FRAC_1_SQRT_2, FRAC_1_SQRT_2);
     }
-    (TAU * p as f64 / n as f64).sin_cos()
+    (TAU * q as f64 / n as f64).sin_cos()
 }
 
 #[cfg(test)]
