@@ -129,7 +129,12 @@ fn check(base: &str, variations: &[Variation], count: u64) {
 }
 
 /// [`check`] with member k's model edited by `edit(k, model)`.
-fn check_edited(base: &str, variations: &[Variation], count: u64, edit: impl Fn(usize, &mut Model)) {
+fn check_edited(
+    base: &str,
+    variations: &[Variation],
+    count: u64,
+    edit: impl Fn(usize, &mut Model),
+) {
     let base = preset(base).expect("preset");
     let models: Vec<(Model, Scenario, f64)> = variations
         .iter()

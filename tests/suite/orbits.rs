@@ -117,7 +117,11 @@ fn a_chaotic_run_gives_its_unstable_period_1_orbit() {
     for (a, b) in image.iter().zip(&orbit.state) {
         assert!((a - b).abs() <= 1e-9 * scale, "P(y) = {a} against y = {b}");
     }
-    assert!(orbit.multipliers[0].norm() > 1.5, "{:?}", orbit.multipliers[0]);
+    assert!(
+        orbit.multipliers[0].norm() > 1.5,
+        "{:?}",
+        orbit.multipliers[0]
+    );
 }
 
 #[test]

@@ -343,7 +343,11 @@ fn forcing_table_matches_direct_evaluation() {
 fn grid_forcing_is_the_excitation_at_exact_phases() {
     let sys = coupled_with_one_harmonic();
     let cycles = sys.meshes.each_ref().map(|m| m.cycles);
-    assert_eq!(cycles, [8, 7], "48 and 42 teeth: 8 and 7 mesh periods in the common one");
+    assert_eq!(
+        cycles,
+        [8, 7],
+        "48 and 42 teeth: 8 and 7 mesh periods in the common one"
+    );
     let n = 512_u64;
     let turn = Turn::new(n as usize);
     let period = sys.forcing_period();
@@ -378,5 +382,8 @@ fn grid_forcing_is_the_excitation_at_exact_phases() {
         // Pair 1's own period is n/8 grid points.
         assert_eq!(grid(j)[0], grid(j + n / 8)[0], "j = {j}");
     }
-    assert!(direct_broken > 0, "the direct evaluation was expected to round");
+    assert!(
+        direct_broken > 0,
+        "the direct evaluation was expected to round"
+    );
 }

@@ -41,7 +41,12 @@ fn main() {
         let mut line = vec![value, sys.excitation_period / grid as f64];
         line.extend([sys.support[0], sys.support[1]]);
         line.extend(sys.force_map.iter().flat_map(|row| [row[0], row[1]]));
-        line.extend([sys.gap_map[1][0], sys.gap_map[1][1], sys.load[2], sys.load[3]]);
+        line.extend([
+            sys.gap_map[1][0],
+            sys.gap_map[1][1],
+            sys.load[2],
+            sys.load[3],
+        ]);
         line.extend(sys.meshes.iter().map(|m| m.damping));
         line.extend(sys.meshes.iter().map(|m| m.backlash));
         for m in &sys.meshes {

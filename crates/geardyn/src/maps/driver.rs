@@ -58,10 +58,14 @@ pub(crate) fn compute<U: Sync, C: Send>(
     let (done, finished) = mpsc::channel();
     std::thread::scope(|scope| {
         scope.spawn(|| {
-            units.iter().enumerate().par_bridge().for_each_with(done, |done, (k, unit)| {
-                // A closed channel: the receiver returned early; nothing is waiting.
-                let _ = done.send((k, (!halted()).then(|| compute(unit))));
-            });
+            units
+                .iter()
+                .enumerate()
+                .par_bridge()
+                .for_each_with(done, |done, (k, unit)| {
+                    // A closed channel: the receiver returned early; nothing is waiting.
+                    let _ = done.send((k, (!halted()).then(|| compute(unit))));
+                });
         });
         let result = in_order(units.len(), &finished, tracker, sink);
         stop.store(true, Ordering::Relaxed);
@@ -99,4 +103,93 @@ fn in_order<C>(
         }
     }
     Ok(next == count && !tracker.monitor.cancelled())
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::AtomicUsize;
+    use std::time::Duration;
+
+    use super::*;
+    use crate::simulation::Quiet;
+
+    /// Unit k: its one cell (k, k), after a pause that varies from unit to unit, so they
+    /// finish out of order.
+    fn slow(k: &usize) -> Result<Vec<(usize, usize)>, RunError> {
+        std::thread::sleep(Duration::from_micros(((k * 7919) % 13) as u64 * 100));
+        Ok(vec![(*k, *k)])
+    }
+
+    #[test]
+    fn units_of_uneven_lengths_reach_the_sink_in_order() {
+        let units: Vec<usize> = (0..64).collect();
+        let mut tracker = Tracker::new(&Quiet, 0, units.len());
+        let mut seen = Vec::new();
+        let finished = compute(&units, slow, &mut tracker, &mut |cells| {
+            seen.extend(cells.into_iter().map(|(k, _)| k));
+            Ok(())
+        })
+        .expect("no errors");
+        assert!(finished);
+        assert_eq!(seen, units);
+        assert_eq!(tracker.done, units.len());
+    }
+
+    #[test]
+    fn a_units_error_ends_the_computation_after_the_units_before_it() {
+        let units: Vec<usize> = (0..64).collect();
+        let mut tracker = Tracker::new(&Quiet, 0, units.len());
+        let mut seen = Vec::new();
+        let failing = |k: &usize| {
+            if *k == 20 {
+                Err(RunError::BadState("unit 20".to_string()))
+            } else {
+                slow(k)
+            }
+        };
+        let result = compute(&units, failing, &mut tracker, &mut |cells| {
+            seen.extend(cells.into_iter().map(|(k, _)| k));
+            Ok(())
+        });
+        assert!(matches!(result, Err(MapError::Run(RunError::BadState(_)))));
+        assert_eq!(seen, (0..20).collect::<Vec<_>>());
+    }
+
+    /// Cancels once the sink has taken `after` units.
+    struct CancelAfter {
+        sunk: AtomicUsize,
+        after: usize,
+    }
+
+    impl Monitor for CancelAfter {
+        fn cancelled(&self) -> bool {
+            self.sunk.load(Ordering::Relaxed) >= self.after
+        }
+    }
+
+    #[test]
+    fn a_cancel_stops_the_units_and_says_so() {
+        let units: Vec<usize> = (0..200).collect();
+        let monitor = CancelAfter {
+            sunk: AtomicUsize::new(0),
+            after: 10,
+        };
+        let mut tracker = Tracker::new(&monitor, 0, units.len());
+        let ran = AtomicUsize::new(0);
+        let counted = |k: &usize| {
+            ran.fetch_add(1, Ordering::Relaxed);
+            slow(k)
+        };
+        let mut seen = Vec::new();
+        let finished = compute(&units, counted, &mut tracker, &mut |cells| {
+            seen.extend(cells.into_iter().map(|(k, _)| k));
+            monitor.sunk.fetch_add(1, Ordering::Relaxed);
+            Ok(())
+        })
+        .expect("no errors");
+        assert!(!finished);
+        // What the sink took is a prefix, and the units after the cancel did not run.
+        assert_eq!(seen, (0..seen.len()).collect::<Vec<_>>());
+        assert!(seen.len() >= 10 && ran.load(Ordering::Relaxed) < units.len());
+    }
 }

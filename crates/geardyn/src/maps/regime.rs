@@ -88,12 +88,7 @@ pub fn map(
                     .into_iter()
                     .filter(|&j| !done(j * grid.x.steps))
                     .collect();
-                driver::compute(
-                    &rows,
-                    |&j| row(base, spec, j, monitor),
-                    &mut tracker,
-                    sink,
-                )?
+                driver::compute(&rows, |&j| row(base, spec, j, monitor), &mut tracker, sink)?
             }
         };
         if !finished {
