@@ -15,6 +15,10 @@
 //! (`Kernel`). The record window's tally (docs/model.md §8) is added up inside the loop,
 //! in the lanes ([`Ensemble::record`]); members meet only at the strobes.
 
+use std::any::Any;
+use std::cell::RefCell;
+use std::sync::Arc;
+
 use pulp::Arch;
 
 mod batch;
@@ -185,7 +189,7 @@ struct Core<const N: usize, const NM: usize, const L: usize> {
     /// Every lane's record window.
     tally: Tally<Lanes<L>, N, NM>,
     /// Excitation of every lane at τ = j·h/2, j = 0 .. 2·steps (one period, wrapping).
-    table: Vec<Line<[MeshForcing<Lanes<L>>; NM]>>,
+    table: Arc<Table<NM, L>>,
 }
 
 impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
@@ -195,7 +199,7 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     fn new(members: [&Member<N, NM>; L], steps: usize) -> Self {
         let systems = members.map(|m| &m.system);
         let h = Lanes::from_fn(|k| systems[k].forcing_period() / steps as f64);
-        let table = excitation_table(systems, steps);
+        let table = shared_table(systems, steps);
         Self {
             train: StructuredTrain::new(|f| Lanes::from_fn(|k| f(systems[k]))),
             h: StepSize::new(h),
@@ -265,6 +269,52 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
     }
 }
 
+/// A batch's excitation table: every lane's excitation at every half step of a period.
+type Table<const NM: usize, const L: usize> = Vec<Line<[MeshForcing<Lanes<L>>; NM]>>;
+
+/// [`excitation_table`], or the table this thread built last when its lanes' meshes and
+/// steps are the same, bit for bit, as then (every batch of a basin picture: building it
+/// again each batch was 2.6 % of the picture's CPU time).
+fn shared_table<const N: usize, const NM: usize, const L: usize>(
+    systems: [&GearTrain<N, NM>; L],
+    steps: usize,
+) -> Arc<Table<NM, L>> {
+    /// The last table's key ([`excitation_key`]) and the table, of whatever lane shape.
+    type Built = Option<(Vec<u64>, Box<dyn Any>)>;
+    thread_local! {
+        static LAST: RefCell<Built> = const { RefCell::new(None) };
+    }
+    let key = excitation_key(systems, steps);
+    LAST.with_borrow_mut(|last| {
+        if let Some((built, table)) = last
+            && *built == key
+            && let Some(table) = table.downcast_ref::<Arc<Table<NM, L>>>()
+        {
+            return Arc::clone(table);
+        }
+        let table = Arc::new(excitation_table(systems, steps));
+        *last = Some((key, Box::new(Arc::clone(&table))));
+        table
+    })
+}
+
+/// Everything [`excitation_table`] reads of `systems` and `steps`, as bits.
+fn excitation_key<const N: usize, const NM: usize, const L: usize>(
+    systems: [&GearTrain<N, NM>; L],
+    steps: usize,
+) -> Vec<u64> {
+    let mut key = vec![steps as u64];
+    for mesh in systems.iter().flat_map(|s| &s.meshes) {
+        key.extend([mesh.frequency.to_bits(), mesh.stiffness.to_bits()]);
+        key.push(u64::from(mesh.cycles));
+        for harmonics in [&mesh.stiffness_harmonics, &mesh.error_harmonics] {
+            key.push(harmonics.len() as u64);
+            key.extend(harmonics.iter().map(|x| x.to_bits()));
+        }
+    }
+    key
+}
+
 /// The excitation of every lane at every half step of one period (τ = j·h/2, j = 0 ..
 /// 2·steps), computed in the lanes: each mesh's harmonics added up in order
 /// ([`accumulate`]: a lane's operations are [`crate::model::train::Mesh::grid_forcing`]'s
@@ -274,7 +324,7 @@ impl<const N: usize, const NM: usize, const L: usize> Core<N, NM, L> {
 fn excitation_table<const N: usize, const NM: usize, const L: usize>(
     systems: [&GearTrain<N, NM>; L],
     steps: usize,
-) -> Vec<Line<[MeshForcing<Lanes<L>>; NM]>> {
+) -> Table<NM, L> {
     let turn = Turn::new(2 * steps);
     let n = turn.parts() as u64;
     let mean = std::array::from_fn(|i| MeshForcing {

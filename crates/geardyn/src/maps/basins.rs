@@ -587,7 +587,7 @@ fn walk(
         let resolve = part.is_none() || level_number < finest;
         let batches: Vec<Vec<usize>> = level.chunks(LANES).map(<[usize]>::to_vec).collect();
         let probe = |cells: &Vec<usize>| context.probe(base, spec, cells, &known, monitor);
-        let finished = driver::compute(&batches, probe, &mut tracker, &mut |batch| {
+        let finished = driver::compute(&batches, LANES, probe, &mut tracker, &mut |batch| {
             let labels = if resolve {
                 result.resolve(&batch, &context.stability)
             } else {

@@ -35,19 +35,26 @@ impl<'a> Tracker<'a> {
     }
 }
 
-/// Computes `units` (each of about `cells` cells) in parallel, each thread taking the next
-/// unit as it finishes one (no round that waits for its slowest unit: basin cells retire
-/// early, and a round of one unit a thread left a core idle at its end), and hands each
-/// unit's cells to `sink` in the order of `units` as soon as every unit before it is done:
-/// the picture fills and the journal grows unit by unit.
+/// Cells a thread computes before it hands them on: a group of units, so a group's hand-over
+/// (the receiving thread woken by a futex: 4 % of a basin picture's CPU time a unit of eight
+/// cells) is paid every few dozen cells; a unit as long as that goes alone.
+const GROUP_CELLS: usize = 32;
+
+/// Computes `units` (each of about `cells` cells) in parallel, in groups of about
+/// [`GROUP_CELLS`] cells, each thread taking the next group as it finishes one (no round that
+/// waits for its slowest unit: basin cells retire early, and a round of one unit a thread
+/// left a core idle at its end), and hands each group's cells to `sink` in the order of
+/// `units` as soon as every group before it is done: the picture fills and the journal grows
+/// group by group.
 ///
-/// Returns `false` when the monitor cancelled (units under way are dropped).
+/// Returns `false` when the monitor cancelled (groups under way are dropped).
 ///
 /// # Errors
-/// A unit's [`RunError`] or the sink's I/O error (the units under way then finish, no new
+/// A unit's [`RunError`] or the sink's I/O error (the groups under way then finish, no new
 /// one starts).
 pub(crate) fn compute<U: Sync, C: Send>(
     units: &[U],
+    cells: usize,
     compute: impl Fn(&U) -> Result<Vec<(usize, C)>, RunError> + Sync,
     tracker: &mut Tracker<'_>,
     sink: &mut dyn FnMut(Vec<(usize, C)>) -> std::io::Result<()>,
@@ -55,28 +62,42 @@ pub(crate) fn compute<U: Sync, C: Send>(
     let monitor = tracker.monitor;
     let stop = AtomicBool::new(false);
     let halted = || stop.load(Ordering::Relaxed) || monitor.cancelled();
+    let group = |units: &[U]| -> Option<Result<Vec<(usize, C)>, RunError>> {
+        let mut cells = Vec::new();
+        for unit in units {
+            if halted() {
+                return None;
+            }
+            match compute(unit) {
+                Ok(unit_cells) => cells.extend(unit_cells),
+                Err(e) => return Some(Err(e)),
+            }
+        }
+        Some(Ok(cells))
+    };
+    let groups: Vec<&[U]> = units.chunks((GROUP_CELLS / cells.max(1)).max(1)).collect();
     let (done, finished) = mpsc::channel();
     std::thread::scope(|scope| {
         scope.spawn(|| {
-            units
+            groups
                 .iter()
                 .enumerate()
                 .par_bridge()
-                .for_each_with(done, |done, (k, unit)| {
+                .for_each_with(done, |done, (k, units)| {
                     // A closed channel: the receiver returned early; nothing is waiting.
-                    let _ = done.send((k, (!halted()).then(|| compute(unit))));
+                    let _ = done.send((k, group(units)));
                 });
         });
-        let result = in_order(units.len(), &finished, tracker, sink);
+        let result = in_order(groups.len(), &finished, tracker, sink);
         stop.store(true, Ordering::Relaxed);
         result
     })
 }
 
-/// A unit's index and its cells, `None` when it did not run (stopped or cancelled).
+/// A group's index and its cells, `None` when it did not run (stopped or cancelled).
 type Finished<C> = (usize, Option<Result<Vec<(usize, C)>, RunError>>);
 
-/// Takes the `count` units' results from `finished` (as their threads send them) and hands
+/// Takes the `count` groups' results from `finished` (as their threads send them) and hands
 /// them to `sink` in order.
 fn in_order<C>(
     count: usize,
@@ -125,7 +146,7 @@ mod tests {
         let units: Vec<usize> = (0..64).collect();
         let mut tracker = Tracker::new(&Quiet, 0, units.len());
         let mut seen = Vec::new();
-        let finished = compute(&units, slow, &mut tracker, &mut |cells| {
+        let finished = compute(&units, 1, slow, &mut tracker, &mut |cells| {
             seen.extend(cells.into_iter().map(|(k, _)| k));
             Ok(())
         })
@@ -147,7 +168,7 @@ mod tests {
                 slow(k)
             }
         };
-        let result = compute(&units, failing, &mut tracker, &mut |cells| {
+        let result = compute(&units, 8, failing, &mut tracker, &mut |cells| {
             seen.extend(cells.into_iter().map(|(k, _)| k));
             Ok(())
         });
@@ -181,7 +202,7 @@ mod tests {
             slow(k)
         };
         let mut seen = Vec::new();
-        let finished = compute(&units, counted, &mut tracker, &mut |cells| {
+        let finished = compute(&units, 8, counted, &mut tracker, &mut |cells| {
             seen.extend(cells.into_iter().map(|(k, _)| k));
             monitor.sunk.fetch_add(1, Ordering::Relaxed);
             Ok(())

@@ -80,7 +80,7 @@ pub fn map(
             Start::Equilibrium => {
                 let left: Vec<usize> = level.into_iter().filter(|&c| !done(c)).collect();
                 let batches: Vec<Vec<usize>> = left.chunks(LANES).map(<[usize]>::to_vec).collect();
-                driver::compute(&batches, lanes, &mut tracker, sink)?
+                driver::compute(&batches, LANES, lanes, &mut tracker, sink)?
             }
             // A row is walked whole or not at all: its cells depend on their neighbours.
             Start::Continuation => {
@@ -88,7 +88,13 @@ pub fn map(
                     .into_iter()
                     .filter(|&j| !done(j * grid.x.steps))
                     .collect();
-                driver::compute(&rows, |&j| row(base, spec, j, monitor), &mut tracker, sink)?
+                driver::compute(
+                    &rows,
+                    grid.x.steps,
+                    |&j| row(base, spec, j, monitor),
+                    &mut tracker,
+                    sink,
+                )?
             }
         };
         if !finished {
