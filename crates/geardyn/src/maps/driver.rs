@@ -1,5 +1,6 @@
 //! Computes the units of a grid (cells, or whole rows of a map walked along x) in parallel,
-//! handing each finished unit to a sink in order, with progress and cancellation.
+//! in groups, handing each finished group to a sink in order, with progress and
+//! cancellation.
 
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -117,9 +118,9 @@ fn in_order<C>(
                 return Ok(false);
             };
             let cells = cells?;
-            let count = cells.len();
+            let sunk = cells.len();
             sink(cells)?;
-            tracker.add(count);
+            tracker.add(sunk);
             next += 1;
         }
     }
