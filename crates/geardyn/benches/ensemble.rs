@@ -123,10 +123,11 @@ fn ensemble(c: &mut Criterion) {
 
 /// A study against its kernel, per core: a sweep of the eight members' speeds from the
 /// equilibrium (one batch, so one core: `sweep_8_speeds`) against the same eight members
-/// through the same stages in the bare kernel (`kernel_same_stages`: the transient, then the
-/// record window tallied with a strobe each excitation period). Both count the same
-/// member-steps; their ratio is the study's share of the kernel's rate (the tables, the
-/// scenarios' models, the stages' bookkeeping and the points around it).
+/// through the same stages in an ensemble built each iteration (`kernel_same_stages`: the
+/// transient, then the record window tallied with a strobe each excitation period). Both count the same
+/// member-steps; their ratio is the study's share of the kernel's rate (the scenarios'
+/// models, the stages' bookkeeping and the points around it; both share the thread's last
+/// excitation table after the first iteration, `ensemble::shared_table`).
 fn study_per_core(c: &mut Criterion) {
     let base = preset("paper-fig4")
         .and_then(|s| s.with_assignments(&["transient_periods=100", "record_periods=40"]))

@@ -327,21 +327,17 @@ fn excitation_table<const N: usize, const NM: usize, const L: usize>(
 ) -> Table<NM, L> {
     let turn = Turn::new(2 * steps);
     let n = turn.parts() as u64;
-    let mean = std::array::from_fn(|i| MeshForcing {
-        stiffness: Lanes::from_fn(|k| systems[k].meshes[i].stiffness),
-        error: Lanes::splat(0.0),
-        error_rate: Lanes::splat(0.0),
+    let mean = std::array::from_fn(|i| {
+        in_lanes(systems.map(|s| MeshForcing {
+            stiffness: s.meshes[i].stiffness,
+            ..MeshForcing::default()
+        }))
     });
     let mut table = vec![Line(mean); turn.parts()];
     for i in 0..NM {
         let meshes = systems.map(|s| &s.meshes[i]);
         for h in 1..=meshes.iter().map(|m| m.harmonics()).max().unwrap_or(0) {
-            let amplitudes = meshes.map(|m| m.harmonic(h));
-            let amplitude = MeshForcing {
-                stiffness: Lanes::from_fn(|k| amplitudes[k].stiffness),
-                error: Lanes::from_fn(|k| amplitudes[k].error),
-                error_rate: Lanes::from_fn(|k| amplitudes[k].error_rate),
-            };
+            let amplitude = in_lanes(meshes.map(|m| m.harmonic(h)));
             let stride = meshes.map(|m| h as u64 * u64::from(m.cycles) % n);
             let mut phase = [0_u64; L];
             for line in &mut table {
@@ -358,6 +354,15 @@ fn excitation_table<const N: usize, const NM: usize, const L: usize>(
         }
     }
     table
+}
+
+/// One lane's [`MeshForcing`] each (its quantities by the lanes).
+fn in_lanes<const L: usize>(lanes: [MeshForcing; L]) -> MeshForcing<Lanes<L>> {
+    MeshForcing {
+        stiffness: Lanes::from_fn(|k| lanes[k].stiffness),
+        error: Lanes::from_fn(|k| lanes[k].error),
+        error_rate: Lanes::from_fn(|k| lanes[k].error_rate),
+    }
 }
 
 /// Runs `core`'s lanes (lanes `offset ..` of the batch) from `start` (a grid point and its
