@@ -67,11 +67,20 @@ impl fmt::Display for Value {
 /// with the fewest digits that read back to the same value (`1e308`, not 309 digits).
 #[must_use]
 pub fn short_number(x: f64) -> String {
-    let magnitude = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-4..1e7).contains(&magnitude) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
+    ShortNumber(x).to_string()
+}
+
+/// [`short_number`] as a [`std::fmt::Display`]: written straight into a file's line.
+pub struct ShortNumber(pub f64);
+
+impl std::fmt::Display for ShortNumber {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e7).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
     }
 }
 

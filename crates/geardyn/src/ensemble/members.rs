@@ -199,10 +199,11 @@ impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
         self.strobe as f64 * grid_step(&self.systems[k], &self.runs[k])
     }
 
-    fn state(&self, k: usize) -> Vec<f64> {
+    fn write_state(&self, k: usize, state: &mut Vec<f64>) {
+        state.clear();
         match &self.tangents[k] {
-            Some(integration) => integration.state().to_vec(),
-            None => self.ensemble.state(k).to_vec(),
+            Some(integration) => state.extend_from_slice(integration.state()),
+            None => state.extend_from_slice(&self.ensemble.state(k)),
         }
     }
 

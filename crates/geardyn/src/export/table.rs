@@ -36,23 +36,45 @@ impl Column {
         self.len() == 0
     }
 
-    /// Row `k` as a CSV field, its number written by `number`.
-    fn field(&self, k: usize, number: fn(f64) -> String) -> String {
+    /// Appends row `k` as a CSV field to `line`, its number written by `number`.
+    fn write_field(&self, k: usize, number: Number, line: &mut String) {
         match self {
-            Self::Numbers(v) => number(v[k]),
-            Self::Gaps(v) => v[k].map(number).unwrap_or_default(),
-            Self::Integers(v) => v[k].to_string(),
-            Self::Flags(v) => v[k].to_string(),
-            Self::Words(v) => v[k].clone(),
+            Self::Numbers(v) => number(line, v[k]),
+            Self::Gaps(v) => v[k].into_iter().for_each(|x| number(line, x)),
+            Self::Integers(v) => write_display(line, v[k]),
+            Self::Flags(v) => write_display(line, v[k]),
+            Self::Words(v) => line.push_str(&v[k]),
         }
     }
+}
+
+/// How a file writes a number: appended to its line.
+type Number = fn(&mut String, f64);
+
+fn write_display(line: &mut String, value: impl std::fmt::Display) {
+    use std::fmt::Write;
+    // Writing into a String cannot fail.
+    let _ = write!(line, "{value}");
 }
 
 /// A number as every CSV file of geardyn writes it: exponent form, 11 significant digits.
 #[must_use]
 pub fn number(v: f64) -> String {
-    format!("{v:.10e}")
+    let mut text = String::new();
+    write_number(&mut text, v);
+    text
 }
+
+fn write_number(line: &mut String, v: f64) {
+    write_display(line, format_args!("{v:.10e}"));
+}
+
+fn write_short_number(line: &mut String, v: f64) {
+    write_display(line, crate::schema::ShortNumber(v));
+}
+
+/// Rows a thread formats at a time when [`Table::write_shortest`] writes a table.
+const ROWS_A_BLOCK: usize = 4096;
 
 /// A table: column headers with units (e.g. `tau`, `y1g [b_c]`, `F1 [N]`) and the columns.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -83,7 +105,7 @@ impl Table {
     /// digits ([`number`]).
     #[must_use]
     pub fn csv(&self) -> Vec<u8> {
-        csv_rows(&self.headers, self.fields(number))
+        csv_rows(&self.headers, self.fields(write_number))
     }
 
     /// The table as CSV streamed to `out`, numbers in their shortest round-trip form (which
@@ -93,16 +115,48 @@ impl Table {
     /// # Errors
     /// The writer's.
     pub fn write_shortest(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+        use rayon::prelude::*;
         writeln!(out, "{}", self.headers.join(","))?;
-        for row in self.fields(crate::schema::short_number) {
-            writeln!(out, "{}", row.join(","))?;
+        // The rows formatted a block at a time on every core (a 400 x 400 basin picture's
+        // 160 000 rows took 50 ms on one, the other idle), written in order.
+        let rows = self.rows();
+        let blocks: Vec<String> = (0..rows.div_ceil(ROWS_A_BLOCK))
+            .into_par_iter()
+            .map(|b| self.shortest_rows(b * ROWS_A_BLOCK..rows.min((b + 1) * ROWS_A_BLOCK)))
+            .collect();
+        for block in blocks {
+            out.write_all(block.as_bytes())?;
         }
         Ok(())
     }
 
+    /// `rows` as CSV lines, numbers in their shortest round-trip form.
+    fn shortest_rows(&self, rows: std::ops::Range<usize>) -> String {
+        let mut text = String::new();
+        for k in rows {
+            for (j, column) in self.columns.iter().enumerate() {
+                if j > 0 {
+                    text.push(',');
+                }
+                column.write_field(k, write_short_number, &mut text);
+            }
+            text.push('\n');
+        }
+        text
+    }
+
     /// The rows as fields, numbers written by `number`.
-    fn fields(&self, number: fn(f64) -> String) -> impl Iterator<Item = Vec<String>> + '_ {
-        (0..self.rows()).map(move |k| self.columns.iter().map(|c| c.field(k, number)).collect())
+    fn fields(&self, number: Number) -> impl Iterator<Item = Vec<String>> + '_ {
+        (0..self.rows()).map(move |k| {
+            self.columns
+                .iter()
+                .map(|c| {
+                    let mut field = String::new();
+                    c.write_field(k, number, &mut field);
+                    field
+                })
+                .collect()
+        })
     }
 }
 
@@ -123,7 +177,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_kind_of_column_writes_its_fields() {
+    fn every_kind_of_column_writes_its_fields_in_both_number_forms() {
         let table = Table {
             headers: vec![
                 "x [m]".into(),
@@ -147,5 +201,34 @@ mod tests {
              1.5000000000e0,,0,true,up\n\
              -2.0000000000e-7,2.5000000000e-1,12,false,\n"
         );
+        let mut shortest = Vec::new();
+        table.write_shortest(&mut shortest).expect("a Vec takes it");
+        assert_eq!(
+            String::from_utf8(shortest).expect("utf-8"),
+            "x [m],gap,n,ok,w\n\
+             1.5,,0,true,up\n\
+             -2e-7,0.25,12,false,\n"
+        );
+    }
+
+    /// Rows formatted in blocks on several threads come out whole and in order.
+    #[test]
+    fn a_table_of_many_blocks_writes_its_rows_in_order() {
+        let rows = 2 * ROWS_A_BLOCK + 3;
+        let table = Table {
+            headers: vec!["k".into(), "half".into()],
+            columns: vec![
+                Column::Integers((0..rows as i64).collect()),
+                Column::Numbers((0..rows).map(|k| k as f64 / 2.0).collect()),
+            ],
+        };
+        let mut text = Vec::new();
+        table.write_shortest(&mut text).expect("a Vec takes it");
+        let text = String::from_utf8(text).expect("utf-8");
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), rows + 1);
+        for (k, line) in lines[1..].iter().enumerate() {
+            assert_eq!(*line, format!("{k},{}", k as f64 / 2.0));
+        }
     }
 }

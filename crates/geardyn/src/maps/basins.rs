@@ -157,11 +157,17 @@ impl Attractor {
     /// Whether `state` is within tolerance of one of this periodic attractor's points.
     fn near(&self, state: &[f64]) -> bool {
         self.region.is_none()
-            && self.points.iter().any(|p| {
-                let scale = p.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
-                distance(p, state) <= POINT_TOLERANCE * scale
-            })
+            && self
+                .points
+                .iter()
+                .any(|p| distance(p, state) <= tolerance(p))
     }
+}
+
+/// How near a state must come to Poincaré point `point` to be on it: [`POINT_TOLERANCE`]
+/// of the point's largest component, or of 1 if that is smaller.
+fn tolerance(point: &[f64]) -> f64 {
+    POINT_TOLERANCE * point.iter().fold(1.0_f64, |m, v| m.max(v.abs()))
 }
 
 fn distance(a: &[f64], b: &[f64]) -> f64 {
@@ -516,13 +522,23 @@ impl Context {
             .map(|&index| spec.initial_state(&self.equilibrium, index))
             .collect();
         let scenarios = vec![base.clone(); cells.len()];
+        // The known periodic attractors' points in order, each with its attractor and its
+        // tolerance: the first near a state is on the first attractor `near` it.
+        let points: Vec<(usize, &[f64], f64)> = known
+            .iter()
+            .filter(|a| a.region.is_none())
+            .flat_map(|a| a.points.iter().map(|p| (a.id, p.as_slice(), tolerance(p))))
+            .collect();
         // Each cell's attractor nearby and for how many strobes in a row.
         let mut streaks = vec![(0, 0); cells.len()];
         let mut watch = |k: usize, state: &[f64]| {
             let streak: &mut (usize, usize) = &mut streaks[k];
-            *streak = match known.iter().find(|a| a.near(state)) {
-                Some(a) if streak.0 == a.id => (a.id, streak.1 + 1),
-                Some(a) => (a.id, 1),
+            let near = points
+                .iter()
+                .find(|&&(_, point, tolerance)| distance(point, state) <= tolerance);
+            *streak = match near {
+                Some(&(id, ..)) if streak.0 == id => (id, streak.1 + 1),
+                Some(&(id, ..)) => (id, 1),
                 None => (0, 0),
             };
             streak.1 >= STREAK

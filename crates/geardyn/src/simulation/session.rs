@@ -488,8 +488,8 @@ impl Members for Session {
         self.strobe_steps(self.settings.strobe) as f64 * self.step_size()
     }
 
-    fn state(&self, _k: usize) -> Vec<f64> {
-        Session::state(self)
+    fn write_state(&self, _k: usize, state: &mut Vec<f64>) {
+        *state = Session::state(self);
     }
 
     fn index(&self) -> u64 {

@@ -224,8 +224,9 @@ pub trait Members {
     fn poincare(&self, k: usize) -> &[f64];
     /// Member `k`'s strobe period, τ.
     fn strobe_period(&self, k: usize) -> f64;
-    /// Member `k`'s state (its last bounded one, if it diverged).
-    fn state(&self, k: usize) -> Vec<f64>;
+    /// Writes member `k`'s state (its last bounded one, if it diverged) over `state`: a
+    /// watched transient reads every member's after every strobe into one buffer.
+    fn write_state(&self, k: usize, state: &mut Vec<f64>);
     /// The grid index (the same for every member).
     fn index(&self) -> u64;
 }
@@ -485,11 +486,15 @@ pub fn settle<M: Members>(staged: Staged<M>) -> Vec<Settled> {
     outcomes
         .into_iter()
         .enumerate()
-        .map(|(k, outcome)| Settled {
-            outcome,
-            strobes: members.strobes(k).to_vec(),
-            poincare: members.poincare(k).to_vec(),
-            end: (members.state(k), members.index()),
+        .map(|(k, outcome)| {
+            let mut end = Vec::new();
+            members.write_state(k, &mut end);
+            Settled {
+                outcome,
+                strobes: members.strobes(k).to_vec(),
+                poincare: members.poincare(k).to_vec(),
+                end: (end, members.index()),
+            }
         })
         .collect()
 }
@@ -508,13 +513,18 @@ pub fn settle_watching<M: Members>(
 ) -> Option<Vec<Settled>> {
     if let Some(watch) = watch {
         let strobe = staged.plan.strobe;
+        let mut state = Vec::new();
         while staged.stage == Stage::Transient {
             if monitor.cancelled() {
                 return None;
             }
             let _ = staged.step(strobe, Samples::None);
             for k in 0..staged.members.len() {
-                if staged.members.is_running(k) && watch(k, &staged.members.state(k)) {
+                if !staged.members.is_running(k) {
+                    continue;
+                }
+                staged.members.write_state(k, &mut state);
+                if watch(k, &state) {
                     staged.retire(k);
                 }
             }
