@@ -30,10 +30,16 @@ pub fn with_trains<B: Batch>(scenarios: &[Scenario], job: B) -> Option<B::Output
     {
         return None;
     }
-    let models: Vec<Model> = scenarios
-        .iter()
-        .map(|s| build(&Coefficients::new(&s.params)))
-        .collect();
+    // Each scenario's model, built once for a run of equal parameters (a basin picture's
+    // batch is eight cells of one scenario).
+    let mut models: Vec<Model> = Vec::with_capacity(scenarios.len());
+    for (k, scenario) in scenarios.iter().enumerate() {
+        let model = match models.last() {
+            Some(last) if scenarios[k - 1].params == scenario.params => last.clone(),
+            _ => build(&Coefficients::new(&scenario.params)),
+        };
+        models.push(model);
+    }
     macro_rules! trains {
         ($variant:ident) => {
             models

@@ -487,6 +487,8 @@ pub fn basins_from_probes(
 struct Context {
     equilibrium: Vec<f64>,
     stability: Stability,
+    /// The scenario once for each lane of a batch, cloned once for the picture.
+    lanes: Vec<Scenario>,
 }
 
 impl Context {
@@ -503,6 +505,7 @@ impl Context {
                     crate::analysis::Strobe::Common,
                 ),
             },
+            lanes: vec![base.clone(); LANES],
         }
     }
 
@@ -511,7 +514,6 @@ impl Context {
     /// a row is done, the others run the record window (and λ) and are classified.
     fn probe(
         &self,
-        base: &Scenario,
         spec: &BasinSpec,
         cells: &[usize],
         known: &[Attractor],
@@ -521,7 +523,7 @@ impl Context {
             .iter()
             .map(|&index| spec.initial_state(&self.equilibrium, index))
             .collect();
-        let scenarios = vec![base.clone(); cells.len()];
+        let scenarios = &self.lanes[..cells.len()];
         // The known periodic attractors' points in order, each with its attractor and its
         // tolerance: the first near a state is on the first attractor `near` it.
         let points: Vec<(usize, &[f64], f64)> = known
@@ -548,7 +550,7 @@ impl Context {
             plan: Plan::whole_strobe_transient,
             watch: Some(&mut watch),
             monitor,
-            ..Settle::new(&scenarios)
+            ..Settle::new(scenarios)
         })?;
         Ok(cells
             .iter()
@@ -602,7 +604,7 @@ fn walk(
         let known: Vec<Attractor> = result.attractors.clone();
         let resolve = part.is_none() || level_number < finest;
         let batches: Vec<Vec<usize>> = level.chunks(LANES).map(<[usize]>::to_vec).collect();
-        let probe = |cells: &Vec<usize>| context.probe(base, spec, cells, &known, monitor);
+        let probe = |cells: &Vec<usize>| context.probe(spec, cells, &known, monitor);
         let finished = driver::compute(&batches, LANES, probe, &mut tracker, &mut |batch| {
             let labels = if resolve {
                 result.resolve(&batch, &context.stability)
