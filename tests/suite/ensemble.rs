@@ -5,7 +5,7 @@
 //! what they find alone.
 
 use geardyn::ensemble::{
-    Batch, Ensemble, LANES, LaneBatch, Member, Settle, settle_batch, with_trains,
+    Batch, Ensemble, LANES, LaneGroup, Member, Settle, settle_batch, with_trains,
 };
 use geardyn::model::{GearTrain, Model, build};
 use geardyn::scenario::{Scenario, preset};
@@ -357,9 +357,9 @@ impl Batch for InLanes<'_> {
             .map(|s| std::array::from_fn(|c| s[c]))
             .collect();
         let plan = (self.study.plan())(Plan::of_train(&systems[0], &self.scenarios[0].run));
-        let batch = LaneBatch::new(systems, self.scenarios, &states, 0)
+        let batch = LaneGroup::new(systems, self.scenarios, &states, 0)
             .expect("an observable of the model")
-            .expect("one ensemble");
+            .expect("one grid");
         let mut streaks = Streaks::new(self.starts, 0);
         let settled = match self.study {
             Study::BasinCell => settle_watching(
@@ -460,13 +460,14 @@ fn check_study(base: &str, variations: &[Variation], study: Study, tight: bool) 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
-    /// A map cell, a sweep value and a basin cell: in a batch in lanes each member finds,
-    /// keeps and ends where it does alone on the scalar path, through the one description of
-    /// the stages (`Staged`) and of the record window (`Tally`), members that diverge or are
-    /// retired by the watch beside members that go on.
+    /// A map cell, a sweep value and a basin cell: in a group of lane batches each member
+    /// finds, keeps and ends where it does alone on the scalar path, through the one
+    /// description of the stages (`Staged`) and of the record window (`Tally`), members that
+    /// diverge or are retired by the watch beside members that go on, the group's batches
+    /// repacked as members retire.
     #[test]
     fn each_member_of_a_batch_settles_as_it_does_alone(
-        variations in prop::collection::vec(variation(), 1..=LANES),
+        variations in prop::collection::vec(variation(), 1..=3 * LANES),
         shape in 0usize..4,
         study in 0usize..3,
         tight in any::<bool>(),

@@ -2,6 +2,8 @@
 //! shape, RK4, one step grid, one strobe), the ensemble that runs them, and [`settle_batch`]:
 //! a batch of scenarios through the stages of a run, in lanes when they can share them.
 
+use std::borrow::Borrow;
+
 use crate::model::{Coefficients, GearTrain, Model, build};
 use crate::scenario::{Integrator, Scenario};
 use crate::simulation::{
@@ -9,7 +11,7 @@ use crate::simulation::{
     train_strobe_steps,
 };
 
-use super::{Ensemble, LANES, LaneBatch, Member};
+use super::{Ensemble, LaneGroup, Member};
 
 /// A computation over the trains of a batch, whatever their shape (Rust has no closures
 /// generic over the shape's constants, so a trait).
@@ -64,14 +66,36 @@ pub fn with_trains<B: Batch>(scenarios: &[Scenario], job: B) -> Option<B::Output
 /// and the grid steps of one strobe; `None` when they do not share a step grid, a strobe and
 /// the lengths of their stages.
 #[must_use]
-pub fn lock_step<const N: usize, const NM: usize>(
+pub fn lock_step<const N: usize, const NM: usize, S: Borrow<Scenario>>(
     systems: &[GearTrain<N, NM>],
-    scenarios: &[Scenario],
+    scenarios: &[S],
     states: &[[f64; N]],
     index: u64,
 ) -> Option<(Ensemble<N, NM>, u64)> {
-    let run = &scenarios[0].run;
-    let same_stages = scenarios.iter().all(|s| {
+    let strobe = shared_stages(systems, scenarios)?;
+    let members: Vec<Member<N, NM>> = systems
+        .iter()
+        .zip(scenarios)
+        .zip(states)
+        .map(|((system, s), state)| Member {
+            system: system.clone(),
+            steps: grid_steps(system, &s.borrow().run),
+            state: *state,
+        })
+        .collect();
+    let bound = scenarios[0].borrow().run.divergence_bound;
+    let ensemble = Ensemble::new(&members, index, bound).ok()?;
+    Some((ensemble, strobe))
+}
+
+/// The grid steps of the strobe `systems` (the trains of `scenarios`) share, when they share
+/// it and the lengths of their stages.
+pub(super) fn shared_stages<const N: usize, const NM: usize, S: Borrow<Scenario>>(
+    systems: &[GearTrain<N, NM>],
+    scenarios: &[S],
+) -> Option<u64> {
+    let run = &scenarios[0].borrow().run;
+    let same_stages = scenarios.iter().map(Borrow::borrow).all(|s: &Scenario| {
         (
             s.run.steps_per_period,
             s.run.transient_periods,
@@ -90,24 +114,10 @@ pub fn lock_step<const N: usize, const NM: usize>(
     });
     let strobes: Vec<u64> = systems
         .iter()
-        .zip(scenarios)
-        .map(|(system, s)| train_strobe_steps(system, &s.run, s.run.strobe))
+        .zip(scenarios.iter().map(Borrow::borrow))
+        .map(|(system, s): (_, &Scenario)| train_strobe_steps(system, &s.run, s.run.strobe))
         .collect();
-    if !same_stages || strobes.iter().any(|&s| s != strobes[0]) {
-        return None;
-    }
-    let members: Vec<Member<N, NM>> = systems
-        .iter()
-        .zip(scenarios)
-        .zip(states)
-        .map(|((system, s), state)| Member {
-            system: system.clone(),
-            steps: grid_steps(system, &s.run),
-            state: *state,
-        })
-        .collect();
-    let ensemble = Ensemble::new(&members, index, run.divergence_bound).ok()?;
-    Some((ensemble, strobes[0]))
+    (same_stages && strobes.iter().all(|&s| s == strobes[0])).then_some(strobes[0])
 }
 
 /// What to run: the scenarios (at most [`LANES`]), where they start, how their stages are
@@ -140,17 +150,17 @@ impl<'a> Settle<'a> {
     }
 }
 
-/// Runs each of `job.scenarios` through the stages of a run: in one batch of SIMD lanes when
-/// they can share one ([`LaneBatch`]), one by one on the scalar path ([`Session`]) otherwise.
-/// Every member's result is the same either way, number for number. A batch whose monitor
-/// cancels settles no member (an empty result).
+/// Runs each of `job.scenarios` through the stages of a run: in batches of SIMD lanes stepped
+/// together when they can share them ([`LaneGroup`], [`LANES`](super::LANES) members a batch, repacked as
+/// the watch retires members), one by one on the scalar path ([`Session`]) otherwise. Every
+/// member's result is the same either way, number for number. A batch whose monitor cancels
+/// settles no member (an empty result).
 ///
 /// # Errors
 /// An invalid scenario, start state or observable.
 pub fn settle_batch(mut job: Settle<'_>) -> Result<Vec<Settled>, RunError> {
     let scenarios = job.scenarios;
-    if scenarios.len() <= LANES
-        && let Some(settled) = with_trains(scenarios, Lanes(&mut job))
+    if let Some(settled) = with_trains(scenarios, Lanes(&mut job))
         && let Some(settled) = settled?
     {
         return Ok(settled);
@@ -204,7 +214,7 @@ impl Batch for Lanes<'_, '_> {
             },
         };
         let plan = (job.plan)(Plan::of_train(&systems[0], &job.scenarios[0].run));
-        let Some(batch) = LaneBatch::new(systems, job.scenarios, &states, index)? else {
+        let Some(batch) = LaneGroup::new(systems, job.scenarios, &states, index)? else {
             return Ok(None);
         };
         let watch = job.watch.as_deref_mut().map(|w| w as &mut Watch<'_>);

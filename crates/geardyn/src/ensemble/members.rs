@@ -5,6 +5,8 @@
 //! on the scalar path ([`Integration`]) from the member's state, with the same tangent as a
 //! session's. Each member finds what it finds alone, number for number.
 
+use std::borrow::Borrow;
+
 use crate::analysis::LyapunovEstimate;
 use crate::model::GearTrain;
 use crate::scenario::{RunSettings, Scenario};
@@ -67,16 +69,17 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
     ///
     /// # Errors
     /// An observable the model does not have.
-    pub fn new(
+    pub fn new<S: Borrow<Scenario>>(
         systems: Vec<GearTrain<N, NM>>,
-        scenarios: &[Scenario],
+        scenarios: &[S],
         states: &[[f64; N]],
         index: u64,
     ) -> Result<Option<Self>, RunError> {
         let Some(first) = systems.first() else {
             return Ok(None);
         };
-        let observable = observable_index(&first.observables(), scenarios[0].run.observable)?;
+        let observable =
+            observable_index(&first.observables(), scenarios[0].borrow().run.observable)?;
         let Some((ensemble, strobe)) = lock_step(&systems, scenarios, states, index) else {
             return Ok(None);
         };
@@ -84,7 +87,7 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
         Ok(Some(Self {
             ensemble,
             static_forces: systems.iter().map(GearTrain::static_mesh_force).collect(),
-            runs: scenarios.iter().map(|s| s.run.clone()).collect(),
+            runs: scenarios.iter().map(|s| s.borrow().run.clone()).collect(),
             systems,
             observable,
             strobe,
@@ -113,6 +116,11 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
         ensemble.record(steps, *strobe, |e| {
             window.strobe(e, systems, static_forces, *observable, &mut row);
         });
+    }
+
+    /// Member `k`'s state in the lanes (before the Lyapunov stretch, its state).
+    pub(super) fn lane_state(&self, k: usize) -> [f64; N] {
+        self.ensemble.state(k)
     }
 
     fn alive(&self, k: usize) -> bool {
@@ -203,7 +211,7 @@ impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
         state.clear();
         match &self.tangents[k] {
             Some(integration) => state.extend_from_slice(integration.state()),
-            None => state.extend_from_slice(&self.ensemble.state(k)),
+            None => state.extend_from_slice(&self.lane_state(k)),
         }
     }
 

@@ -23,9 +23,11 @@ use pulp::Arch;
 
 mod batch;
 pub mod flops;
+mod group;
 mod members;
 
 pub use batch::{Batch, Settle, lock_step, settle_batch, with_trains};
+pub use group::LaneGroup;
 pub use members::LaneBatch;
 
 use crate::model::train::{Equations, MAX_COORDINATES, accumulate};

@@ -28,6 +28,10 @@ pub const STREAK: usize = 3;
 /// Relative tolerance of "the same Poincaré point".
 const POINT_TOLERANCE: f64 = 1e-3;
 
+/// Cells probed together: eight lane batches stepped in lock step and repacked as their cells
+/// settle ([`crate::ensemble::LaneGroup`]), so few lanes step on for cells already done.
+const PROBE_CELLS: usize = 8 * LANES;
+
 /// What a basin picture varies.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BasinSpec {
@@ -487,7 +491,7 @@ pub fn basins_from_probes(
 struct Context {
     equilibrium: Vec<f64>,
     stability: Stability,
-    /// The scenario once for each lane of a batch, cloned once for the picture.
+    /// The scenario once for each cell of a probe, cloned once for the picture.
     lanes: Vec<Scenario>,
 }
 
@@ -505,11 +509,11 @@ impl Context {
                     crate::analysis::Strobe::Common,
                 ),
             },
-            lanes: vec![base.clone(); LANES],
+            lanes: vec![base.clone(); PROBE_CELLS],
         }
     }
 
-    /// Probes `cells` ([`LANES`] at most) through the stages of a run, the transient a strobe
+    /// Probes `cells` ([`PROBE_CELLS`] at most) through the stages of a run, the transient a strobe
     /// at a time: a cell that stays near a `known` periodic attractor for [`STREAK`] strobes in
     /// a row is done, the others run the record window (and λ) and are classified.
     fn probe(
@@ -603,9 +607,9 @@ fn walk(
     for (level_number, level) in levels.into_iter().enumerate() {
         let known: Vec<Attractor> = result.attractors.clone();
         let resolve = part.is_none() || level_number < finest;
-        let batches: Vec<Vec<usize>> = level.chunks(LANES).map(<[usize]>::to_vec).collect();
+        let batches: Vec<Vec<usize>> = level.chunks(PROBE_CELLS).map(<[usize]>::to_vec).collect();
         let probe = |cells: &Vec<usize>| context.probe(spec, cells, &known, monitor);
-        let finished = driver::compute(&batches, LANES, probe, &mut tracker, &mut |batch| {
+        let finished = driver::compute(&batches, PROBE_CELLS, probe, &mut tracker, &mut |batch| {
             let labels = if resolve {
                 result.resolve(&batch, &context.stability)
             } else {
