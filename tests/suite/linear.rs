@@ -43,14 +43,14 @@ fn linear_parts<const N: usize, const NM: usize>(
     unexcited
         .meshes
         .iter_mut()
-        .for_each(|m| m.error_harmonics.clear());
+        .for_each(|m| m.error_harmonics = [].into());
     let constant = rhs_at(&unexcited, 0.0);
     let harmonics = (0..NM)
         .map(|i| {
             let mut alone = sys.clone();
             for (k, mesh) in alone.meshes.iter_mut().enumerate() {
                 if k != i {
-                    mesh.error_harmonics.clear();
+                    mesh.error_harmonics = [].into();
                 }
             }
             let omega = alone.meshes[i].frequency;

@@ -312,8 +312,8 @@ fn lagrange_form_conserves_energy_without_damping_and_excitation() {
 /// The default coupled elastic train with one stiffness and one error harmonic.
 fn coupled_with_one_harmonic() -> GearTrain<8, 2> {
     let c = Coefficients::new(&Params {
-        stiffness_harmonics: vec![1e7],
-        error_harmonics: vec![2e-6],
+        stiffness_harmonics: [1e7].into(),
+        error_harmonics: [2e-6].into(),
         ..Params::default()
     });
     let Model::Coupled(sys) = build(&c) else {

@@ -4,7 +4,8 @@
 //! another through the engine's `Rk4Grid`; `ensemble_best` is the batch on the best
 //! instruction set the CPU has (AVX-512 here), `ensemble_avx2` on AVX2 + FMA only and
 //! `ensemble_baseline` on baseline x86-64 (SSE2). Throughput counts member-steps.
-//! `study_per_core`: a sweep on one core against the kernel through the same stages.
+//! `ensemble_basin_cells`: the two-state rigid model a basin picture steps, a strobe at a
+//! time. `study_per_core`: a sweep on one core against the kernel through the same stages.
 
 use std::hint::black_box;
 
@@ -39,6 +40,51 @@ fn members_of(base: &Scenario) -> Vec<Member<8, 2>> {
 
 fn members() -> Vec<Member<8, 2>> {
     members_of(&preset("paper-fig4").expect("preset"))
+}
+
+/// Eight cells of the coexisting-attractors preset's basin picture (the rigid single pair,
+/// two states) from deflections 1, 1.5, … 4.5 b_c: what a basin picture's batches step.
+fn basin_cells() -> Vec<Member<2, 1>> {
+    let base = preset("coexisting-attractors").expect("preset");
+    let Model::SingleRigid(system) = build(&Coefficients::new(&base.params)) else {
+        unreachable!("coexisting-attractors is the rigid single pair")
+    };
+    (0..LANES)
+        .map(|k| {
+            let mut state = system.equilibrium;
+            state[0] += 1.0 + 0.5 * k as f64;
+            Member {
+                steps: grid_steps(&system, &base.run),
+                state,
+                system: system.clone(),
+            }
+        })
+        .collect()
+}
+
+/// The basin picture's kernel on the best instruction set, a strobe (256 steps) at a time as
+/// a watched transient steps: against it, a basin picture's useful member-steps a CPU-second
+/// (docs/developing.md).
+fn basin_kernel(c: &mut Criterion) {
+    let members = basin_cells();
+    let strobe = members[0].steps as u64;
+    let strobes = 40;
+    let mut group = c.benchmark_group("ensemble_basin_cells");
+    group.throughput(Throughput::Elements(strobe * strobes * LANES as u64));
+    let batch = Ensemble::new(&members, 0, 1e9).expect("a batch");
+    group.bench_function("ensemble_best", |b| {
+        b.iter_batched(
+            || batch.clone(),
+            |mut batch| {
+                for _ in 0..strobes {
+                    batch.run(strobe);
+                    black_box(batch.state(0));
+                }
+            },
+            BatchSize::LargeInput,
+        );
+    });
+    group.finish();
 }
 
 /// The flops of one member-step of each model shape (`geardyn::ensemble::flops`): with the
@@ -165,5 +211,5 @@ fn study_per_core(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, ensemble, study_per_core);
+criterion_group!(benches, ensemble, basin_kernel, study_per_core);
 criterion_main!(benches);

@@ -54,7 +54,7 @@ fn mesh(c: &MeshCoefficients, excitation_period: f64) -> Mesh {
             .iter()
             .map(|eps| eps * c.stiffness)
             .collect(),
-        error_harmonics: c.error_harmonics.clone(),
+        error_harmonics: c.error_harmonics.iter().copied().collect(),
         damping: 2.0 * c.damping_ratio,
         backlash: c.backlash,
     }

@@ -13,6 +13,8 @@
 //! deflections and `c` is the static load F̃ over mass. [`super::build`] fills these from docs/model.md (M5)–(M7);
 //! this file only evaluates them. The state is `[q, q']`, `N = 2·dim q`, with `NM` meshes.
 
+use std::sync::Arc;
+
 use crate::solver::lanes::Real;
 use crate::solver::turn::Turn;
 use crate::solver::{Linearized, LinearizedForcing, OdeSystem, PeriodicForcing};
@@ -67,10 +69,11 @@ pub struct Mesh {
     pub cycles: u32,
     /// Mean stiffness κ_i.
     pub stiffness: f64,
-    /// Absolute stiffness amplitudes κ_i ε_h of harmonics h = 1, 2, …
-    pub stiffness_harmonics: Vec<f64>,
+    /// Absolute stiffness amplitudes κ_i ε_h of harmonics h = 1, 2, … (shared, not copied,
+    /// when a train is cloned: a basin picture clones its train for every cell's lane).
+    pub stiffness_harmonics: Arc<[f64]>,
     /// Error amplitudes ẽ_h of harmonics h = 1, 2, …
-    pub error_harmonics: Vec<f64>,
+    pub error_harmonics: Arc<[f64]>,
     /// Damping coefficient 2ζ_i.
     pub damping: f64,
     /// Half backlash b̃_i.
