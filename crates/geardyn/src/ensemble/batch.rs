@@ -120,8 +120,8 @@ pub(super) fn shared_stages<const N: usize, const NM: usize, S: Borrow<Scenario>
     (same_stages && strobes.iter().all(|&s| s == strobes[0])).then_some(strobes[0])
 }
 
-/// What to run: the scenarios (at most [`LANES`]), where they start, how their stages are
-/// cut, and an optional watch over the transient.
+/// What to run: the scenarios (a basin probe's 64 cells, a sweep's or a map's eight values),
+/// where they start, how their stages are cut, and an optional watch over the transient.
 pub struct Settle<'a> {
     /// The members' scenarios.
     pub scenarios: &'a [Scenario],
@@ -151,10 +151,10 @@ impl<'a> Settle<'a> {
 }
 
 /// Runs each of `job.scenarios` through the stages of a run: in batches of SIMD lanes stepped
-/// together when they can share them ([`LaneGroup`], [`LANES`](super::LANES) members a batch, repacked as
-/// the watch retires members), one by one on the scalar path ([`Session`]) otherwise. Every
-/// member's result is the same either way, number for number. A batch whose monitor cancels
-/// settles no member (an empty result).
+/// together when they can share them ([`LaneGroup`], [`LANES`](super::LANES) members a
+/// batch, repacked as the watch retires members), one by one on the scalar path
+/// ([`Session`]) otherwise. Every member's result is the same either way, number for number.
+/// A batch whose monitor cancels settles no member (an empty result).
 ///
 /// # Errors
 /// An invalid scenario, start state or observable.

@@ -513,9 +513,9 @@ impl Context {
         }
     }
 
-    /// Probes `cells` ([`PROBE_CELLS`] at most) through the stages of a run, the transient a strobe
-    /// at a time: a cell that stays near a `known` periodic attractor for [`STREAK`] strobes in
-    /// a row is done, the others run the record window (and λ) and are classified.
+    /// Probes `cells` ([`PROBE_CELLS`] at most) through the stages of a run, the transient a
+    /// strobe at a time: a cell that stays near a `known` periodic attractor for [`STREAK`]
+    /// strobes in a row is done, the others run the record window (and λ) and are classified.
     fn probe(
         &self,
         spec: &BasinSpec,
