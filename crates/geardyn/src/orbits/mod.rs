@@ -131,7 +131,7 @@ pub fn continue_range(
 
 /// The period-`period` orbit a run of `scenario` settles near: shooting from the settled
 /// state, or where a run settles on no such orbit (chaos, a longer period) from the next
-/// strobe points, up to `SETTLED_GUESSES` (16) in all, one of which passes near one of the
+/// strobe points, up to `SETTLED_GUESSES` in all, one of which passes near one of the
 /// attractor's unstable period-`period` orbits.
 ///
 /// # Errors
