@@ -1,7 +1,10 @@
 //! One-sided FFT amplitude spectrum (rustfft), scaled so that a unit-amplitude sine at a bin
 //! frequency reads 1: `A_k = 2|X_k| / Σ w_n` (`A_0 = |X_0| / Σ w_n`), with `X_k = Σ w_n x_n e^{−2πikn/N}`.
 
-use rustfft::{FftPlanner, num_complex::Complex};
+use std::cell::RefCell;
+use std::sync::Arc;
+
+use rustfft::{Fft, FftPlanner, num_complex::Complex};
 use serde::Serialize;
 
 crate::choice! {
@@ -79,7 +82,7 @@ pub fn amplitude_spectrum(signal: &[f64], dt: f64, window: Window, detrend: bool
         .zip(&weights)
         .map(|(x, w)| Complex::new((x - mean) * w, 0.0))
         .collect();
-    FftPlanner::new().plan_fft_forward(len).process(&mut buffer);
+    forward_fft(len).process(&mut buffer);
     let bins = len / 2 + 1;
     let resolution = std::f64::consts::TAU / (len as f64 * dt);
     let amplitude = buffer[..bins]
@@ -99,6 +102,32 @@ pub fn amplitude_spectrum(signal: &[f64], dt: f64, window: Window, detrend: bool
         amplitude,
         window,
     }
+}
+
+/// A forward transform and its length.
+type Planned = (usize, Arc<dyn Fft<f64>>);
+
+thread_local! {
+    /// This thread's last forward transform and its length: a live window's worker asks for
+    /// the same length every quarter second, and planning one costs as much as running it
+    /// (for a prime length, Bluestein's twiddles, more). One only, so a session that changes
+    /// lengths keeps no plans it does not use.
+    static LAST_FFT: RefCell<Option<Planned>> = const { RefCell::new(None) };
+}
+
+/// A forward FFT of `len` points: this thread's last one when it has that length.
+fn forward_fft(len: usize) -> Arc<dyn Fft<f64>> {
+    LAST_FFT.with(|last| {
+        let mut last = last.borrow_mut();
+        match &*last {
+            Some((planned, fft)) if *planned == len => Arc::clone(fft),
+            _ => {
+                let fft = FftPlanner::new().plan_fft_forward(len);
+                *last = Some((len, Arc::clone(&fft)));
+                fft
+            }
+        }
+    })
 }
 
 /// The spectrum of a record of a motion that may be periodic, with `period` its period in
@@ -155,6 +184,39 @@ mod tests {
         (0..len)
             .map(|n| amplitude * (frequency * n as f64 * dt).sin())
             .collect()
+    }
+
+    /// The thread's last plan serves its own length only: spectra of 1024, 1000 (a plan of
+    /// another length) and 1024 points again read their sines' amplitudes on their bins, and
+    /// the second 1024-point one is the first, bit for bit.
+    #[test]
+    fn a_spectrum_after_one_of_another_length_is_its_own() {
+        let dt = 0.1;
+        let on_bin = |len: usize, bin: f64| bin * std::f64::consts::TAU / (len as f64 * dt);
+        let first = amplitude_spectrum(
+            &sine(1.0, on_bin(1024, 37.0), dt, 1024),
+            dt,
+            Window::Hann,
+            true,
+        );
+        let other = amplitude_spectrum(
+            &sine(2.0, on_bin(1000, 21.0), dt, 1000),
+            dt,
+            Window::Hann,
+            true,
+        );
+        let again = amplitude_spectrum(
+            &sine(1.0, on_bin(1024, 37.0), dt, 1024),
+            dt,
+            Window::Hann,
+            true,
+        );
+        assert_eq!((first.amplitude.len(), other.amplitude.len()), (513, 501));
+        assert!((first.peaks(1)[0].amplitude - 1.0).abs() < 1e-9);
+        assert!((other.peaks(1)[0].amplitude - 2.0).abs() < 1e-9);
+        assert!((other.peaks(1)[0].frequency - on_bin(1000, 21.0)).abs() < 1e-12);
+        let bits = |s: &Spectrum| s.amplitude.iter().map(|a| a.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&again), bits(&first));
     }
 
     #[test]
