@@ -2,10 +2,9 @@
 //! retire: [`LaneGroup`], what a basin picture's cells run in. A cell retires when it settles
 //! on a known attractor, at its own strobe; in a batch of its own its lane would step on until
 //! the batch's last cell is done (3.1 % of a 200 × 200 picture's lane steps; 1.8 % in groups
-//! of eight batches). In a group every batch
-//! is at the same grid index and stage, so while the transient runs, whenever the members
-//! still running fit in fewer batches they move into new ones, their states at that index:
-//! each goes on number for number as it would have.
+//! of eight batches). In a group every batch is at the same grid index and stage, so while
+//! the transient runs, whenever the members still running fit in fewer batches they move into
+//! new ones, their states at that index: each goes on number for number as it would have.
 
 use crate::analysis::LyapunovEstimate;
 use crate::model::GearTrain;
@@ -24,7 +23,6 @@ pub struct LaneGroup<'a, const N: usize, const NM: usize> {
     active: Vec<usize>,
     /// Each member's batch and lane.
     place: Vec<(usize, usize)>,
-    systems: Vec<GearTrain<N, NM>>,
     scenarios: &'a [Scenario],
     /// Whether the transient still runs (the only stage that repacks: the record window's
     /// tallies and the Lyapunov stretch's tangents stay in their batches).
@@ -47,15 +45,13 @@ impl<'a, const N: usize, const NM: usize> LaneGroup<'a, N, NM> {
         if systems.is_empty() || shared_stages(&systems, scenarios).is_none() {
             return Ok(None);
         }
+        let members = systems.len();
+        let mut systems = systems.into_iter();
         let mut batches = Vec::new();
-        for (k, chunk) in systems.chunks(LANES).enumerate() {
-            let members = k * LANES..k * LANES + chunk.len();
-            let batch = LaneBatch::new(
-                chunk.to_vec(),
-                &scenarios[members.clone()],
-                &states[members],
-                index,
-            )?;
+        for start in (0..members).step_by(LANES) {
+            let lanes = start..members.min(start + LANES);
+            let chunk = systems.by_ref().take(lanes.len()).collect();
+            let batch = LaneBatch::new(chunk, &scenarios[lanes.clone()], &states[lanes], index)?;
             let Some(batch) = batch else {
                 return Ok(None);
             };
@@ -63,9 +59,8 @@ impl<'a, const N: usize, const NM: usize> LaneGroup<'a, N, NM> {
         }
         Ok(Some(Self {
             active: (0..batches.len()).collect(),
-            place: (0..systems.len()).map(|k| (k / LANES, k % LANES)).collect(),
+            place: (0..members).map(|k| (k / LANES, k % LANES)).collect(),
             batches,
-            systems,
             scenarios,
             transient: true,
         }))
@@ -81,6 +76,10 @@ impl<'a, const N: usize, const NM: usize> LaneGroup<'a, N, NM> {
     /// the fewest sparsest others that fit in one batch less into new batches (a batch that
     /// cannot be built leaves them as they are).
     fn repack(&mut self) {
+        // One batch: nothing to merge it with (and none running ends the stages).
+        if self.active.len() < 2 {
+            return;
+        }
         let running = |b: usize| {
             let batch = &self.batches[b];
             (0..batch.len()).filter(|&l| batch.is_running(l)).count()
@@ -117,7 +116,14 @@ impl<'a, const N: usize, const NM: usize> LaneGroup<'a, N, NM> {
                 .map(|&k| self.batches[self.place[k].0].lane_state(self.place[k].1))
                 .collect();
             let scenarios: Vec<&Scenario> = chunk.iter().map(|&k| &self.scenarios[k]).collect();
-            let systems = chunk.iter().map(|&k| self.systems[k].clone()).collect();
+            let systems = chunk
+                .iter()
+                .map(|&k| {
+                    self.batches[self.place[k].0]
+                        .system(self.place[k].1)
+                        .clone()
+                })
+                .collect();
             match LaneBatch::new(systems, &scenarios, &states, index) {
                 Ok(Some(batch)) => built.push(batch),
                 _ => return false,

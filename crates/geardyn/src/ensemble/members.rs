@@ -118,6 +118,11 @@ impl<const N: usize, const NM: usize> LaneBatch<N, NM> {
         });
     }
 
+    /// Member `k`'s train.
+    pub(super) fn system(&self, k: usize) -> &GearTrain<N, NM> {
+        &self.systems[k]
+    }
+
     /// Member `k`'s state in the lanes (before the Lyapunov stretch, its state).
     pub(super) fn lane_state(&self, k: usize) -> [f64; N] {
         self.ensemble.state(k)
