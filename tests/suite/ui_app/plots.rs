@@ -472,3 +472,39 @@ fn the_poincare_points_keep_a_margin_from_the_frame() {
     }
     assert_eq!(distinct.len(), 2, "a period-2 orbit: {distinct:?}");
 }
+
+/// The spectrum panel's line (bin, window, floor) is whole at 1280 × 820: its label is as
+/// wide as its text, not cut short (issue 42, point 4), for a chaotic run's Hann window and a
+/// periodic run's whole periods alike; the tooltip has it in full.
+#[test]
+fn the_spectrum_panels_line_fits_its_panel() {
+    let chaotic = quick("paper-fig4", &["window=\"hann\""]);
+    let periodic = preset("regime-map")
+        .and_then(|s| s.with_assignments(&["record_periods=40", "lyapunov_periods=0"]))
+        .expect("scenario");
+    for (scenario, window) in [(chaotic, "Hann"), (periodic, "whole periods")] {
+        let mut w = Window::of(&scenario, None, FixedDialog::default());
+        let line = |n: &egui_kittest::kittest::AccessKitNode<'_>| {
+            n.value()
+                .is_some_and(|l| l.starts_with("bin ") && l.contains(window))
+        };
+        w.pump_window("the spectrum's line", |h| {
+            h.query_all_by(line).next().is_some()
+        });
+        let node = w.h.query_all_by(line).next().expect("the line");
+        let text = egui_kittest::kittest::NodeT::accesskit_node(&node)
+            .value()
+            .expect("a text");
+        let font = egui::TextStyle::Body.resolve(&w.h.ctx.global_style());
+        let width = w.h.ctx.fonts_mut(|f| {
+            f.layout_no_wrap(text.clone(), font, egui::Color32::WHITE)
+                .size()
+                .x
+        });
+        assert!(
+            node.rect().width() + 0.5 >= width,
+            "{text:?} needs {width} points, has {}",
+            node.rect().width()
+        );
+    }
+}

@@ -140,13 +140,13 @@ impl SpectrumPanel {
             .map(|i| value_unit(&scales, first.info.observables[i].quantity, snap.units).1)
             .unwrap_or("-");
         if let Some(spectrum) = snap.spectra.first().filter(|s| s.frequency.len() > 1) {
-            let line = describe(spectrum, frequency_factor, snap.units, *log_amplitude);
-            ui.add(egui::Label::new(line).truncate()).on_hover_text(
-                "A periodic response is transformed over whole periods with no window, so each \
-                 line is one bin wide; anything else over the record with the scenario's window \
-                 (the `window` key) against leakage. On the log axis, amplitudes below 1e-12 of \
-                 the largest are round-off and drawn at that floor.",
-            );
+            let (line, in_full) = describe(spectrum, frequency_factor, snap.units, *log_amplitude);
+            ui.add(egui::Label::new(line).truncate())
+                .on_hover_text(format!(
+                    "{in_full}.\n\nA periodic response is transformed over whole periods with no \
+                 window, so each line is one bin wide; anything else over the record with the \
+                 scenario's window (the `window` key) against leakage."
+                ));
         }
         lines.clear();
         let limit = *max_order * speed;
@@ -219,30 +219,42 @@ impl SpectrumPanel {
     }
 }
 
-/// The spectrum's bin width, its window and, on a log axis, its floor, as the panel's line:
-/// "bin 4.77 Hz · whole periods, no window · floor 1e-12 × largest (round-off)" (cut short in
-/// a narrow cell, whole on hover).
+/// The spectrum's bin width, its window and, on a log axis, its floor, as the panel's line
+/// ("bin 4.77 Hz · whole periods · floor 1e-12": short enough for the panel at 1280 × 820)
+/// and in full for its tooltip.
 fn describe(
     spectrum: &Spectrum,
     frequency_factor: f64,
     units: geardyn::model::UnitSystem,
     log: bool,
-) -> String {
+) -> (String, String) {
     let bin = crate::plot::significant(spectrum.resolution() * frequency_factor, 3);
     let bin = match units {
         geardyn::model::UnitSystem::Physical => format!("{bin} Hz"),
         geardyn::model::UnitSystem::Dimensionless => format!("Δω = {bin} ω_n"),
     };
-    let window = match spectrum.window {
-        Window::Rectangular => "whole periods, no window".to_string(),
-        other => format!("{} window", geardyn::schema::Choice::label(other)),
+    let (window, in_full) = match spectrum.window {
+        Window::Rectangular => (
+            "whole periods".to_string(),
+            "over whole periods, no window".to_string(),
+        ),
+        other => {
+            let name = geardyn::schema::Choice::label(other);
+            (name.to_string(), format!("{name} window"))
+        }
     };
-    let floor = if log {
-        " · floor 1e-12 × largest (round-off)"
+    let (floor, floor_in_full) = if log {
+        (
+            " · floor 1e-12",
+            " · amplitudes below 1e-12 × the largest are round-off, drawn at that floor",
+        )
     } else {
-        ""
+        ("", "")
     };
-    format!("bin {bin} · {window}{floor}")
+    (
+        format!("bin {bin} · {window}{floor}"),
+        format!("bin {bin} · {in_full}{floor_in_full}"),
+    )
 }
 
 /// The plot's id (one per window): its memory holds where it was drawn.
