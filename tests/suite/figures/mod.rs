@@ -229,3 +229,67 @@ fn ok(args: &[&str]) {
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+/// A period-2 orbit's two Poincaré points in `geardyn plot poincare` are inside the plot's
+/// frame by more than their radius (issue 42, point 1): the automatic range is padded.
+#[test]
+fn a_poincare_figures_points_keep_a_margin_from_the_frame() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let run = dir.path().join("run");
+    let figure = dir.path().join("p.svg");
+    ok(&[
+        "run",
+        "--preset",
+        "regime-map",
+        "--set",
+        "record_periods=40",
+        "--set",
+        "lyapunov_periods=0",
+        "--out",
+        text(&run),
+    ]);
+    ok(&[
+        "plot",
+        "poincare",
+        "--from",
+        text(&run),
+        "--out",
+        text(&figure),
+    ]);
+    let svg = std::fs::read_to_string(&figure).expect("written");
+    let numbers = |s: &str| -> Vec<f64> {
+        s.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .filter_map(|t| t.parse().ok())
+            .collect()
+    };
+    let clip = svg
+        .split("<clipPath id=\"plot\"><rect ")
+        .nth(1)
+        .and_then(|s| s.split("/>").next())
+        .expect("the plot's clip rectangle");
+    let [x, y, width, height] = numbers(clip)[..] else {
+        panic!("{clip}")
+    };
+    let radius = svg
+        .split("<circle r=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .and_then(|r| r.parse::<f64>().ok())
+        .expect("a marker");
+    let points: std::collections::BTreeSet<String> = svg
+        .split("transform=\"translate(")
+        .skip(1)
+        .filter_map(|s| s.split(')').next().map(str::to_string))
+        .collect();
+    assert_eq!(points.len(), 2, "a period-2 orbit: {points:?}");
+    for point in &points {
+        let [px, py] = numbers(point)[..] else {
+            panic!("{point}")
+        };
+        let room = (px - x)
+            .min(x + width - px)
+            .min(py - y)
+            .min(y + height - py);
+        assert!(room >= radius + 3.0, "{point} {room:.2} pt from the frame");
+    }
+}
