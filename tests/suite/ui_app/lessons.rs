@@ -187,9 +187,16 @@ fn every_equation_of_the_teaching_panel_fits_the_panel() {
         let h = with_teaching(size, presentation, Harness::<Hosted>::builder());
         let right = size[0] + 8.0;
         let left = h.get_by_label("The model").rect().min.x - 1.0;
-        let lines = geardyn_gui::teaching::EQUATIONS
-            .lines()
-            .filter(|l| !l.trim().is_empty());
+        let running = geardyn::model::ModelKind::of(&quick("paper-fig4", &[]).params);
+        let model = geardyn_gui::teaching::equations_of(running).rows;
+        let lines = [
+            geardyn_gui::teaching::SHARED,
+            model,
+            geardyn_gui::teaching::SCALES,
+        ]
+        .into_iter()
+        .flat_map(str::lines)
+        .filter(|l| !l.trim().is_empty());
         for line in lines {
             let words: Vec<&str> = line.split_whitespace().collect();
             for word in [words[0], words[words.len() - 1]] {
@@ -202,5 +209,71 @@ fn every_equation_of_the_teaching_panel_fits_the_panel() {
                 );
             }
         }
+    }
+}
+
+/// The teaching panel shows the equations of the model that runs, for each of the six shapes
+/// (rigid single pair, uncoupled elastic, coupled in the Lagrange and the paper form on either
+/// support), and in overlay mode the coupled and the uncoupled one; the others are folded away
+/// under "The other models" (issue 42, point 3).
+#[test]
+fn the_teaching_panel_shows_the_running_models_equations() {
+    use geardyn_gui::teaching::{MODELS, equations_of};
+    let shows = |h: &Harness<'static, Hosted>, text: &str| {
+        h.query_all_by(|n| n.label().or(n.value()).is_some_and(|l| l == text))
+            .next()
+            .is_some()
+    };
+    let mut cases: Vec<(Vec<String>, bool, Vec<usize>)> = MODELS
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            let form = geardyn::schema::Choice::word(m.form);
+            let supports = geardyn::schema::Choice::word(m.supports);
+            let assignments = vec![
+                format!("coupled={}", m.coupled),
+                format!("coupling_form=\"{form}\""),
+                format!("supports=\"{supports}\""),
+                "observable=\"z1\"".to_string(),
+            ];
+            (assignments, false, vec![k])
+        })
+        .collect();
+    cases.push((
+        vec!["supports=\"rigid\"".into(), "observable=\"z1\"".into()],
+        true,
+        vec![1, 3],
+    ));
+    for (assignments, overlay, running) in cases {
+        let assignments: Vec<&str> = assignments.iter().map(String::as_str).collect();
+        let settings = Settings {
+            scenario_toml: quick("paper-fig4", &assignments).to_toml(),
+            show_teaching: true,
+            overlay,
+            ..Settings::default()
+        };
+        let mut w = Window::with(&settings);
+        w.pump("the runs started", |app| app.runs().len() == running.len());
+        w.h.run_steps(2);
+        assert!(shows(&w.h, "The other models"), "{assignments:?}");
+        for (k, model) in MODELS.iter().enumerate() {
+            let title = equations_of(*model).title;
+            assert_eq!(
+                shows(&w.h, title),
+                running.contains(&k),
+                "{assignments:?}, overlay {overlay}: {title}"
+            );
+        }
+        // Its equations beneath it: the last row's first clause (rows may be broken).
+        let last = equations_of(MODELS[running[0]])
+            .rows
+            .lines()
+            .last()
+            .expect("a row");
+        let clause = last.trim().split("  ").next().expect("a clause");
+        assert!(
+            w.h.query_all_by_label_contains(clause).next().is_some(),
+            "{assignments:?}: {clause}"
+        );
     }
 }

@@ -5,6 +5,7 @@ use super::super::lesson::LessonState;
 use super::super::panels::Arrangement;
 use super::{App, snapshot, toolbar};
 use crate::command::{Command, Commands};
+use crate::views::Snapshot;
 
 impl App {
     /// Draws every panel and returns their commands, in the order they were given.
@@ -61,7 +62,7 @@ impl App {
                 .resizable(true)
                 .default_size(320.0)
                 .size_range(260.0..=520.0)
-                .show(ui, |ui| side.teaching.ui(ui));
+                .show(ui, |ui| side.teaching.ui(ui, running_models(&snap)));
         }
         let arrangement = Arrangement {
             bifurcation: settings.show_bifurcation,
@@ -88,5 +89,19 @@ impl App {
             }
         }
         commands
+    }
+}
+
+/// The models the live runs integrate (the scenario's before its first run starts).
+fn running_models(snap: &Snapshot<'_>) -> Vec<geardyn::model::ModelKind> {
+    let kinds: Vec<_> = snap
+        .runs
+        .iter()
+        .map(|r| r.info.coefficients.model)
+        .collect();
+    if kinds.is_empty() {
+        vec![geardyn::model::ModelKind::of(&snap.scenario.params)]
+    } else {
+        kinds
     }
 }
