@@ -289,3 +289,73 @@ fn a_refused_study_names_its_control_in_the_panel() {
     let words = "x delta9: not a state coordinate of this model (available: z1, z1_dot)";
     assert!(w.h.query_by_label_contains(words).is_some(), "{words}");
 }
+
+/// The map panel's legend is whole inside the panel on a laptop (1280 × 820) and on a
+/// projector in presentation mode (1920 × 1080): regime-map's nine classes (period 1 to 8,
+/// quasi-periodic, chaotic) in as many columns as the panel's height needs, no name cut short
+/// and none below the panel's edge (issue 42, point 2).
+#[test]
+fn the_map_legend_fits_its_panel_on_a_laptop_and_a_projector() {
+    use egui_kittest::kittest::NodeT;
+    for (size, presentation) in [([1280.0, 820.0], false), ([1920.0, 1080.0], true)] {
+        let settings = Settings {
+            scenario_toml: preset("regime-map").expect("preset").to_toml(),
+            preset: None,
+            presentation,
+            ..Settings::default()
+        };
+        let mut w = Window::with_at(size, &settings);
+        w.h.step();
+        w.h.get_by_role_and_label(Role::Button, "Compute map")
+            .click();
+        w.h.step();
+        w.pump("the map", |app| !app.map().state.running);
+        w.h.run_steps(3);
+        let Some((plan, cells)) = w.app().map().regime() else {
+            panic!("a regime map");
+        };
+        let colouring = geardyn_figure::Colouring::Period;
+        let (_, legend) = geardyn_figure::paint(cells, colouring, plan.table.length_unit);
+        let geardyn_figure::Legend::Categories(entries) = legend else {
+            panic!("the period's categories");
+        };
+        assert!(entries.len() >= 9, "{size:?}: {entries:?}");
+        let panel = w
+            .app()
+            .panel_rects()
+            .iter()
+            .find(|(id, _)| *id == geardyn_gui::PanelId::Map)
+            .map(|(_, rect)| *rect)
+            .expect("the map panel drawn");
+        // The panel's rectangle grows with what overflows it: what shows ends at the status
+        // strip, whose Pause button is below its top edge.
+        let strip = w.h.get_by_role_and_label(Role::Button, "Pause").rect().top();
+        let panel = panel.intersect(egui::Rect::everything_above(strip));
+        let font = egui::TextStyle::Body.resolve(&w.h.ctx.global_style());
+        for (name, _) in &entries {
+            let node =
+                w.h.query_all_by(|n| n.label().or(n.value()).is_some_and(|l| l == *name))
+                    .next()
+                    .unwrap_or_else(|| panic!("{size:?}: {name} in the legend"));
+            let rect = node.rect();
+            assert!(
+                panel.expand(0.5).contains_rect(rect),
+                "{size:?}: {name} at {rect:?}, outside the panel {panel:?}"
+            );
+            let text = node
+                .accesskit_node()
+                .value()
+                .or(node.accesskit_node().label());
+            let width = w.h.ctx.fonts_mut(|f| {
+                f.layout_no_wrap(name.clone(), font.clone(), egui::Color32::WHITE)
+                    .size()
+                    .x
+            });
+            assert!(
+                rect.width() + 0.5 >= width,
+                "{size:?}: {name} cut short ({text:?}: {} of {width} points)",
+                rect.width()
+            );
+        }
+    }
+}

@@ -103,11 +103,6 @@ impl Hosted {
     }
 }
 
-/// The app in a harness of the default window size.
-fn hosted(options: AppOptions) -> Harness<'static, Hosted> {
-    hosted_with(Harness::<Hosted>::builder(), options)
-}
-
 fn hosted_with(
     builder: egui_kittest::HarnessBuilder<Hosted>,
     options: AppOptions,
@@ -140,12 +135,17 @@ struct Window {
 }
 
 impl Window {
-    fn new(mut options: AppOptions) -> Self {
+    fn new(options: AppOptions) -> Self {
+        Self::at([1280.0, 820.0], options)
+    }
+
+    /// The app in a window of `size` points.
+    fn at(size: [f32; 2], mut options: AppOptions) -> Self {
         let bell = Arc::new(Doorbell::default());
         let ringer = bell.clone();
         options.wake = Some(Arc::new(move || ringer.ring()));
         Self {
-            h: hosted(options),
+            h: hosted_at(size, Harness::<Hosted>::builder(), options),
             bell,
         }
     }
@@ -156,12 +156,20 @@ impl Window {
 
     /// The window with `settings` saved from a previous launch.
     fn with(settings: &Settings) -> Self {
-        Self::new(AppOptions {
-            dialog: Box::new(FixedDialog::default()),
-            settings_json: Some(serde_json::to_string(settings).expect("settings")),
-            settings_file: None,
-            ..AppOptions::default()
-        })
+        Self::with_at([1280.0, 820.0], settings)
+    }
+
+    /// The window of `size` points with `settings` saved from a previous launch.
+    fn with_at(size: [f32; 2], settings: &Settings) -> Self {
+        Self::at(
+            size,
+            AppOptions {
+                dialog: Box::new(FixedDialog::default()),
+                settings_json: Some(serde_json::to_string(settings).expect("settings")),
+                settings_file: None,
+                ..AppOptions::default()
+            },
+        )
     }
 
     fn of(scenario: &Scenario, pace: Option<f64>, dialog: FixedDialog) -> Self {

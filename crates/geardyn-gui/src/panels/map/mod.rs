@@ -4,6 +4,7 @@
 //! coarse to fine: the picture fills in as it computes, a not-yet-computed cell shows its
 //! nearest coarser one. Hovering a cell shows its values; a click starts the live run there.
 
+mod legend;
 mod picture;
 mod settings;
 
@@ -22,8 +23,9 @@ use geardyn_figure::{Colouring, Legend};
 
 use super::bifurcation::{study_button, study_status};
 use super::{FigureView, Panel, PanelId, RunTable, map_curves};
+use legend::{LegendLayout, legend_ui};
 pub use picture::{Shown, fill_coarse_to_fine};
-use picture::{cell_at, describe, legend_ui, start_from};
+use picture::{cell_at, describe, start_from};
 pub use settings::{
     AUTO_LYAPUNOV_SECONDS, LyapunovPlan, LyapunovWhen, MAX_STEPS, MapKind, MapSettings,
 };
@@ -224,13 +226,13 @@ impl MapPanel {
         let legend = picture.legend.clone();
         let (fx, ux) = geardyn_figure::kinds::shown(grid.x.name.name(), scenario);
         let (fy, uy) = geardyn_figure::kinds::shown(grid.y.name.name(), scenario);
-        let legend_width = 170.0_f32.min(ui.available_width() * 0.3);
         let mut command = Command::Nothing;
         let curves = self.shown_curves(snap, shown);
         let width = 1.5 * snap.line_scale;
         let height = ui.available_height();
+        let layout = LegendLayout::of(ui, &legend, height, ui.available_width());
         ui.horizontal(|ui| {
-            let plot_width = ui.available_width() - legend_width - ui.spacing().item_spacing.x;
+            let plot_width = ui.available_width() - layout.width - ui.spacing().item_spacing.x;
             let (dx, dy) = (grid.x.spacing().abs(), grid.y.spacing().abs());
             let x_range = (
                 grid.x.from.min(grid.x.to) - dx / 2.0,
@@ -296,7 +298,7 @@ impl MapPanel {
             let (hovered, clicked, picked) = response.inner;
             if let Some(pick) = picked {
                 command = map_curves::start_from(snap.curves, pick);
-                legend_ui(ui, &legend, legend_width);
+                legend_ui(ui, &legend, &layout);
                 return;
             }
             if let Some(index) = hovered {
@@ -311,7 +313,7 @@ impl MapPanel {
                     command = start_from(shown, index);
                 }
             }
-            legend_ui(ui, &legend, legend_width);
+            legend_ui(ui, &legend, &layout);
         });
         command
     }

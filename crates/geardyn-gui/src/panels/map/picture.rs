@@ -1,14 +1,14 @@
 //! The map panel's picture: the cells painted coarse to fine, the cell under the pointer,
-//! its tooltip, the live run a click starts from it, the legend beside it.
+//! its tooltip, the live run a click starts from it.
 
-use egui::{Color32, ColorImage, Ui};
+use egui::{Color32, ColorImage};
 
 use crate::command::Command;
 use geardyn::maps::{Axis, Basins, Cell, Grid, Label};
 use geardyn::model::{Coefficients, build};
 use geardyn::request::{BasinsPlan, MapPlan, Plan};
 use geardyn::schema::{Value, short_number};
-use geardyn_figure::{Legend, Rgb};
+use geardyn_figure::Rgb;
 
 use crate::views::StudyView;
 
@@ -176,49 +176,4 @@ pub(super) fn start_from(shown: Shown<'_>, index: usize) -> Command {
             }
         }
     }
-}
-
-/// The legend beside the plot: swatches and names, or a colour bar with its ends.
-pub(super) fn legend_ui(ui: &mut Ui, legend: &Legend, width: f32) {
-    ui.vertical(|ui| {
-        ui.set_width(width);
-        let swatch = egui::vec2(14.0, 14.0);
-        match legend {
-            Legend::Categories(entries) => {
-                for (name, [r, g, b]) in entries {
-                    ui.horizontal(|ui| {
-                        let (rect, _) = ui.allocate_exact_size(swatch, egui::Sense::hover());
-                        ui.painter()
-                            .rect_filled(rect, 2.0, Color32::from_rgb(*r, *g, *b));
-                        ui.label(name);
-                    });
-                }
-            }
-            Legend::Scale {
-                label,
-                min,
-                max,
-                gradient,
-            } => {
-                ui.label(label);
-                ui.label(short_number(*max));
-                let height = (ui.available_height() - 40.0).clamp(40.0, 240.0);
-                let (rect, _) = ui
-                    .allocate_exact_size(egui::vec2(swatch.x * 1.5, height), egui::Sense::hover());
-                let steps = 48;
-                for k in 0..steps {
-                    let t = 1.0 - (k as f64 + 0.5) / f64::from(steps);
-                    let [r, g, b] = gradient.eval_continuous(t).into_array();
-                    let top = rect.top() + rect.height() * k as f32 / steps as f32;
-                    let band = egui::Rect::from_min_max(
-                        egui::pos2(rect.left(), top),
-                        egui::pos2(rect.right(), top + rect.height() / steps as f32 + 0.5),
-                    );
-                    ui.painter()
-                        .rect_filled(band, 0.0, Color32::from_rgb(r, g, b));
-                }
-                ui.label(short_number(*min));
-            }
-        }
-    });
 }
