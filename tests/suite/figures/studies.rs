@@ -355,6 +355,28 @@ fn a_map_figure_draws_the_curves_of_its_plane_over_it() {
         "no legend entry"
     );
     assert!(svg.contains("stroke-dasharray=\"4 2\""), "no dashed curve");
+    // The legend covers none of the map's cells: above the plot (issue 42, point 8).
+    let attribute = |tag: &str, name: &str| -> f64 {
+        tag.split(&format!(" {name}=\""))
+            .nth(1)
+            .and_then(|s| s.split('"').next())
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("{name} of {tag}"))
+    };
+    let plot_top = attribute(
+        svg.split("<clipPath id=\"plot\"><rect")
+            .nth(1)
+            .expect("the plot's clip"),
+        "y",
+    );
+    let entry = svg
+        .split("<text")
+        .find(|t| t.contains(">period-doubling curves</text>"))
+        .expect("the entry");
+    assert!(
+        attribute(entry, "y") < plot_top,
+        "the legend over the map: {entry}"
+    );
     let figure = figure_of(geardyn_figure::kinds::Kind::Map, &[&map, &curves]);
     let rows = std::fs::read_to_string(&curves)
         .expect("csv")

@@ -329,7 +329,10 @@ fn the_map_legend_fits_its_panel_on_a_laptop_and_a_projector() {
             .expect("the map panel drawn");
         // The panel's rectangle grows with what overflows it: what shows ends at the status
         // strip, whose Pause button is below its top edge.
-        let strip = w.h.get_by_role_and_label(Role::Button, "Pause").rect().top();
+        let strip =
+            w.h.get_by_role_and_label(Role::Button, "Pause")
+                .rect()
+                .top();
         let panel = panel.intersect(egui::Rect::everything_above(strip));
         let font = egui::TextStyle::Body.resolve(&w.h.ctx.global_style());
         for (name, _) in &entries {

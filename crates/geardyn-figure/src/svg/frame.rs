@@ -6,13 +6,12 @@ use std::fmt::Write as _;
 use base64::Engine as _;
 
 use crate::fonts;
-use crate::model::{Figure, Key, Layer, Shape};
+use crate::model::{Figure, Key};
 use crate::raster;
 use crate::ticks::Mark;
 
 use super::layout::{NOTE_SCALE, scale_label};
 use super::page::{FRAME, GRID, PT_PER_MM, Rect, Transform, escape, hex};
-use super::series::{look, marker_shape, stroke};
 
 pub(super) fn grid(out: &mut String, t: &Transform, x: &[(Mark, String)], y: &[(Mark, String)]) {
     let p = t.plot;
@@ -115,92 +114,6 @@ pub(super) fn frame_and_labels(
         r#"<text x="{lx:.2}" y="{ly:.2}" text-anchor="middle" transform="rotate(-90 {lx:.2} {ly:.2})">{}</text>"#,
         escape(&figure.y.label)
     );
-}
-
-/// The corner of the plot for a legend box `w` × `h` pt: the one over the fewest of the
-/// series' points (top right where they tie), `gap` in from the frame; its left and top.
-fn legend_corner(figure: &Figure, t: &Transform, (w, h): (f64, f64), gap: f64) -> (f64, f64) {
-    let plot = t.plot;
-    let corners = [
-        (plot.right - gap - w, plot.top + gap),
-        (plot.left + gap, plot.top + gap),
-        (plot.right - gap - w, plot.bottom - gap - h),
-        (plot.left + gap, plot.bottom - gap - h),
-    ];
-    let covered = |&(left, top): &(f64, f64)| {
-        figure
-            .layers
-            .iter()
-            .filter_map(|layer| match layer {
-                Layer::Series { points, .. } => Some(points),
-                Layer::Image(_) => None,
-            })
-            .flatten()
-            .filter_map(|&p| t.point(p))
-            .filter(|&(x, y)| (left..=left + w).contains(&x) && (top..=top + h).contains(&y))
-            .count()
-    };
-    let counts: Vec<usize> = corners.iter().map(covered).collect();
-    let best = (0..corners.len()).min_by_key(|&k| counts[k]).unwrap_or(0);
-    corners[best]
-}
-
-/// The series' legend on a white box, in the plot's corner that hides the least data.
-pub(super) fn legend(out: &mut String, figure: &Figure, t: &Transform) {
-    let entries = figure.legend();
-    if entries.is_empty() {
-        return;
-    }
-    let f = figure.page.font_pt;
-    let sample = 1.8 * f;
-    let names = entries
-        .iter()
-        .map(|(name, ..)| fonts::width(name, f))
-        .fold(0.0, f64::max);
-    let (w, h) = (
-        0.4 * f + sample + 0.4 * f + names + 0.4 * f,
-        entries.len() as f64 * 1.2 * f + 0.3 * f,
-    );
-    let (left, top) = legend_corner(figure, t, (w, h), 0.4 * f);
-    let _ = writeln!(
-        out,
-        r#"<rect x="{left:.2}" y="{top:.2}" width="{w:.2}" height="{h:.2}" fill="white" fill-opacity="0.9" stroke="{}" stroke-width="0.4"/>"#,
-        hex(GRID)
-    );
-    for (k, (name, colour, shape)) in entries.iter().enumerate() {
-        let (colour, shape) = look(figure.page.style, k, *colour, shape);
-        let y = top + 0.15 * f + (k as f64 + 0.5) * 1.2 * f;
-        let x = left + 0.4 * f;
-        match &shape {
-            Shape::Line(dash) => {
-                stroke(out, &[Some((x, y)), Some((x + sample, y))], colour, *dash);
-            }
-            Shape::Band { .. } => {
-                let _ = writeln!(
-                    out,
-                    r#"<rect x="{x:.2}" y="{:.2}" width="{sample:.2}" height="{:.2}" fill="{}"/>"#,
-                    y - 0.3 * f,
-                    0.6 * f,
-                    hex(colour)
-                );
-            }
-            Shape::Points(marker, _) => {
-                let shape = marker_shape(*marker, 0.6 * f, colour);
-                let _ = writeln!(
-                    out,
-                    r#"<g transform="translate({:.2} {y:.2})">{shape}</g>"#,
-                    x + sample / 2.0
-                );
-            }
-        }
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.2}" y="{:.2}">{}</text>"#,
-            x + sample + 0.4 * f,
-            y + 0.35 * f,
-            escape(name)
-        );
-    }
 }
 
 /// The colours' key to the right of the plot.

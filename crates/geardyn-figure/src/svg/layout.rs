@@ -87,9 +87,9 @@ pub(super) fn scale_label(value: f64) -> String {
     }
 }
 
-/// Where the plot goes: the page less the title, the axes' labels and the key, the y tick
-/// labels measured for the ticks that plot gets.
-pub(super) fn layout(figure: &Figure, width: f64, height: f64) -> Rect {
+/// Where the plot goes: the page less the title, `above` pt (the legend's strip), the axes'
+/// labels and the key, the y tick labels measured for the ticks that plot gets.
+pub(super) fn layout(figure: &Figure, width: f64, height: f64, above: f64) -> Rect {
     let f = figure.page.font_pt;
     let pad = 0.5 * f;
     let tick = 0.35 * f;
@@ -99,7 +99,8 @@ pub(super) fn layout(figure: &Figure, width: f64, height: f64) -> Rect {
             0.0
         } else {
             0.4 * f
-        };
+        }
+        + above;
     let bottom = height - (pad + 1.25 * f + 1.2 * f + tick);
     let right = width
         - pad

@@ -1,10 +1,11 @@
 //! A [`Figure`] as SVG: the page in points (its width and height in mm), the axes, ticks,
-//! labels, legend and key as vector shapes and real `<text>`, dense layers (more than
+//! labels, legend (off the data: [`legend`]) and key as vector shapes and real `<text>`, dense layers (more than
 //! [`DENSE_POINTS`] markers, a map's cells) as PNG images inside it, the way matplotlib's
 //! `rasterized=True` keeps a figure small with its text and axes still vector.
 
 mod frame;
 mod layout;
+mod legend;
 mod page;
 mod series;
 
@@ -13,8 +14,9 @@ use std::fmt::Write as _;
 use crate::fonts::{FAMILY, WEIGHT};
 use crate::model::Figure;
 
-use frame::{frame_and_labels, grid, header, key, legend};
-use layout::{axis_ticks, layout, x_spacing, y_spacing};
+use frame::{frame_and_labels, grid, header, key};
+use layout::{axis_ticks, x_spacing, y_spacing};
+use legend::{legend, place};
 pub use page::PT_PER_MM;
 use page::{TEXT, Transform, escape, hex};
 use series::layers;
@@ -40,14 +42,14 @@ pub fn svg(figure: &Figure) -> String {
         out,
         r#"<rect width="{width:.3}" height="{height:.3}" fill="white"/>"#
     );
-    let plot = layout(figure, width, height);
+    let (plot, legend_place) = place(figure, width, height);
     let transform = Transform::new(plot, &figure.x, &figure.y);
     let x_ticks = axis_ticks(&figure.x, x_spacing(figure, plot));
     let y_ticks = axis_ticks(&figure.y, y_spacing(figure, plot));
     grid(&mut out, &transform, &x_ticks, &y_ticks);
     layers(&mut out, figure, &transform);
     frame_and_labels(&mut out, figure, &transform, &x_ticks, &y_ticks);
-    legend(&mut out, figure, &transform);
+    legend(&mut out, figure, &transform, legend_place);
     key(&mut out, figure, plot);
     header(&mut out, figure, plot);
     out.push_str("</svg>\n");
@@ -72,7 +74,7 @@ fn metadata(out: &mut String, figure: &Figure) {
 #[must_use]
 pub fn plot_area_mm(figure: &Figure) -> [f64; 4] {
     let page = figure.page;
-    let plot = layout(
+    let (plot, _) = place(
         figure,
         page.size_mm.0 * PT_PER_MM,
         page.size_mm.1 * PT_PER_MM,
