@@ -1,8 +1,8 @@
 #!/bin/sh
 # Installs geardyn from this unpacked archive under ~/.local (or PREFIX): the binary, the shell
 # completions, the manual pages, the desktop entry, the AppStream metainfo and the icons, the
-# README and the licences; `install.sh --uninstall` removes exactly what it installed (the list
-# it kept).
+# Python package's wheel (share/geardyn: `pip install` it), the README and the licences;
+# `install.sh --uninstall` removes exactly what it installed (the list it kept).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 prefix=${PREFIX:-$HOME/.local}
@@ -81,6 +81,9 @@ for icon in "$here"/share/icons/hicolor/*x*/apps/geardyn.png; do
 done
 for doc in README.md LICENSE-MIT LICENSE-APACHE; do
   put "doc/$doc" "share/doc/geardyn/$doc" 644
+done
+for wheel in "$here"/share/geardyn/geardyn-*.whl; do
+  put "share/geardyn/$(basename "$wheel")" "share/geardyn/$(basename "$wheel")" 644
 done
 mv "$manifest.new" "$manifest"
 refresh

@@ -8,7 +8,8 @@
 #   (installs under ~/.local, `--uninstall` removes).
 # Both hold the binary, its shell completions and manual pages (made by the binary itself),
 # the desktop entry, the AppStream metainfo, the scenario file type and the icons (packaging/),
-# the README and the licences.
+# the Python package's abi3 wheel (scripts/lib/wheel.sh; /usr/share/geardyn in the .deb,
+# ~/.local/share/geardyn from the archive), the README and the licences.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 version=$(cargo metadata --no-deps --format-version 1 |
@@ -26,6 +27,10 @@ mkdir -p "$generated/man" "$generated/completions"
 "$bin" completions bash > "$generated/completions/geardyn.bash"
 "$bin" completions zsh > "$generated/completions/_geardyn"
 "$bin" completions fish > "$generated/completions/geardyn.fish"
+# The Python package's wheel, for `pip install` without Rust.
+root=$(pwd)
+source scripts/lib/wheel.sh
+build_wheel "$generated/wheel"
 
 # The Debian package.
 deb_tool=target/tools/bin/cargo-deb
@@ -48,6 +53,8 @@ for icon in packaging/icons/geardyn-*.png; do
   cp "$icon" "$stage/share/icons/hicolor/${size}x${size}/apps/geardyn.png"
 done
 cp README.md LICENSE-MIT LICENSE-APACHE "$stage/doc/"
+mkdir -p "$stage/share/geardyn"
+cp "$generated"/wheel/geardyn-*.whl "$stage/share/geardyn/"
 cp packaging/install.sh "$stage/install.sh"
 chmod 755 "$stage/install.sh"
 tar -C target/package -czf "target/package/$name.tar.gz" "$name"

@@ -3,7 +3,8 @@
 # `apt-get install ./geardyn_*.deb` puts it on this machine, and then, from a directory outside
 # the source tree and as the user nobody, the installed /usr/bin/geardyn passes
 # scripts/lib/installed-checks.sh (a study, the window under Xvfb, `man geardyn`, bash
-# completion, the desktop entry, the metainfo, the scenario file type). Every shared library
+# completion, the desktop entry, the metainfo, the scenario file type, the Python wheel
+# pip-installed into a fresh virtual environment without cargo). Every shared library
 # the window loaded (ld.so's own record of it) belongs to a package that the .deb's Depends
 # bring in, so apt on a bare machine installs what the window needs. `apt-get purge` then
 # leaves none of its files. Needs root (apt); elsewhere it says so and passes, in CI it fails.
@@ -58,6 +59,7 @@ missing=$(comm -23 <(echo "$owners") <(echo "$closure"))
 [ -z "$missing" ] || fail "the window loads libraries of packages the .deb does not bring in: $(echo $missing)"
 
 check_study geardyn "$home/fig4"
+check_python /usr/share/geardyn "$home/venv" "$home/fig4"
 check_man
 check_completion /usr/share/bash-completion/completions/geardyn
 check_desktop /usr/share/applications/geardyn.desktop /usr/share/metainfo/io.github.geardyn.geardyn.metainfo.xml

@@ -2,7 +2,8 @@
 # The portable archive tested as a user installs it (issue 20): scripts/package.sh builds it;
 # it is unpacked into a fresh home, `install.sh` puts it under ~/.local, and from outside the
 # source tree the installed geardyn passes scripts/lib/installed-checks.sh (a study, the window
-# under Xvfb, manual pages, bash completion, desktop entry, metainfo, the scenario file type)
+# under Xvfb, manual pages, bash completion, desktop entry, metainfo, the scenario file type,
+# the Python wheel pip-installed into a fresh virtual environment without cargo)
 # and needs no newer glibc than the README says; `install.sh --uninstall` then leaves none of
 # its files. Exit 1 naming what failed.
 set -euo pipefail
@@ -24,6 +25,7 @@ installed=$home/.local/bin/geardyn
 "$installed" --version | grep -q '^geardyn ' || fail "the installed geardyn has no version"
 
 check_study "$installed" "$home/fig4"
+check_python "$home/.local/share/geardyn" "$home/venv" "$home/fig4"
 # The window on the run's scenario file, as a double-click opens it.
 check_window "$installed" "$home/window.png" "$home/fig4/scenario.toml"
 check_man "$home/.local/share/man"

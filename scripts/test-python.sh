@@ -10,7 +10,6 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 python=${PYTHON:-python3}
 wheels="$root/target/python-wheels"
-rm -rf "$wheels"
 
 # A fresh environment of interpreter $1 in $2 with the wheel and the tests' packages.
 environment() {
@@ -26,13 +25,8 @@ suite() {
     "$1/bin/python" -m pytest -q -p no:cacheprovider "$root/python/tests")
 }
 
-# The wheel, built in an environment of its own (pip fetches maturin into an isolated one);
-# the build reuses the workspace's target directory (the engine's artifacts).
-build="$root/target/python-build-venv"
-rm -rf "$build"
-"$python" -m venv "$build"
-"$build/bin/pip" install --quiet --upgrade pip
-CARGO_TARGET_DIR="$root/target" "$build/bin/pip" wheel --quiet --no-deps -w "$wheels" "$root/python"
+source scripts/lib/wheel.sh
+PYTHON=$python build_wheel "$wheels"
 venv="$root/target/python-test-venv"
 environment "$python" "$venv"
 cargo build --release --quiet

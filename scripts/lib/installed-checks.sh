@@ -83,3 +83,32 @@ check_mime() {
       fail "the desktop database in $2 does not open scenarios with geardyn"
   fi
 }
+
+# check_python WHEELS ENV STUDY: the Python package's wheel that the install put in WHEELS,
+# pip-installed into a fresh virtual environment ENV of the system's python3 with no cargo on
+# the PATH (numpy from PyPI), integrates check_study's scenario and gets the installed command
+# line's classification and DTE (STUDY/summary.json).
+check_python() {
+  local wheels=$1 env=$2 study=$3 wheel
+  wheel=$(ls "$wheels"/geardyn-*-abi3-*.whl 2>/dev/null | head -1)
+  [ -n "$wheel" ] || fail "no Python wheel (geardyn-*-abi3-*.whl) in $wheels"
+  if "${as_user[@]}" sh -c 'command -v cargo' > /dev/null; then
+    fail "cargo is on the user's PATH: the test would not show that the wheel needs no Rust"
+  fi
+  "${as_user[@]}" python3 -m venv "$env" > venv.log 2>&1 ||
+    fail "python3 -m venv failed: $(tail -3 venv.log)"
+  "${as_user[@]}" "$env/bin/pip" install --quiet "$wheel" > pip.log 2>&1 ||
+    fail "pip install $wheel failed: $(tail -3 pip.log)"
+  "${as_user[@]}" "$env/bin/python" -c '
+import json, sys
+import geardyn
+assert geardyn.__file__.startswith(sys.prefix), geardyn.__file__
+cli = json.load(open(sys.argv[1]))
+run = geardyn.run("paper-fig4", transient_periods=50, record_periods=32, lyapunov_periods=50)
+assert run.classification == cli["classification"], (run.classification, cli["classification"])
+dte = run.summary["dte_rms"]
+assert abs(dte - cli["dte_rms"]) <= 1e-12 * abs(cli["dte_rms"]), (dte, cli["dte_rms"])
+print(run.classification, dte)
+' "$study/summary.json" > python.log 2>&1 ||
+    fail "the installed Python package did not match the command line: $(tail -3 python.log)"
+}

@@ -183,7 +183,9 @@ fn strip_rows(figure: &Figure, width: f64) -> Vec<Vec<usize>> {
             rows.push(Vec::new());
             used = 0.0;
         }
-        rows.last_mut().map(|r| r.push(k));
+        if let Some(row) = rows.last_mut() {
+            row.push(k);
+        }
         used += entry + 1.2 * f;
     }
     rows
