@@ -62,7 +62,7 @@ impl MapSummary {
     }
 
     /// "period-1 62 %, chaotic 20 %, …, others 0.8 % (5 classes)": the classes of at least
-    /// [`LISTED_SHARE`] of the cells, largest first, the rest summed up.
+    /// 0.5 % (`LISTED_SHARE`) of the cells, largest first, the rest summed up.
     #[must_use]
     pub fn shares(&self) -> String {
         let share = |n: usize| n as f64 / self.cells.max(1) as f64;
@@ -88,7 +88,7 @@ impl MapSummary {
 }
 
 /// The least share of a map's cells a class of its headline is listed with.
-pub const LISTED_SHARE: f64 = 0.005;
+const LISTED_SHARE: f64 = 0.005;
 
 /// A share as a percentage: whole above 1 %, one decimal below.
 fn percent(share: f64) -> String {
