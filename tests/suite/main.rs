@@ -10,6 +10,7 @@ mod curves;
 mod edges;
 mod ensemble;
 mod figures;
+mod gearbox;
 mod gears;
 mod lessons;
 mod linear;

@@ -20,6 +20,7 @@ pub mod analysis;
 pub mod ensemble;
 pub mod export;
 pub mod files;
+pub mod gearbox;
 pub mod gears;
 pub mod lessons;
 pub mod maps;
