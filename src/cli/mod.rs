@@ -6,6 +6,7 @@
 //! `classification = "diverged"`).
 
 mod docs;
+mod gearbox;
 mod info;
 mod merge;
 mod out;
@@ -92,6 +93,9 @@ pub enum Command {
         /// List every scenario key with its unit, range and meaning.
         #[arg(long)]
         keys: bool,
+        /// A gearbox file: each mesh's geometry and ISO 6336-1 stiffness, each rotor's speed.
+        #[arg(long, conflicts_with_all = ["preset", "params", "set", "keys"])]
+        gearbox: Option<PathBuf>,
     },
     /// List the shipped presets.
     Presets,
@@ -198,13 +202,16 @@ pub fn execute(command: Option<Command>) -> Result<(), Failure> {
         Some(Command::Plot(request)) => plot::run(&request),
         Some(Command::Merge { files, out }) => merge::run(&files, &out),
         Some(Command::Slurm { study }) => slurm::run(&study),
-        Some(Command::Info { input, json, keys }) => {
-            if keys {
-                info::keys()
-            } else {
-                info::info(&input.scenario()?, json)
-            }
-        }
+        Some(Command::Info {
+            input,
+            json,
+            keys,
+            gearbox,
+        }) => match (keys, gearbox) {
+            (true, _) => info::keys(),
+            (false, Some(path)) => gearbox::info(&path, json),
+            (false, None) => info::info(&input.scenario()?, json),
+        },
         Some(Command::Presets) => info::presets(),
         Some(Command::Completions { shell }) => docs::completions(shell),
         Some(Command::Man { out }) => docs::man(out.as_deref()),

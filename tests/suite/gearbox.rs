@@ -224,3 +224,67 @@ fn every_fault_of_a_gearbox_file_names_its_key() {
         assert_eq!(line.lines().count(), 1, "{line}");
     }
 }
+
+fn geardyn(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_geardyn"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+/// `geardyn info --gearbox FILE` says each mesh's geometry and stiffness and each rotor's
+/// speed; `--json` the same numbers by name, the mean stiffness c_γα b (G8); a faulty file one
+/// line naming the file and the key, exit 2.
+#[test]
+fn info_of_a_gearbox_file_tells_its_meshes_and_rotors() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("five.toml");
+    std::fs::write(&path, five_speed("3rd")).expect("written");
+    let file = path.to_str().expect("utf-8");
+    let o = geardyn(&["info", "--gearbox", file]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with("mesh ")).count(),
+        6,
+        "{text}"
+    );
+    assert!(
+        text.contains("mesh 3: 3rd counter (27 teeth) with 3rd main (33 teeth)"),
+        "{text}"
+    );
+    assert!(text.contains("main 0.45898"), "{text}");
+    let o = geardyn(&["info", "--gearbox", file, "--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let gearbox = Gearbox::from_toml(&five_speed("3rd")).expect("gearbox");
+    for (k, mesh) in json["meshes"]
+        .as_array()
+        .expect("meshes")
+        .iter()
+        .enumerate()
+    {
+        let b_mm = gearbox.pairs[k].pair.face_width * 1e3;
+        let mean = mesh["mean_stiffness_n_per_m"].as_f64().expect("k_m");
+        let c_gamma = mesh["mesh_stiffness"].as_f64().expect("c_γα");
+        assert!(
+            (mean / (c_gamma * b_mm * 1e6) - 1.0).abs() < 1e-12,
+            "{mesh}"
+        );
+        let eps = mesh["transverse_contact_ratio"].as_f64().expect("ε_α");
+        assert_eq!(eps, gearbox.pairs[k].geometry.transverse_contact_ratio);
+    }
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(
+        &bad,
+        five_speed("3rd").replacen("teeth = 14", "teeth = 3", 1),
+    )
+    .expect("written");
+    let o = geardyn(&["info", "--gearbox", bad.to_str().expect("utf-8")]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("bad.toml: pair[1] (\"1st counter\", \"1st main\"): teeth = 3"),
+        "{err}"
+    );
+}

@@ -1,12 +1,15 @@
 //! A gearbox as its drawing gives it: shafts on two bearings, gears fixed, free or engaged on
-//! them, pairs in mesh (docs/model.md §14, (G11)); read from its file ([`file`]), checked with
+//! them, pairs in mesh (docs/model.md §14, (G11)); read from its file ([`GearboxFile`]), checked with
 //! one line naming the key for each fault, and joined into rotors on a mesh tree ([`Rotors`],
-//! (G12)). Each pair's geometry and stiffness are [`crate::gears`]'.
+//! (G12)); [`Report`] is what `geardyn info --gearbox` says of it. Each pair's geometry and
+//! stiffness are [`crate::gears`]'.
 
 pub mod file;
+mod report;
 mod tree;
 
 pub use file::{GearEntry, GearboxFile, Mounting, PairEntry, ShaftEntry};
+pub use report::{LISTED_HARMONICS, MeshReport, Report, RotorReport};
 pub use tree::Rotors;
 
 use crate::gears::{GearError, GearPair, Geometry};
