@@ -67,5 +67,18 @@ pub fn info(path: &Path, json: bool) -> Result<(), Failure> {
     out::line(format_args!(
         "rotors, speed per input speed: {}",
         speeds.join(", ")
+    ))?;
+    let modes: Vec<String> = (report.modes.iter())
+        .map(|m| {
+            format!(
+                "{:.1} Hz ({})",
+                m.frequency_hz,
+                report.coordinates[m.dominant()]
+            )
+        })
+        .collect();
+    out::line(format_args!(
+        "natural frequencies (the coordinate moving most): {}",
+        modes.join(", ")
     ))
 }

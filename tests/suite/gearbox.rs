@@ -7,7 +7,7 @@ use geardyn::gearbox::{Gearbox, GearboxError, Rotors};
 /// A five-speed layshaft gearbox: a constant-mesh pair from the input shaft to the
 /// countershaft, five speed pairs from the countershaft to loose gears on the main shaft,
 /// `engaged` the one its synchroniser locks.
-fn five_speed(engaged: &str) -> String {
+pub fn five_speed(engaged: &str) -> String {
     let mut text = String::from(
         r#"
 [[shaft]]
@@ -216,6 +216,30 @@ fn every_fault_of_a_gearbox_file_names_its_key() {
             .replacen("mounting = \"engaged\"", "mounting = \"free\"", 1),
             "is not driven from the input shaft \"input\"",
         ),
+        (
+            good.replacen("rigidity = 1.0e4", "rigidity = 1.0e4\nstiffness = 1e8", 1),
+            "shaft[0] gives both rigidity and stiffness; give one",
+        ),
+        (
+            good.replacen("rigidity = 1.0e4\n", "", 1),
+            "shaft[0] gives neither rigidity (E I, N m²) nor stiffness",
+        ),
+        (
+            good.replacen("teeth = 23\nmounting", "teeth = 23\nmass = -2\nmounting", 1),
+            "gear[0].mass = -2 is outside the allowed range",
+        ),
+        (
+            good.replacen("face_width = 0.02", "face_width = 0.02\nbacklash = 0.5", 1),
+            "pair[0].backlash = 0.5 is outside the allowed range [0, 0.01]",
+        ),
+        (
+            good.replacen(
+                "face_width = 0.02",
+                "face_width = 0.02\nstiffness_harmonics = [1e7, 1e13]",
+                1,
+            ),
+            "pair[0].stiffness_harmonics[1] = 1e13 is outside the allowed range",
+        ),
     ];
     for (text, says) in cases {
         let error: GearboxError = Gearbox::from_toml(&text).expect_err(says);
@@ -254,6 +278,12 @@ fn info_of_a_gearbox_file_tells_its_meshes_and_rotors() {
         "{text}"
     );
     assert!(text.contains("main 0.45898"), "{text}");
+    // The whole gearbox's modes: 12 lateral (1 + 6 + 5 gears) and 6 torsional.
+    let frequencies = text
+        .lines()
+        .find_map(|l| l.strip_prefix("natural frequencies (the coordinate moving most): "))
+        .unwrap_or_else(|| panic!("{text}"));
+    assert_eq!(frequencies.matches(" Hz (").count(), 18, "{frequencies}");
     let o = geardyn(&["info", "--gearbox", file, "--json"]);
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     let gearbox = Gearbox::from_toml(&five_speed("3rd")).expect("gearbox");

@@ -11,6 +11,7 @@ mod edges;
 mod ensemble;
 mod figures;
 mod gearbox;
+mod gearbox_equations;
 mod gears;
 mod lessons;
 mod linear;

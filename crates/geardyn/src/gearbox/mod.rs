@@ -5,11 +5,20 @@
 //! stiffness are [`crate::gears`]'.
 
 pub mod file;
+mod lateral;
+mod parts;
 mod report;
+mod system;
+mod torsion;
 mod tree;
 
-pub use file::{GearEntry, GearboxFile, Mounting, PairEntry, ShaftEntry};
-pub use report::{LISTED_HARMONICS, MeshReport, Report, RotorReport};
+pub use file::{GearEntry, GearboxFile, Lateral, Mounting, PairEntry, ShaftEntry};
+pub use parts::{
+    AMPLITUDE, BACKLASH, DAMPING, ERROR, INERTIA, ISO_HARMONICS, LATERAL_STIFFNESS, MASS,
+    MESH_STIFFNESS, RIGIDITY, SPAN, STEEL_DENSITY, TERMS,
+};
+pub use report::{LISTED_HARMONICS, MeshReport, ModeReport, Report, RotorReport};
+pub use system::{Operating, System};
 pub use tree::Rotors;
 
 use crate::gears::{GearError, GearPair, Geometry};
@@ -19,12 +28,27 @@ use crate::schema::{Range, short_number};
 /// A checked gearbox: every name resolved, every pair a gear pair with its geometry.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gearbox {
-    /// The shafts' names and bending, the input first.
-    pub shafts: Vec<(String, Shaft)>,
+    /// How the gears move across their shafts (G14).
+    pub lateral: Lateral,
+    /// The shafts, the input first and the output last.
+    pub shafts: Vec<GearboxShaft>,
     /// The gears, as the file gives them.
     pub gears: Vec<Gear>,
     /// The pairs in mesh.
     pub pairs: Vec<Pair>,
+}
+
+/// A shaft on two bearings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GearboxShaft {
+    /// Its name.
+    pub name: String,
+    /// Its bending (M15): span and E I (none when the shafts are rigid, [`Lateral::Rigid`]).
+    pub bending: Option<Shaft>,
+    /// Terms R of the mode series for its influence coefficients; `None` the closed form.
+    pub terms: Option<u32>,
+    /// Its own rotary inertia, kg m².
+    pub inertia: f64,
 }
 
 /// A gear on its shaft.
@@ -40,6 +64,10 @@ pub struct Gear {
     pub teeth: u32,
     /// Fixed, free or engaged.
     pub mounting: Mounting,
+    /// Its mass, kg.
+    pub mass: f64,
+    /// Its rotary inertia, kg m².
+    pub inertia: f64,
 }
 
 /// Two gears in mesh: the gears' indices in [`Gearbox::gears`] as the file names them, and the
@@ -52,12 +80,41 @@ pub struct Pair {
     pub pair: GearPair,
     /// Its geometry.
     pub geometry: Geometry,
+    /// Its mesh: stiffness, damping, backlash and error (M2)–(M4).
+    pub mesh: PairMesh,
 }
 
-/// A shaft's span, m.
-pub const SPAN: Range = Range::positive(10.0);
-/// A shaft's flexural rigidity E I, N m².
-pub const RIGIDITY: Range = Range::positive(1e9);
+/// A pair's mesh in SI units (M2)–(M4); damping and backlash as the file gives them (the
+/// dynamics need both, [`System::of`] says which is missing).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairMesh {
+    /// Mean stiffness k_m, N/m.
+    pub stiffness: f64,
+    /// Stiffness amplitudes k_h of harmonics h = 1, 2, …, N/m.
+    pub stiffness_harmonics: Vec<f64>,
+    /// Damping c, N s/m.
+    pub damping: Option<f64>,
+    /// Half backlash b, m.
+    pub backlash: Option<f64>,
+    /// Transmission-error amplitudes e_h of harmonics h = 1, 2, …, m.
+    pub transmission_error: Vec<f64>,
+}
+
+impl Pair {
+    /// Which of the pair's gears, 0 or 1 in [`Pair::gears`], is its gear pair's pinion.
+    #[must_use]
+    pub fn pinion_side(&self, gearbox_gears: &[Gear]) -> usize {
+        let [a, b] = self.gears.map(|g| gearbox_gears[g].teeth);
+        usize::from(a > b)
+    }
+
+    /// Base radius of the pair's gear on `side` (0 or 1 in [`Pair::gears`]), m (G2).
+    #[must_use]
+    pub fn base_radius(&self, side: usize, gearbox_gears: &[Gear]) -> f64 {
+        let pinion = self.pinion_side(gearbox_gears);
+        self.geometry.base_diameter[usize::from(side != pinion)] / 2.0
+    }
+}
 
 /// Why a gearbox file is not a gearbox: each names the table and key (`gear[2].shaft`), the
 /// value and what it may be.
@@ -141,6 +198,22 @@ pub enum GearboxError {
         /// The pair that closes it.
         pair: usize,
     },
+    /// A shaft's bending given twice or not at all.
+    #[error("shaft[{shaft}] {problem}")]
+    Bending {
+        /// The shaft.
+        shaft: usize,
+        /// What is wrong.
+        problem: String,
+    },
+    /// A value the dynamics need that the file does not give.
+    #[error("{field} is not given: the dynamics need it ({meaning})")]
+    Missing {
+        /// The table and key.
+        field: String,
+        /// What it is, with its unit.
+        meaning: &'static str,
+    },
     /// Rotors the input does not drive.
     #[error(
         "\"{name}\" is not driven from the input shaft \"{input}\": no chain of pairs joins them"
@@ -221,16 +294,13 @@ impl Gearbox {
         let gear_names: Vec<&str> = file.gear.iter().map(|g| g.name.as_str()).collect();
         unique("shaft", &shaft_names)?;
         unique("gear", &gear_names)?;
-        let mut shafts = Vec::new();
-        for (k, s) in file.shaft.iter().enumerate() {
-            let span = within(format!("shaft[{k}].span"), s.span, SPAN)?;
-            let rigidity = within(format!("shaft[{k}].rigidity"), s.rigidity, RIGIDITY)?;
-            shafts.push((s.name.clone(), Shaft { span, rigidity }));
-        }
+        let mut shafts = (file.shaft.iter().enumerate())
+            .map(|(k, s)| parts::shaft(k, s, file.lateral))
+            .collect::<Result<Vec<_>, _>>()?;
         let mut gears: Vec<Gear> = Vec::new();
         for (k, g) in file.gear.iter().enumerate() {
             let shaft = find(format!("gear[{k}].shaft"), &g.shaft, &shaft_names, "shaft")?;
-            let span = shafts[shaft].1.span;
+            let span = file.shaft[shaft].span;
             let position = within(
                 format!("gear[{k}].position"),
                 g.position,
@@ -254,6 +324,8 @@ impl Gearbox {
                 position,
                 teeth: g.teeth,
                 mounting: g.mounting,
+                mass: 0.0,
+                inertia: 0.0,
             });
         }
         let mut pairs = Vec::new();
@@ -274,10 +346,12 @@ impl Gearbox {
                 gears: p.gears.clone(),
                 source,
             })?;
+            let mesh = parts::pair_mesh(k, p, &pair, &geometry)?;
             pairs.push(Pair {
                 gears: gears_of,
                 pair,
                 geometry,
+                mesh,
             });
         }
         if let Some(k) = (0..gears.len()).find(|&g| pairs.iter().all(|p| !p.gears.contains(&g))) {
@@ -286,7 +360,21 @@ impl Gearbox {
                 name: gears[k].name.clone(),
             });
         }
+        let sizes = parts::gear_sizes(&gears, &pairs);
+        for (k, (gear, (diameter, width))) in gears.iter_mut().zip(sizes).enumerate() {
+            let entry = &file.gear[k];
+            (gear.mass, gear.inertia) =
+                parts::mass_and_inertia(k, entry.mass, entry.inertia, diameter, width)?;
+        }
+        for (k, shaft) in shafts.iter_mut().enumerate() {
+            if let (Some(stiffness), Some(reference)) =
+                (file.shaft[k].stiffness, reference_gear(k, &gears, &pairs))
+            {
+                parts::scale_to_stiffness(shaft, stiffness, gears[reference].position);
+            }
+        }
         let gearbox = Self {
+            lateral: file.lateral,
             shafts,
             gears,
             pairs,
@@ -294,6 +382,16 @@ impl Gearbox {
         Rotors::of(&gearbox)?;
         Ok(gearbox)
     }
+}
+
+/// The reference gear of shaft `shaft` (G14): its gear in the first pair, in the file's
+/// order, with a gear on it.
+#[must_use]
+pub fn reference_gear(shaft: usize, gears: &[Gear], pairs: &[Pair]) -> Option<usize> {
+    pairs
+        .iter()
+        .flat_map(|p| p.gears)
+        .find(|&g| gears[g].shaft == shaft)
 }
 
 /// `entry` of the gears `[a, b]` as a gear pair, the pinion (the fewer teeth) first.

@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use super::{Gearbox, Rotors};
+use super::{Gearbox, Rotors, System};
 use crate::gears::{MeshStiffness, Stiffness};
 
 /// Harmonics of a mesh's stiffness the report lists.
@@ -17,6 +17,29 @@ pub struct Report {
     pub meshes: Vec<MeshReport>,
     /// Each rotor (a shaft with its fixed and engaged gears, or a free gear).
     pub rotors: Vec<RotorReport>,
+    /// The equations' coordinates (G14): lateral `y…`, then the meshes' `z1`, `z2`, …
+    pub coordinates: Vec<String>,
+    /// The whole gearbox's linear modes (M9), lowest first.
+    pub modes: Vec<ModeReport>,
+}
+
+/// A linear mode of the whole gearbox (M9).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeReport {
+    /// Natural frequency, Hz.
+    pub frequency_hz: f64,
+    /// Its shape over [`Report::coordinates`], the largest entry +1.
+    pub shape: Vec<f64>,
+}
+
+impl ModeReport {
+    /// The coordinate that moves most in it (its index in [`Report::coordinates`]).
+    #[must_use]
+    pub fn dominant(&self) -> usize {
+        (0..self.shape.len())
+            .max_by(|&a, &b| self.shape[a].abs().total_cmp(&self.shape[b].abs()))
+            .unwrap_or(0)
+    }
 }
 
 /// A pair in mesh: its gears and the numbers of §13, the pinion first in each pair of numbers.
@@ -98,6 +121,22 @@ impl Report {
                 speed_ratio,
             })
             .collect();
-        Self { meshes, rotors }
+        let system = System::linear(gearbox);
+        let (coordinates, modes) = system.map_or_else(Default::default, |system| {
+            let hz = system.omega_n / std::f64::consts::TAU;
+            let modes = (system.modes().into_iter())
+                .map(|m| ModeReport {
+                    frequency_hz: m.frequency * hz,
+                    shape: m.shape,
+                })
+                .collect();
+            (system.coordinates, modes)
+        });
+        Self {
+            meshes,
+            rotors,
+            coordinates,
+            modes,
+        }
     }
 }

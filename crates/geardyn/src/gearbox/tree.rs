@@ -3,6 +3,7 @@
 //! joins two rotors, and the rigid rotation gives every rotor its speed per unit input speed.
 
 use super::{Gearbox, GearboxError, Mounting};
+use crate::model::gcd;
 
 /// The rotors and their mesh tree.
 #[derive(Debug, Clone, PartialEq)]
@@ -15,6 +16,8 @@ pub struct Rotors {
     /// the tree, a mesh of gears a and b turns b at z_a / z_b of a (each external mesh also
     /// reverses the sense, which the mesh coordinates' signs take up).
     pub speed: Vec<f64>,
+    /// The same speeds as reduced fractions (numerator, denominator) of teeth products.
+    pub speed_fraction: Vec<(u64, u64)>,
 }
 
 impl Rotors {
@@ -23,7 +26,7 @@ impl Rotors {
     /// # Errors
     /// A pair that closes a loop of meshes, or a rotor no chain of pairs joins to the input.
     pub fn of(gearbox: &Gearbox) -> Result<Self, GearboxError> {
-        let mut names: Vec<String> = gearbox.shafts.iter().map(|(n, _)| n.clone()).collect();
+        let mut names: Vec<String> = gearbox.shafts.iter().map(|s| s.name.clone()).collect();
         let of_gear: Vec<usize> = gearbox
             .gears
             .iter()
@@ -54,36 +57,41 @@ impl Rotors {
             set[ra] = rb;
         }
         // Speeds outward from the input, a tree's edge at a time.
-        let mut speed = vec![f64::NAN; names.len()];
-        speed[0] = 1.0;
+        let mut fraction: Vec<Option<(u64, u64)>> = vec![None; names.len()];
+        fraction[0] = Some((1, 1));
         let mut reached = 1;
         while reached < names.len() {
             let before = reached;
             for pair in &gearbox.pairs {
                 let [ga, gb] = pair.gears;
                 let (a, b) = (of_gear[ga], of_gear[gb]);
-                let teeth = |g: usize| f64::from(gearbox.gears[g].teeth);
-                for (from, to, ratio) in
-                    [(a, b, teeth(ga) / teeth(gb)), (b, a, teeth(gb) / teeth(ga))]
-                {
-                    if speed[from].is_finite() && speed[to].is_nan() {
-                        speed[to] = speed[from] * ratio;
+                let teeth = |g: usize| u64::from(gearbox.gears[g].teeth);
+                for (from, to, driver, driven) in [(a, b, ga, gb), (b, a, gb, ga)] {
+                    if let (Some((n, d)), None) = (fraction[from], fraction[to]) {
+                        let (n, d) = (n * teeth(driver), d * teeth(driven));
+                        let g = gcd(n, d);
+                        fraction[to] = Some((n / g, d / g));
                         reached += 1;
                     }
                 }
             }
             if reached == before {
-                let apart = speed.iter().position(|s| s.is_nan()).unwrap_or(0);
+                let apart = fraction.iter().position(Option::is_none).unwrap_or(0);
                 return Err(GearboxError::Apart {
                     name: names[apart].clone(),
                     input: names[0].clone(),
                 });
             }
         }
+        let speed_fraction: Vec<(u64, u64)> = fraction.into_iter().flatten().collect();
         Ok(Self {
             of_gear,
             names,
-            speed,
+            speed: speed_fraction
+                .iter()
+                .map(|&(n, d)| n as f64 / d as f64)
+                .collect(),
+            speed_fraction,
         })
     }
 }

@@ -12,6 +12,7 @@ pub(crate) mod params;
 pub(crate) mod train;
 
 pub use derived::{Coefficients, Geometry, MeshCoefficients, ModelKind, gcd, speed_from_paper};
+pub use modal::Mode;
 pub use observables::{
     Dimension, Observable, ObservableName, Quantity, Scales, UnitSystem, phase_pair,
 };
