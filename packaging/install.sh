@@ -85,6 +85,9 @@ done
 for wheel in "$here"/share/geardyn/geardyn-*.whl; do
   put "share/geardyn/$(basename "$wheel")" "share/geardyn/$(basename "$wheel")" 644
 done
+for gearbox in "$here"/share/geardyn/gearbox/*.toml; do
+  put "share/geardyn/gearbox/$(basename "$gearbox")" "share/geardyn/gearbox/$(basename "$gearbox")" 644
+done
 mv "$manifest.new" "$manifest"
 refresh
 echo "geardyn $("$prefix/bin/geardyn" --version | cut -d' ' -f2-) installed under $prefix"

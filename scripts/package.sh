@@ -55,6 +55,8 @@ done
 cp README.md LICENSE-MIT LICENSE-APACHE "$stage/doc/"
 mkdir -p "$stage/share/geardyn"
 cp "$generated"/wheel/geardyn-*.whl "$stage/share/geardyn/"
+mkdir -p "$stage/share/geardyn/gearbox"
+cp presets/gearbox/*.toml "$stage/share/geardyn/gearbox/"
 cp packaging/install.sh "$stage/install.sh"
 chmod 755 "$stage/install.sh"
 tar -C target/package -czf "target/package/$name.tar.gz" "$name"

@@ -60,6 +60,7 @@ missing=$(comm -23 <(echo "$owners") <(echo "$closure"))
 
 check_study geardyn "$home/fig4"
 check_python /usr/share/geardyn "$home/venv" "$home/fig4"
+check_gearboxes geardyn /usr/share/geardyn/gearbox
 check_man
 check_completion /usr/share/bash-completion/completions/geardyn
 check_desktop /usr/share/applications/geardyn.desktop /usr/share/metainfo/io.github.geardyn.geardyn.metainfo.xml

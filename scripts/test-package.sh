@@ -26,6 +26,7 @@ installed=$home/.local/bin/geardyn
 
 check_study "$installed" "$home/fig4"
 check_python "$home/.local/share/geardyn" "$home/venv" "$home/fig4"
+check_gearboxes "$installed" "$home/.local/share/geardyn/gearbox"
 # The window on the run's scenario file, as a double-click opens it.
 check_window "$installed" "$home/window.png" "$home/fig4/scenario.toml"
 check_man "$home/.local/share/man"

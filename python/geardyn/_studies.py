@@ -152,6 +152,14 @@ class Basins(Plane):
         return list(self.summary["attractors"])
 
     @property
+    def entropy(self) -> Optional[dict[str, Any]]:
+        """Its basin entropy (docs/model.md (B1)): ``basin_entropy`` S_b and
+        ``boundary_basin_entropy`` S_bb in nats, ``box_cells`` ε, ``boxes`` N,
+        ``boundary_boxes`` N_b, ``fractal_boundary`` (S_bb > ln 2); None when no whole box
+        fits."""
+        return self.summary.get("entropy")
+
+    @property
     def ids(self) -> np.ndarray:
         """Each cell's attractor number as a 2-D integer array: 0 unsettled, -1 diverged."""
         words = self["attractor"]
@@ -313,6 +321,7 @@ def basins(
     transient: Optional[int] = None,
     record: Optional[int] = None,
     lyapunov: Optional[int] = None,
+    entropy_box: Optional[int] = None,
     progress: Progress = None,
     **keys: Any,
 ) -> Basins:
@@ -320,5 +329,6 @@ def basins(
     the Poincaré section over two state coordinates (``x``, ``y``: e.g. ``z1`` and
     ``z1_dot``, dimensionless, b_c and b_c per unit τ; the others at the static
     equilibrium), the attractor each settles on; returns its :class:`Basins`. The stage
-    lengths as for :func:`map`."""
+    lengths as for :func:`map`; ``entropy_box``, the side in cells of the boxes of its basin
+    entropy (default 5, docs/model.md (B1))."""
     return Basins(_study("basins", locals()))

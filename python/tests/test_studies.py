@@ -143,6 +143,26 @@ def test_basins_are_the_command_lines_with_their_attractors(tmp_path, geardyn_cl
         assert np.mean(mine.ids == a["id"]) == pytest.approx(a["basin_fraction"])
 
 
+def test_a_basin_pictures_entropy_is_its_boxes_gibbs_entropy():
+    """S_b and S_bb (docs/model.md (B1)) recomputed here from the picture's labels with numpy:
+    boxes of ``entropy_box`` cells a side, whole boxes only."""
+    mine = geardyn.basins(preset="coexisting-attractors", x_steps=20, y_steps=16, entropy_box=4)
+    e = mine.entropy
+    ids = mine.ids
+    entropies = []
+    for by in range(ids.shape[0] // 4):
+        for bx in range(ids.shape[1] // 4):
+            box = ids[4 * by:4 * by + 4, 4 * bx:4 * bx + 4].ravel()
+            p = np.unique(box, return_counts=True)[1] / box.size
+            entropies.append(float(-(p * np.log(p)).sum()))
+    entropies = np.array(entropies)
+    assert (e["box_cells"], e["boxes"]) == (4, 20)
+    assert e["boundary_boxes"] == int(np.sum(entropies > 0)) > 0
+    assert e["basin_entropy"] == pytest.approx(entropies.mean(), rel=1e-12)
+    assert e["boundary_basin_entropy"] == pytest.approx(entropies[entropies > 0].mean(), rel=1e-12)
+    assert e["fractal_boundary"] == (e["boundary_basin_entropy"] > np.log(2))
+
+
 @pytest.mark.parametrize(
     "study, kwargs, words",
     [
@@ -183,6 +203,8 @@ def test_basins_are_the_command_lines_with_their_attractors(tmp_path, geardyn_cl
          ["no y_from: give it, or set plane_y_from in the scenario (with plane_y = z1)"]),
         (geardyn.basins, {"preset": "coexisting-attractors", "lyapunov": -2},
          ["lyapunov: lyapunov_periods = -2 is outside"]),
+        (geardyn.basins, {"preset": "coexisting-attractors", "entropy_box": 0},
+         ["entropy_box = 0 is outside the allowed range [1, 1000]"]),
     ],
 )
 def test_a_bad_study_is_an_input_error_worded_as_keywords(study, kwargs, words):

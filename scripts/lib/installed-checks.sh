@@ -14,6 +14,21 @@ check_study() {
   grep -q '"classification"' "$2/summary.json" || fail "the installed run wrote no summary"
 }
 
+# check_gearboxes GEARDYN DIR: every gearbox file installed in DIR is one `geardyn info
+# --gearbox` reads, with its meshes and natural frequencies.
+check_gearboxes() {
+  local file found=0
+  for file in "$2"/*.toml; do
+    [ -f "$file" ] || continue
+    found=1
+    "${as_user[@]}" "$1" info --gearbox "$file" > gearbox.log 2>&1 \
+      || fail "the installed info --gearbox $file failed: $(tail -2 gearbox.log)"
+    grep -q '^mesh 0: ' gearbox.log && grep -q '^natural frequencies' gearbox.log \
+      || fail "info --gearbox $file says no mesh or no natural frequency: $(head -3 gearbox.log)"
+  done
+  [ "$found" = 1 ] || fail "no gearbox file installed in $2"
+}
+
 # check_window GEARDYN PNG [ARG...]: the installed window under Xvfb takes a screenshot (after
 # 30 frames) that is not blank. Without xvfb-run (not in CI) it says so and passes.
 check_window() {

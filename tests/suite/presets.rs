@@ -20,9 +20,16 @@ fn amplitude(report: &RunReport, key: &str) -> f64 {
 
 #[test]
 fn every_file_in_presets_is_shipped_and_loads() {
-    let mut files: Vec<String> = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/presets"))
-        .expect("presets/")
-        .filter_map(|e| e.ok()?.path().file_stem()?.to_str().map(str::to_string))
+    let tomls = |dir: &str| -> Vec<std::path::PathBuf> {
+        std::fs::read_dir(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir))
+            .expect("a presets folder")
+            .filter_map(|e| Some(e.ok()?.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .collect()
+    };
+    let mut files: Vec<String> = tomls("presets")
+        .iter()
+        .filter_map(|p| p.file_stem()?.to_str().map(str::to_string))
         .collect();
     files.sort();
     let mut shipped: Vec<String> = PRESETS.iter().map(|(n, _)| (*n).to_string()).collect();
@@ -34,6 +41,14 @@ fn every_file_in_presets_is_shipped_and_loads() {
             !scenario.description.is_empty(),
             "{name} has no description"
         );
+    }
+    // The gearbox files (shipped as files, /usr/share/geardyn/gearbox): each a gearbox.
+    let gearboxes = tomls("presets/gearbox");
+    assert!(!gearboxes.is_empty());
+    for path in gearboxes {
+        let text = std::fs::read_to_string(&path).expect("readable");
+        geardyn::gearbox::Gearbox::from_toml(&text)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     }
 }
 

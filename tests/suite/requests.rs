@@ -336,6 +336,7 @@ fn every_study_in_units_resumes_to_the_whole_runs_table() {
                 ..request::Plane::default()
             },
             lengths: request::CellLengths::default(),
+            entropy_box: None,
         },
         "coexisting-attractors",
     );

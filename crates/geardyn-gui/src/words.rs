@@ -35,6 +35,7 @@ impl Wording for Labels {
             Field::YSteps => "y values",
             Field::Seeds => "seeds",
             Field::Kind => "kind",
+            Field::EntropyBox => "entropy box",
             Field::Shard => "shard",
             Field::Resume => "resume",
         })

@@ -290,6 +290,37 @@ fn a_refused_study_names_its_control_in_the_panel() {
     assert!(w.h.query_by_label_contains(words).is_some(), "{words}");
 }
 
+/// A basin picture computed in the window says its basin entropy in the engine's words
+/// (docs/model.md (B1)), the numbers of the window's own labels.
+#[test]
+fn the_basins_view_says_its_basin_entropy() {
+    use geardyn_gui::panels::map::MapKind;
+    let scenario = preset("coexisting-attractors").expect("preset");
+    let mut settings = Settings {
+        scenario_toml: scenario.to_toml(),
+        preset: None,
+        ..Settings::default()
+    };
+    let basins = &mut settings.views.map.basins;
+    settings.views.map.kind = MapKind::Basins;
+    (basins.plane.x_steps, basins.plane.y_steps) = (12, 10);
+    let mut w = Window::with(&settings);
+    w.h.run_steps(2);
+    w.h.get_by_role_and_label(Role::Button, "Compute map")
+        .click();
+    w.h.step();
+    w.pump("the basins", |app| !app.map().state.running);
+    w.h.run_steps(2);
+    let (plan, basins) = w.app().map().basins().expect("basins");
+    assert!(basins.labels.iter().all(Option::is_some));
+    let entropy =
+        geardyn::maps::basin_entropy(&plan.spec.grid, &basins.labels, 5).expect("whole boxes");
+    assert_eq!(entropy.boxes, 2 * 2);
+    let words = entropy.words();
+    assert!(words.starts_with("basin entropy S_b = "), "{words}");
+    assert!(w.h.query_by_label_contains(&words).is_some(), "{words}");
+}
+
 /// The map panel's legend is whole inside the panel on a laptop (1280 × 820) and on a
 /// projector in presentation mode (1920 × 1080): regime-map's nine classes (period 1 to 8,
 /// quasi-periodic, chaotic) in as many columns as the panel's height needs, no name cut short

@@ -365,6 +365,9 @@ pub struct BasinsSummary {
     pub diverged_fraction: f64,
     /// Fraction of the cells on no attractor by the end of their stages.
     pub unsettled_fraction: f64,
+    /// Its basin entropy S_b and boundary basin entropy S_bb (docs/model.md (B1)); none when
+    /// no whole box fits.
+    pub entropy: Option<maps::BasinEntropy>,
     /// The geardyn version that made it.
     pub version: &'static str,
     /// The scenario (TOML) of the picture's base.
@@ -372,9 +375,15 @@ pub struct BasinsSummary {
 }
 
 impl BasinsSummary {
-    /// The summary of `basins` of `spec` over `base`.
+    /// The summary of `basins` of `spec` over `base`, its entropy with boxes of `entropy_box`
+    /// cells.
     #[must_use]
-    pub fn of(base: &Scenario, spec: &BasinSpec, basins: &maps::Basins) -> Self {
+    pub fn of(
+        base: &Scenario,
+        spec: &BasinSpec,
+        basins: &maps::Basins,
+        entropy_box: usize,
+    ) -> Self {
         let names = maps::state_names(base);
         Self {
             grid: spec.grid.clone(),
@@ -397,6 +406,7 @@ impl BasinsSummary {
                 .collect(),
             diverged_fraction: basins.fraction(Label::Diverged),
             unsettled_fraction: basins.fraction(Label::Unsettled),
+            entropy: maps::basin_entropy(&spec.grid, &basins.labels, entropy_box),
             version: env!("CARGO_PKG_VERSION"),
             scenario: base.to_toml(),
         }
@@ -428,6 +438,14 @@ impl BasinsSummary {
             }
         }
         parts.join(", ")
+    }
+
+    /// [`maps::BasinEntropy::words`]; empty without a whole box.
+    #[must_use]
+    pub fn entropy_words(&self) -> String {
+        self.entropy
+            .as_ref()
+            .map_or_else(String::new, maps::BasinEntropy::words)
     }
 }
 

@@ -12,6 +12,7 @@ mod basins;
 mod cell;
 mod cost;
 pub(crate) mod driver;
+mod entropy;
 mod grid;
 mod probe;
 mod regime;
@@ -24,6 +25,7 @@ pub use basins::{
 };
 pub use cell::{Cell, settle};
 pub use cost::CellCost;
+pub use entropy::{BasinEntropy, DEFAULT_BOX_CELLS, basin_entropy};
 pub use grid::{Axis, Grid, GridError, MAX_AXIS_STEPS, MAX_CELLS, fnv1a};
 pub use probe::{Probe, ProbeError};
 pub use regime::{MapSpec, map};

@@ -32,7 +32,17 @@ pub struct BasinsRequest {
     #[cfg_attr(feature = "clap", command(flatten))]
     #[serde(flatten)]
     pub lengths: CellLengths,
+    /// Side ε of the boxes of the basin entropy, in cells (docs/model.md (B1); default 5).
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true,
+        value_parser = super::parser::<usize>(Field::EntropyBox, ENTROPY_BOX)))]
+    pub entropy_box: Option<usize>,
 }
+
+/// The box side of the basin entropy, cells.
+pub const ENTROPY_BOX: Takes = Takes::Count {
+    least: 1,
+    most: 1000,
+};
 
 impl Study for BasinsRequest {
     const KIND: StudyKind = StudyKind::Basins;
@@ -41,6 +51,7 @@ impl Study for BasinsRequest {
     fn fields() -> Vec<(Field, Takes)> {
         let mut fields = plane_fields(Takes::Name).to_vec();
         fields.extend(LENGTH_FIELDS);
+        fields.push((Field::EntropyBox, ENTROPY_BOX));
         fields
     }
 
@@ -57,7 +68,15 @@ impl Study for BasinsRequest {
             name: e.name,
             available: e.available,
         })?;
-        Ok(BasinsPlan { base, spec })
+        let entropy_box = match self.entropy_box {
+            Some(cells) => ENTROPY_BOX.count(Field::EntropyBox, cells)?,
+            None => maps::DEFAULT_BOX_CELLS,
+        };
+        Ok(BasinsPlan {
+            base,
+            spec,
+            entropy_box,
+        })
     }
 }
 
@@ -68,6 +87,8 @@ pub struct BasinsPlan {
     pub base: Scenario,
     /// The picture.
     pub spec: BasinSpec,
+    /// Side ε of the basin entropy's boxes, cells (B1).
+    pub entropy_box: usize,
 }
 
 impl Plan for BasinsPlan {
@@ -113,14 +134,20 @@ impl Plan for BasinsPlan {
     }
 
     fn summary(&self, basins: &Basins) -> BasinsSummary {
-        BasinsSummary::of(&self.base, &self.spec, basins)
+        BasinsSummary::of(&self.base, &self.spec, basins, self.entropy_box)
     }
 
     fn headline(&self, basins: &Basins) -> Headline {
         let grid = &self.spec.grid;
+        let summary = self.summary(basins);
+        let entropy = summary.entropy_words();
         Headline {
             what: format!("{} cells of {} × {}", grid.len(), grid.x.name, grid.y.name),
-            details: format!(": {}", self.summary(basins).shares()),
+            details: if entropy.is_empty() {
+                format!(": {}", summary.shares())
+            } else {
+                format!(": {}; {entropy}", summary.shares())
+            },
         }
     }
 

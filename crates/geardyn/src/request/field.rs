@@ -75,6 +75,8 @@ fields! {
     Seeds = "seeds",
     /// The kind of special points the curves follow.
     Kind = "kind",
+    /// The box side, in cells, of a basin picture's entropy.
+    EntropyBox = "entropy_box",
     /// The shard a run computes.
     Shard = "shard",
     /// Whether a run resumes from its journal.

@@ -220,6 +220,16 @@ impl MapPanel {
             return Command::Nothing;
         };
         let (grid, scenario) = (shown.grid().clone(), shown.scenario());
+        if let Shown::Basins(plan, basins) = shown
+            && let Some(entropy) =
+                geardyn::maps::basin_entropy(&grid, &basins.labels, plan.entropy_box)
+        {
+            ui.label(entropy.words()).on_hover_text(
+                "How uncertain the final state is (Daza et al. 2016): the mean Gibbs entropy of \
+                 the attractors' shares in boxes of cells, over all boxes (S_b) and over those a \
+                 boundary runs through (S_bb); S_bb > ln 2 means a fractal boundary",
+            );
+        }
         let colouring = self.settings.colouring;
         let picture = self.picture(ui.ctx(), (shown, snap.map.revision), colouring);
         let texture = picture.texture.id();

@@ -105,6 +105,7 @@ impl Default for MapSettings {
                     ("z1_dot".to_string(), -10.0, 10.0, 40),
                 ),
                 lengths,
+                entropy_box: None,
             },
             lyapunov_when: LyapunovWhen::Auto,
             lyapunov_periods: 300,
