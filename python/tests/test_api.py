@@ -60,12 +60,18 @@ def assert_table_is_the_files(table: geardyn.Table, path: pathlib.Path) -> None:
         assert np.array_equal(mine, written, equal_nan=True), f"{path.name}: {name}"
 
 
+def cli_value(value) -> str:
+    """A keyword's value as the command line spells it (true, not True)."""
+    return str(value).lower() if isinstance(value, bool) else str(value)
+
+
 @pytest.mark.parametrize(
     "preset, extra",
     [
         ("paper-fig4", {}),
         ("jump-phenomenon", {"units": "physical", "observable": "delta1"}),
         ("idle-rattle", {"strobe": "mesh"}),
+        ("paper-fig4", {"lyapunov_spectrum": True}),
     ],
 )
 def test_a_run_is_the_command_lines_run_number_for_number(tmp_path, geardyn_cli, preset, extra):
@@ -73,7 +79,7 @@ def test_a_run_is_the_command_lines_run_number_for_number(tmp_path, geardyn_cli,
     mine = geardyn.run(preset=preset, **keys)
     out = tmp_path / "run"
     printed = geardyn_cli("run", "--preset", preset,
-                          *sum((["--set", f"{k}={v}"] for k, v in keys.items()), []),
+                          *sum((["--set", f"{k}={cli_value(v)}"] for k, v in keys.items()), []),
                           "--out", str(out)).stdout
     # The same line as the command line's, λ in the same words.
     assert printed.startswith(mine.headline + "; files in "), (printed, mine.headline)
@@ -87,6 +93,35 @@ def test_a_run_is_the_command_lines_run_number_for_number(tmp_path, geardyn_cli,
     assert mine.summary == summary
     assert mine.scenario == (out / "scenario.toml").read_text()
     assert mine.classification == summary["classification"]
+
+
+def test_the_lyapunov_spectrum_sums_to_the_trace_and_gives_its_dimension():
+    run = geardyn.run(preset="paper-fig4", lyapunov_spectrum=True, **SHORT)
+    spectrum = run.summary["lyapunov_spectrum"]
+    lam = np.array(spectrum["per_period"])
+    assert len(lam) == len(spectrum["errors"]) == 8 and np.all(np.diff(lam) <= 0)
+    # Liouville: the exponents sum to the Jacobian's trace (per strobe period).
+    assert abs(lam.sum() / spectrum["trace_per_period"] - 1) < 1e-4
+    assert abs(lam.sum() - spectrum["sum_per_period"]) < 1e-12
+    # The largest is λ within their errors.
+    assert abs(lam[0] - run.summary["lyapunov_per_period"]) < 3 * (
+        spectrum["errors"][0] + run.summary["lyapunov_error"])
+    # Kaplan–Yorke by hand: j the exponents whose partial sums stay >= 0.
+    partial = np.cumsum(lam)
+    j = int(np.sum(partial >= 0))
+    by_hand = float(j) if j == len(lam) else j + (partial[j - 1] if j else 0.0) / abs(lam[j])
+    assert abs(spectrum["kaplan_yorke_dimension"] - by_hand) < 1e-12
+    assert "lyapunov_spectrum" in run.summary and geardyn.run(
+        preset="paper-fig4", **SHORT).summary["lyapunov_spectrum"] is None
+
+
+def test_the_zero_one_test_reads_chaos_one_and_a_periodic_orbit_zero():
+    chaotic = geardyn.run(preset="paper-fig4").summary["zero_one"]
+    periodic = geardyn.run(preset="period-doubling").summary["zero_one"]
+    assert chaotic["k"] > 0.9 and chaotic["verdict"] == "chaotic" and chaotic["samples"] == 1200
+    assert periodic["k"] < 0.1 and periodic["verdict"] == "regular"
+    assert chaotic["agrees_with_lambda"] and periodic["agrees_with_lambda"]
+    assert geardyn.run(preset="paper-fig4", **SHORT).summary["zero_one"] is None
 
 
 def test_keys_by_dict_or_keyword_and_params_by_text_or_path_are_the_same_run(tmp_path):

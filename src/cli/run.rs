@@ -36,6 +36,12 @@ pub fn run(scenario: &Scenario, dir: &Path) -> Result<(), Failure> {
         dir.display(),
         summary.elapsed_s
     ))?;
+    if let Some(words) = export::spectrum_words(&report) {
+        out::line(format_args!("{words}"))?;
+    }
+    if let Some(words) = export::zero_one_disagreement(&report) {
+        eprintln!("note: {words}");
+    }
     match report.diverged() {
         Some(e) => Err(Failure::Diverged(format!("the run diverged: {e}"))),
         None => Ok(()),

@@ -69,6 +69,46 @@ fn run_writes_the_four_files_with_units_in_headers() {
     assert!(summary["amplitude"]["y1g"].as_f64().expect("number") > 1.0);
 }
 
+/// Asked for, the spectrum's line follows the run's and summary.json holds its numbers: as many
+/// as the state has, largest first, summing to the trace.
+#[test]
+fn run_with_the_spectrum_prints_its_line_and_writes_its_numbers() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let sets = [
+        "record_periods=20",
+        "lyapunov_periods=200",
+        "lyapunov_spectrum=true",
+    ];
+    let o = run_preset("paper-fig4", &sets, dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8_lossy(&o.stdout).to_string();
+    let line = printed.lines().nth(1).unwrap_or_default();
+    assert!(
+        line.starts_with("Lyapunov spectrum per strobe period (8 mesh periods): ")
+            && line.contains("; sum -")
+            && line.contains("Kaplan–Yorke dimension"),
+        "{printed}"
+    );
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("summary.json")).expect("summary"),
+    )
+    .expect("json");
+    let spectrum = &summary["lyapunov_spectrum"];
+    let exponents: Vec<f64> = spectrum["per_period"]
+        .as_array()
+        .expect("per_period")
+        .iter()
+        .filter_map(serde_json::Value::as_f64)
+        .collect();
+    assert_eq!(exponents.len(), 8);
+    assert!(exponents.windows(2).all(|w| w[0] >= w[1]), "{exponents:?}");
+    let trace = spectrum["trace_per_period"].as_f64().expect("trace");
+    assert!(
+        (exponents.iter().sum::<f64>() / trace - 1.0).abs() < 1e-4,
+        "{spectrum}"
+    );
+}
+
 #[test]
 fn physical_units_are_labelled() {
     let dir = tempfile::tempdir().expect("temp dir");

@@ -1,6 +1,6 @@
 //! Largest Lyapunov exponent against published and exact values.
 
-use geardyn::analysis::{LyapunovSettings, largest_lyapunov};
+use geardyn::analysis::{LyapunovSettings, largest_lyapunov, lyapunov_spectrum};
 use geardyn::model::{Coefficients, Model, Params, build};
 use geardyn::solver::rk4_integrate;
 use geardyn::solver::{Linearized, OdeSystem};
@@ -147,4 +147,75 @@ fn cancelling_stops_early_and_keeps_the_estimate_so_far() {
     )
     .expect("bounded");
     assert_eq!(estimate.convergence.len(), 50);
+}
+
+/// The whole spectrum of Lorenz through the engine's code: (0.9056, 0, −14.5723) (Sprott,
+/// Chaos and Time-Series Analysis, 2003) to 1 % (the zero exponent within 1 % of λ_1), their
+/// sum the constant trace −(σ + 1 + β) (Liouville), and the largest the largest_lyapunov one
+/// within their errors.
+#[test]
+fn lorenz_spectrum_is_the_published_one() {
+    let mut y = [1.0, 1.0, 1.0];
+    rk4_integrate(&Lorenz, 0.0, &mut y, 0.01, 10_000);
+    let run = settings(0.01, 10, 200_000);
+    let s = lyapunov_spectrum(&Lorenz, 0.0, y, &run, &|| false).expect("bounded");
+    let [l1, l2, l3] = [s.exponents[0], s.exponents[1], s.exponents[2]];
+    assert!((l1 / 0.9056 - 1.0).abs() < 0.01, "{s:?}");
+    assert!(l2.abs() < 0.01 * 0.9056, "{s:?}");
+    assert!((l3 / -14.5723 - 1.0).abs() < 0.01, "{s:?}");
+    let trace = -(10.0 + 1.0 + 8.0 / 3.0);
+    assert!(((l1 + l2 + l3) / trace - 1.0).abs() < 1e-4, "{s:?}");
+    assert!((s.kaplan_yorke_dimension - (2.0 + (l1 + l2) / l3.abs())).abs() < 1e-12);
+    let largest = largest_lyapunov(&Lorenz, 0.0, y, &run, &|| false).expect("bounded");
+    assert!(
+        (largest.exponent - l1).abs() < 3.0 * (largest.error + s.errors[0]),
+        "{largest:?} against {s:?}"
+    );
+}
+
+/// Every preset with its whole spectrum: the exponents sum to the Jacobian's trace, the same
+/// in and out of contact (docs/model.md (M4), (L1)), to 1e-4 relative at 4096 steps a mesh
+/// period; the miss is RK4's and shrinks at least 16-fold (order 4) from 2048 steps; at the
+/// preset's own settings the largest exponent is the run's λ within their errors.
+#[test]
+fn every_presets_spectrum_sums_to_the_trace_and_leads_with_lambda() {
+    let miss = |name: &str, steps: u32| {
+        let scenario = geardyn::scenario::preset(name)
+            .and_then(|s| {
+                s.with_assignments(&[
+                    "lyapunov_spectrum=true",
+                    &format!("steps_per_period={steps}"),
+                    "transient_periods=20",
+                    "record_periods=10",
+                    "lyapunov_periods=100",
+                ])
+            })
+            .expect("scenario");
+        let report = geardyn::simulation::run(&scenario, &geardyn::simulation::Quiet).expect("run");
+        let spectrum = report.lyapunov_spectrum.expect("asked for");
+        let sum: f64 = spectrum.exponents.iter().sum();
+        (sum / report.jacobian_trace - 1.0).abs()
+    };
+    for (name, _) in geardyn::scenario::PRESETS {
+        let (coarse, fine) = (miss(name, 2048), miss(name, 4096));
+        assert!(fine < 1e-4, "{name}: the sum misses the trace by {fine:e}");
+        assert!(
+            fine <= (coarse / 16.0).max(1e-9),
+            "{name}: {coarse:e} at 2048 steps, {fine:e} at 4096"
+        );
+
+        let scenario = geardyn::scenario::preset(name)
+            .and_then(|s| s.with_assignments(&["lyapunov_spectrum=true"]))
+            .expect("scenario");
+        let report = geardyn::simulation::run(&scenario, &geardyn::simulation::Quiet).expect("run");
+        let lambda = report.lyapunov().expect("λ").clone();
+        let spectrum = report.lyapunov_spectrum.as_ref().expect("asked for");
+        let dimension = report.observables.len() - 3 * report.contact().len() - 1;
+        assert_eq!(spectrum.exponents.len(), dimension, "{name}");
+        assert!(
+            (spectrum.exponents[0] - lambda.exponent).abs()
+                < 3.0 * (lambda.error + spectrum.errors[0]),
+            "{name}: λ = {lambda:?}, the spectrum's largest {spectrum:?}"
+        );
+    }
 }

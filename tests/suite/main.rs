@@ -35,3 +35,4 @@ mod ui_app;
 #[cfg(feature = "gui")]
 mod ui_screenshot;
 mod workspace;
+mod zero_one;

@@ -15,8 +15,11 @@ use crate::widgets::buttons;
 pub struct StatusStrip;
 
 /// One run's status as phrases: "period-1", "λ = -0.0120 ± 0.0031 per strobe period (1 mesh
-/// period)", "mesh 1: no impact", "y1g p-p 3.2 µm" (λ worded as everywhere:
-/// [`lyapunov_words`]). The strip wraps between phrases, never inside one.
+/// period)", "mesh 1: no impact", the whole spectrum when the scenario asks for it
+/// ([`spectrum_line`]), "y1g p-p 3.2 µm" (λ worded as everywhere: [`lyapunov_words`]). The
+/// strip wraps between phrases, never inside one.
+///
+/// [`spectrum_line`]: geardyn::export::spectrum_line
 ///
 /// [`lyapunov_words`]: geardyn::export::lyapunov_words
 #[must_use]
@@ -47,6 +50,13 @@ pub fn status_phrases(
     }
     for (i, regime) in status.contact.iter().enumerate() {
         parts.push(format!("mesh {}: {}", i + 1, regime.label()));
+    }
+    if run.info.scenario.run.lyapunov_spectrum {
+        parts.push(match &run.spectrum {
+            None => "Lyapunov spectrum: computing".to_string(),
+            Some(Ok(spectrum)) => geardyn::export::spectrum_line(spectrum, status.strobe_meshes),
+            Some(Err(message)) => format!("Lyapunov spectrum: {message}"),
+        });
     }
     let scales = run.info.scales();
     if let Some(i) = run.info.observable_index(status.observable) {

@@ -8,16 +8,16 @@
 //! step, against `advance` (the same steps with nothing recorded) in the same run.
 //! `spectrum` is the window's live spectrum (every 250 ms) and a run's: records of a power of
 //! two, of whole periods (2⁵·3·5³) and of a prime length, against one plain pass over the same
-//! samples in the same run.
+//! samples in the same run. `lyapunov` is the whole spectrum against λ over the same steps.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use geardyn::analysis::per_column;
-use geardyn::analysis::{Window, amplitude_spectrum};
+use geardyn::analysis::{Window, amplitude_spectrum, zero_one_test};
 use geardyn::model::{Coefficients, GearTrain, Model, Params, build};
 use geardyn::scenario::{Key, preset};
-use geardyn::simulation::{Integration, Quiet, Session};
+use geardyn::simulation::{Integration, Quiet, Session, Staged};
 use geardyn::solver::{Rk4Grid, rk4_step};
 use geardyn::sweep::{Direction, Start, SweepSpec, sweep};
 use rayon::prelude::*;
@@ -310,5 +310,63 @@ fn record(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, rk4, speed_sweep, decimate, spectrum, record);
+/// The whole Lyapunov spectrum (8 tangents, QR every mesh period) against λ (one tangent) over
+/// the same 400 mesh periods of paper-fig4's coupled model: docs/model.md (L1) says the
+/// spectrum costs at most N = 8 times λ.
+fn lyapunov(c: &mut Criterion) {
+    const PERIODS: u64 = 400;
+    let scenario = preset("paper-fig4").expect("preset");
+    let system = coupled();
+    let per_period = u64::from(scenario.run.steps_per_period);
+    let steps = PERIODS * per_period;
+    let mut group = c.benchmark_group("lyapunov");
+    group.throughput(Throughput::Elements(steps));
+    group.sample_size(10);
+    group.bench_function("largest", |b| {
+        b.iter(|| {
+            let mut run = Integration::new(system.clone(), &scenario.run, system.equilibrium, 0);
+            run.begin_tangent(per_period);
+            let _ = run.advance(steps, |_, _| {});
+            black_box(run.end_tangent().map(|t| t.estimate()))
+        });
+    });
+    group.bench_function("spectrum", |b| {
+        b.iter(|| {
+            let run = Integration::new(system.clone(), &scenario.run, system.equilibrium, 0);
+            black_box(run.lyapunov_spectrum(PERIODS as usize, per_period, &|| false))
+        });
+    });
+    group.finish();
+}
+
+/// The 0–1 test (docs/model.md (L2)) on paper-fig4's series against the run that makes it
+/// (1200 mesh periods: its record and Lyapunov stretch), in the same run: the test should cost
+/// under 5 % of the run.
+fn zero_one(c: &mut Criterion) {
+    let scenario = preset("paper-fig4").expect("preset");
+    let mut staged = Staged::new(Session::new(&scenario).expect("session"));
+    staged.drive(&Quiet);
+    let series = staged.session().zero_one_series().to_vec();
+    assert_eq!(series.len(), 1200);
+    let mut group = c.benchmark_group("zero_one");
+    group.sample_size(10);
+    group.bench_function("run", |b| {
+        b.iter(|| black_box(geardyn::simulation::run(&scenario, &Quiet).expect("run")));
+    });
+    group.bench_function("test", |b| {
+        b.iter(|| black_box(zero_one_test(black_box(&series))));
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    rk4,
+    speed_sweep,
+    decimate,
+    spectrum,
+    record,
+    lyapunov,
+    zero_one
+);
 criterion_main!(benches);

@@ -128,6 +128,15 @@ impl App {
                     r.status = Some(status);
                 }
             }
+            Event::Spectrum {
+                generation,
+                run,
+                spectrum,
+            } if generation == current => {
+                if let Some(r) = live.runs.get_mut(run) {
+                    r.spectrum = Some(spectrum);
+                }
+            }
             Event::Diverged {
                 generation,
                 run,

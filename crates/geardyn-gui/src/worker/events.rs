@@ -5,6 +5,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc::Sender;
 
+use geardyn::export::SpectrumSummary;
 use geardyn::scenario::Scenario;
 use geardyn::simulation::Chunk;
 
@@ -103,6 +104,15 @@ pub enum Event {
         run: usize,
         /// The result.
         status: Status,
+    },
+    /// The whole Lyapunov spectrum of run `run`, when its scenario asked for it.
+    Spectrum {
+        /// Generation.
+        generation: u64,
+        /// Index into `Started::runs`.
+        run: usize,
+        /// The spectrum, or why there is none.
+        spectrum: Result<SpectrumSummary, String>,
     },
     /// Run `run` diverged; it stopped, the others go on.
     Diverged {

@@ -354,6 +354,8 @@ pub struct RunHistory {
     pub diverged: Option<String>,
     /// The analysis, once it has finished.
     pub status: Option<Status>,
+    /// The whole Lyapunov spectrum (when the scenario asks for it), or why there is none.
+    pub spectrum: Option<Result<geardyn::export::SpectrumSummary, String>>,
     /// How far the analysis has come.
     pub progress: Progress,
     /// Grid steps streamed so far.
@@ -387,6 +389,7 @@ impl RunHistory {
             strobes: Ring::with_cap(strobe_cap),
             diverged: None,
             status: None,
+            spectrum: None,
             progress: Progress {
                 stage: Stage::Transient,
                 fraction: 0.0,

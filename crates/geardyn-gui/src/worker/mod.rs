@@ -24,6 +24,7 @@ pub mod cost;
 mod events;
 pub mod history;
 mod job;
+mod spectrum;
 pub mod study;
 mod thread;
 
@@ -270,20 +271,26 @@ mod tests {
         assert!(matches!(chunk, Some(Event::Chunk { generation: g, .. }) if g == generation));
     }
 
-    #[test]
-    fn the_status_is_what_a_whole_run_finds() {
-        let scenario = quick(false)
-            .with_assignments(&["lyapunov_periods=40"])
-            .expect("scenario");
-        let report = geardyn::simulation::run(&scenario, &geardyn::simulation::Quiet).expect("run");
+    /// `scenario` run whole, and a worker that ran it live with its status.
+    fn run_and_status(scenario: &Scenario) -> (geardyn::simulation::RunReport, Worker, Status) {
+        let report = geardyn::simulation::run(scenario, &geardyn::simulation::Quiet).expect("run");
         let mut worker = Worker::spawn(|| {});
         worker.send(Cmd::Pace(None));
-        let _ = worker.start(&scenario, false, StartFrom::Equilibrium);
+        let _ = worker.start(scenario, false, StartFrom::Equilibrium);
         let Some(Event::Status { status, .. }) =
             next_matching(&worker, |e| matches!(e, Event::Status { .. }))
         else {
             panic!("no status");
         };
+        (report, worker, status)
+    }
+
+    #[test]
+    fn the_status_is_what_a_whole_run_finds() {
+        let scenario = quick(false)
+            .with_assignments(&["lyapunov_periods=40"])
+            .expect("scenario");
+        let (report, _worker, status) = run_and_status(&scenario);
         assert_eq!(status.classification, report.classification());
         assert_eq!(
             status.lyapunov_per_period,
@@ -291,6 +298,39 @@ mod tests {
         );
         let regimes: Vec<_> = report.contact().iter().map(|c| c.regime).collect();
         assert_eq!(status.contact, regimes);
+    }
+
+    /// Asked for, the spectrum comes after the status, number for number what `geardyn run`
+    /// computes, and the status strip words it as the CLI does.
+    #[test]
+    fn the_spectrum_is_what_a_whole_run_finds() {
+        let scenario = quick(true)
+            .with_assignments(&["lyapunov_periods=40", "lyapunov_spectrum=true"])
+            .expect("scenario");
+        let (report, worker, status) = run_and_status(&scenario);
+        let session = geardyn::simulation::Session::new(&scenario).expect("session");
+        let mut run = RunHistory::new(RunInfo::of_session("run".into(), &scenario, &session));
+        run.status = Some(status);
+        let units = geardyn::model::UnitSystem::Dimensionless;
+        assert!(
+            crate::status::status_phrases(&run, units)
+                .contains(&"Lyapunov spectrum: computing".into())
+        );
+        let Some(Event::Spectrum { spectrum, .. }) =
+            next_matching(&worker, |e| matches!(e, Event::Spectrum { .. }))
+        else {
+            panic!("no spectrum");
+        };
+        let expected = geardyn::export::SpectrumSummary::of(&report).expect("asked for");
+        assert_eq!(spectrum.as_ref(), Ok(&expected));
+        assert_eq!(expected.per_period.len(), 8);
+        run.spectrum = Some(spectrum);
+        let line = geardyn::export::spectrum_words(&report).expect("a line");
+        assert!(
+            line.starts_with("Lyapunov spectrum per strobe period (8 mesh periods): "),
+            "{line}"
+        );
+        assert!(crate::status::status_phrases(&run, units).contains(&line));
     }
 
     #[test]

@@ -14,7 +14,7 @@ use geardyn::simulation::{Samples, Session, Stage, Staged};
 use super::events::{Cmd, Event, Outbox, StartFrom, panic_message};
 use super::history::{Progress, RunInfo, Status};
 use super::job::Slot;
-use super::study;
+use super::{spectrum, study};
 
 /// One live run going through its stages.
 struct Stream {
@@ -38,6 +38,8 @@ pub(super) struct WorkerThread {
     paced_periods: f64,
     /// Cancel flags of the running studies, per slot.
     study_cancels: [Arc<AtomicBool>; Slot::ALL.len()],
+    /// Cancels the spectra of this generation's runs (a new start raises it).
+    spectrum_cancel: Arc<AtomicBool>,
 }
 
 /// Wait between checks while the receiver is [`MAX_PENDING_CHUNKS`](super::MAX_PENDING_CHUNKS)
@@ -58,6 +60,7 @@ impl WorkerThread {
             paced_since: Instant::now(),
             paced_periods: 0.0,
             study_cancels: [(); Slot::ALL.len()].map(|()| Arc::new(AtomicBool::new(false))),
+            spectrum_cancel: Arc::new(AtomicBool::new(false)),
         }
     }
 
@@ -198,6 +201,8 @@ impl WorkerThread {
 
     fn start(&mut self, generation: u64, scenario: &Scenario, overlay: bool, from: StartFrom) {
         self.generation = generation;
+        self.spectrum_cancel.store(true, Ordering::Relaxed);
+        self.spectrum_cancel = Arc::new(AtomicBool::new(false));
         let previous = std::mem::take(&mut self.streams);
         let mut note = None;
         let mut streams = Vec::new();
@@ -307,6 +312,16 @@ impl WorkerThread {
                 });
             } else if let Some(outcome) = stream.staged.outcome().filter(|_| !stream.reported) {
                 stream.reported = true;
+                if stream.info.scenario.run.lyapunov_spectrum {
+                    let session = stream.staged.session();
+                    spectrum::spawn(
+                        &self.outbox,
+                        self.spectrum_cancel.clone(),
+                        (generation, run),
+                        &stream.info.scenario,
+                        (session.state(), session.index()),
+                    );
+                }
                 self.outbox.send(Event::Status {
                     generation,
                     run,

@@ -160,7 +160,11 @@ pub fn largest_lyapunov<const N: usize, S: Linearized<N> + ?Sized>(
 }
 
 /// λ and its block error from the logs of the growth factors.
-fn summarise(logs: &[f64], interval: f64, convergence: Vec<(f64, f64)>) -> LyapunovEstimate {
+pub(super) fn summarise(
+    logs: &[f64],
+    interval: f64,
+    convergence: Vec<(f64, f64)>,
+) -> LyapunovEstimate {
     let skip = ((logs.len() as f64 * DISCARD_FRACTION) as usize).min(logs.len().saturating_sub(1));
     let kept = &logs[skip..];
     if kept.is_empty() {

@@ -155,7 +155,7 @@ impl<const N: usize, const NM: usize> Members for LaneGroup<'_, N, NM> {
     }
 
     fn advance(&mut self, steps: u64, stride: Option<u64>, tallying: Tallying) {
-        self.transient &= tallying == Tallying::Off;
+        self.transient &= !tallying.in_window();
         if self.transient {
             self.repack();
         }

@@ -142,7 +142,7 @@ impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
     }
 
     /// `stride` is not read (a batch keeps no samples), and [`Tallying::WithAmplitudes`] is
-    /// taken as [`Tallying::Window`]: a batch keeps δ1's statistics only.
+    /// taken as [`Tallying::Window`]: a batch keeps δ1's statistics only (and no 0–1 series).
     fn advance(&mut self, steps: u64, _stride: Option<u64>, tallying: Tallying) {
         if self.tangents.iter().any(Option::is_some) {
             for (k, tangent) in self.tangents.iter_mut().enumerate() {
@@ -150,7 +150,7 @@ impl<const N: usize, const NM: usize> Members for LaneBatch<N, NM> {
                     self.late[k] = integration.advance(steps, |_, _| {}).err();
                 }
             }
-        } else if tallying == Tallying::Off {
+        } else if !tallying.in_window() {
             self.ensemble.run(steps);
         } else {
             self.record_window(steps);

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use crate::analysis::Spectrum;
+use crate::analysis::{Classification, LyapunovSpectrum, Spectrum};
 use crate::model::derived::speed_from_paper;
 use crate::model::observables::Scales;
 use crate::model::observables::{Dimension, ObservableName};
@@ -23,7 +23,10 @@ pub use summaries::{
     CurveSummary, CurvesSummary, MapSummary, SpecialPoint, SweepSummary, neutral_directions,
 };
 pub use table::{Column, Table, Values, number};
-pub use words::{floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words, run_headline};
+pub use words::{
+    floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words, run_headline, spectrum_line,
+    spectrum_words, zero_one_disagreement,
+};
 
 /// One strobe sample: grid index, τ and every observable (dimensionless).
 pub type StrobeSample = (u64, f64, Vec<f64>);
@@ -211,6 +214,96 @@ pub struct ContactEntry {
     pub regime: String,
 }
 
+/// The whole Lyapunov spectrum of a run (docs/model.md (L1)).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpectrumSummary {
+    /// λ_1 ≥ λ_2 ≥ … per strobe period.
+    pub per_period: Vec<f64>,
+    /// Their standard errors.
+    pub errors: Vec<f64>,
+    /// Σ λ_j per strobe period.
+    pub sum_per_period: f64,
+    /// The Jacobian's trace times the strobe period: what the sum must be (Liouville).
+    pub trace_per_period: f64,
+    /// The Kaplan–Yorke dimension.
+    pub kaplan_yorke_dimension: f64,
+    /// How it was computed.
+    pub method: &'static str,
+}
+
+impl SpectrumSummary {
+    /// `spectrum` (per unit τ) of a model whose Jacobian's trace is `jacobian_trace`, per
+    /// strobe period `strobe_period` (τ).
+    #[must_use]
+    pub fn new(spectrum: &LyapunovSpectrum, jacobian_trace: f64, strobe_period: f64) -> Self {
+        let per_period: Vec<f64> = spectrum
+            .exponents
+            .iter()
+            .map(|l| l * strobe_period)
+            .collect();
+        Self {
+            sum_per_period: per_period.iter().sum(),
+            per_period,
+            errors: spectrum.errors.iter().map(|e| e * strobe_period).collect(),
+            trace_per_period: jacobian_trace * strobe_period,
+            kaplan_yorke_dimension: spectrum.kaplan_yorke_dimension,
+            method: SPECTRUM_METHOD,
+        }
+    }
+
+    /// The spectrum of `report`, if it has one.
+    #[must_use]
+    pub fn of(report: &RunReport) -> Option<Self> {
+        let spectrum = report.lyapunov_spectrum.as_ref()?;
+        Some(Self::new(
+            spectrum,
+            report.jacobian_trace,
+            report.outcome.strobe_period,
+        ))
+    }
+}
+
+/// The 0–1 test of a run (docs/model.md (L2)) beside the classification, which keeps λ as its
+/// basis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ZeroOneSummary {
+    /// K: near 0 regular, near 1 chaotic.
+    pub k: f64,
+    /// Samples of the series (its last 2000 at most).
+    pub samples: usize,
+    /// What the series is.
+    pub series: &'static str,
+    /// `chaotic` (K > 1/2) or `regular`.
+    pub verdict: &'static str,
+    /// Whether λ's classification says the same (chaotic, or not), when λ was computed.
+    pub agrees_with_lambda: Option<bool>,
+}
+
+impl ZeroOneSummary {
+    /// The 0–1 test of `report`, if it has one.
+    #[must_use]
+    pub fn of(report: &RunReport) -> Option<Self> {
+        let test = report.zero_one?;
+        Some(Self {
+            k: test.k,
+            samples: test.samples,
+            series: ZERO_ONE_SERIES,
+            verdict: if test.chaotic() { "chaotic" } else { "regular" },
+            agrees_with_lambda: report
+                .lyapunov()
+                .map(|_| test.chaotic() == (report.classification() == Classification::Chaotic)),
+        })
+    }
+}
+
+/// The 0–1 test's series, as summaries say it.
+pub const ZERO_ONE_SERIES: &str =
+    "the analysed observable once a mesh period of pair 1 over the record and the Lyapunov stretch";
+
+/// How the spectrum is computed (docs/model.md (L1)).
+pub const SPECTRUM_METHOD: &str =
+    "RK4 variational equations on the step grid, QR re-orthonormalised every mesh period";
+
 /// `summary.json`.
 #[derive(Debug, Serialize)]
 pub struct Summary {
@@ -233,6 +326,10 @@ pub struct Summary {
     pub lyapunov_method: Option<&'static str>,
     /// λ per unit τ.
     pub lyapunov_per_tau: Option<f64>,
+    /// The whole Lyapunov spectrum, when the scenario asked for it (`lyapunov_spectrum`).
+    pub lyapunov_spectrum: Option<SpectrumSummary>,
+    /// The 0–1 test for chaos, when the record and the Lyapunov stretch have 100 mesh periods.
+    pub zero_one: Option<ZeroOneSummary>,
     /// Contact per mesh.
     pub contact: Vec<ContactEntry>,
     /// RMS of the dynamic transmission error δ1's fluctuation over the recorded window (in
@@ -301,6 +398,8 @@ pub fn summary(report: &RunReport, units: UnitSystem) -> Summary {
         lyapunov_error: lambda.map(|l| l.1),
         lyapunov_method: lambda.map(|_| LYAPUNOV_METHOD),
         lyapunov_per_tau: outcome.lyapunov.as_ref().map(|l| l.exponent),
+        lyapunov_spectrum: SpectrumSummary::of(report),
+        zero_one: ZeroOneSummary::of(report),
         contact: outcome
             .contact
             .iter()

@@ -18,8 +18,9 @@ const MAX_DECIMALS: i32 = 4;
 
 /// λ ± its standard error, the error to two significant digits and λ to the same decimal place
 /// ("3.74 ± 0.13", "-0.0421 ± 0.0032"); an error below 10⁻³ puts both over a shared power of
-/// ten ("(-2.3 ± 1.5)e-6"), so a small exponent never reads as zero. Without an error (0):
-/// four significant digits.
+/// ten ("(-2.3 ± 1.5)e-6"), so a small exponent never reads as zero; an error below 10⁻⁴ of λ
+/// leaves λ to four significant digits and the error apart ("-2.690 ± 6.7e-11"). Without an
+/// error (0): four significant digits.
 #[must_use]
 pub fn lyapunov_estimate(lambda: f64, error: f64) -> String {
     if !lambda.is_finite() || !error.is_finite() {
@@ -38,6 +39,10 @@ pub fn lyapunov_estimate(lambda: f64, error: f64) -> String {
     if decimals <= MAX_DECIMALS {
         let decimals = decimals.max(0) as usize;
         return format!("{lambda:.decimals$} ± {error:.decimals$}");
+    }
+    if error < 1e-4 * lambda.abs() {
+        // Far below λ's fourth digit: λ to four digits, the error apart.
+        return format!("{} ± {error:.1e}", lyapunov_estimate(lambda, 0.0));
     }
     let exponent = leading(lambda.abs().max(error));
     let scale = 10f64.powi(exponent);
@@ -106,6 +111,49 @@ pub fn run_headline(report: &RunReport) -> String {
     )
 }
 
+/// A run's whole Lyapunov spectrum in one line, if it has one ([`spectrum_line`]).
+#[must_use]
+pub fn spectrum_words(report: &RunReport) -> Option<String> {
+    super::SpectrumSummary::of(report).map(|s| spectrum_line(&s, report.strobe_meshes()))
+}
+
+/// A spectrum in one line, as `geardyn run` prints it and the window's status strip shows it:
+/// "Lyapunov spectrum per strobe period (8 mesh periods): 3.83 ± 0.13, 2.47 ± 0.10, …; sum
+/// -0.779565 (trace × T -0.779564); Kaplan–Yorke dimension 7.810".
+#[must_use]
+pub fn spectrum_line(s: &super::SpectrumSummary, strobe_meshes: u32) -> String {
+    let exponents: Vec<String> = s
+        .per_period
+        .iter()
+        .zip(&s.errors)
+        .map(|(l, e)| lyapunov_estimate(*l, *e))
+        .collect();
+    format!(
+        "Lyapunov spectrum {}: {}; sum {:.6} (trace × T {:.6}); Kaplan–Yorke dimension {:.3}",
+        lyapunov_unit(strobe_meshes),
+        exponents.join(", "),
+        s.sum_per_period,
+        s.trace_per_period,
+        s.kaplan_yorke_dimension
+    )
+}
+
+/// Where the 0–1 test and λ disagree, one line saying so (the classification keeps λ):
+/// "the 0–1 test says regular (K = 0.12 over 200 mesh periods) where λ says chaotic".
+#[must_use]
+pub fn zero_one_disagreement(report: &RunReport) -> Option<String> {
+    let test = super::ZeroOneSummary::of(report)?;
+    (test.agrees_with_lambda == Some(false)).then(|| {
+        format!(
+            "the 0–1 test says {} (K = {:.2} over {} mesh periods) where λ says {}",
+            test.verdict,
+            test.k,
+            test.samples,
+            report.classification().label()
+        )
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,6 +174,10 @@ mod tests {
             "(-2.3 ± 1.5)e-6"
         );
         assert_eq!(lyapunov_estimate(-4.0e-3, 2.0e-4), "(-4.00 ± 0.20)e-3");
+        assert_eq!(
+            lyapunov_estimate(-2.690375810617, 6.7e-11),
+            "-2.690 ± 6.7e-11"
+        );
     }
 
     #[test]

@@ -398,6 +398,20 @@ impl<const N: usize, const NM: usize> GearTrain<N, NM> {
         self.mesh(i, y, forcing)
     }
 
+    /// The trace of the Jacobian ∂f/∂y, −Σ_j Σ_i B_ji 2ζ_i G_ij: a constant (only the mesh
+    /// damping, which acts in and out of contact (M4), enters it), the phase-space contraction
+    /// rate and so the sum of the Lyapunov exponents (Liouville: det M = exp(trace · t)).
+    #[must_use]
+    pub fn trace(&self) -> f64 {
+        -(0..N / 2)
+            .map(|j| {
+                (0..NM)
+                    .map(|i| self.force_map[j][i] * self.meshes[i].damping * self.gap_map[i][j])
+                    .sum::<f64>()
+            })
+            .sum::<f64>()
+    }
+
     /// The excitation of every mesh at `tau`.
     #[must_use]
     pub fn mesh_forcing(&self, tau: f64) -> [MeshForcing; NM] {

@@ -199,18 +199,7 @@ impl<const N: usize, const NM: usize, const A: usize> Flow for TrainFlow<N, NM, 
     }
 
     fn trace(&self) -> f64 {
-        let coordinates = N / 2;
-        -(0..coordinates)
-            .map(|j| {
-                (0..NM)
-                    .map(|i| {
-                        self.train.force_map[j][i]
-                            * self.train.meshes[i].damping
-                            * self.train.gap_map[i][j]
-                    })
-                    .sum::<f64>()
-            })
-            .sum::<f64>()
+        self.train.trace()
     }
 
     fn observe(&self, y: &[f64]) -> Vec<f64> {

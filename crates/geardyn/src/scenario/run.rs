@@ -56,6 +56,11 @@ schema_struct! {
         /// Mesh periods of the Lyapunov-exponent integration after the record (0: none).
         lyapunov_periods: u32 = 1000,
             Info::new("", "", "mesh periods of the Lyapunov integration (0: skip)").range(PERIODS);
+        /// Whether a run also computes the whole Lyapunov spectrum, over `lyapunov_periods`
+        /// more mesh periods (docs/model.md (L1)).
+        lyapunov_spectrum: bool = false,
+            Info::new("", "", "also compute the whole Lyapunov spectrum (lyapunov_periods more)")
+                .pick(Section::Integration, "Lyapunov spectrum");
         /// DOPRI5 relative tolerance.
         rtol: f64 = 1e-9,
             Info::new("", "", "DOPRI5 relative tolerance").range(Range::closed(1e-14, 1e-2));

@@ -8,6 +8,7 @@
 //! whatever the integrator: the Lyapunov estimate uses RK4 (docs/model.md §8).
 
 use crate::analysis::lyapunov::Renormaliser;
+use crate::analysis::{LyapunovSettings, LyapunovSpectrum, spectrum_along};
 use crate::model::{GearTrain, MeshForcing};
 use crate::scenario::{Integrator, RunSettings};
 use crate::solver::dopri5::{Dopri5, Tolerances};
@@ -155,6 +156,34 @@ impl<const N: usize, const NM: usize> Integration<N, NM> {
             self.restart_adaptive();
         }
         Some(tangent.renormaliser)
+    }
+
+    /// The whole Lyapunov spectrum from the current grid point over `renormalisations`
+    /// stretches of `every` steps (docs/model.md (L1)): the state and N tangents by the grid's
+    /// RK4, whatever the integrator, as for λ; the integration itself does not move.
+    ///
+    /// # Errors
+    /// Divergence.
+    pub fn lyapunov_spectrum(
+        &self,
+        renormalisations: usize,
+        every: u64,
+        cancelled: &dyn Fn() -> bool,
+    ) -> Result<LyapunovSpectrum, SolverError> {
+        let settings = LyapunovSettings {
+            step: self.step,
+            steps_per_renormalisation: every.max(1) as usize,
+            renormalisations,
+            bound: self.bound,
+        };
+        let n0 = self.index;
+        spectrum_along(
+            n0 as f64 * self.step,
+            self.state,
+            &settings,
+            cancelled,
+            |k, x| self.grid.step_with_tangents(n0 + k, x),
+        )
     }
 
     /// Advances `steps` grid points, calling `visit(index, state)` at each new one.

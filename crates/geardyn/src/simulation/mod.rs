@@ -16,7 +16,10 @@ pub(crate) mod window;
 use std::time::{Duration, Instant};
 
 use crate::analysis::{Classification, ContactSummary};
-use crate::analysis::{LyapunovEstimate, Peak, RunningStats, Spectrum, record_spectrum};
+use crate::analysis::{
+    LyapunovEstimate, LyapunovSpectrum, Peak, RunningStats, Spectrum, ZeroOne, record_spectrum,
+    zero_one_test,
+};
 use crate::model::{Coefficients, Observable};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
 use crate::solver::SolverError;
@@ -106,6 +109,16 @@ pub struct RunReport {
     pub peaks: Vec<Peak>,
     /// What the analysis found.
     pub outcome: Outcome,
+    /// The whole Lyapunov spectrum per unit τ, when asked for (`lyapunov_spectrum`) and the
+    /// run got through its stages.
+    pub lyapunov_spectrum: Option<LyapunovSpectrum>,
+    /// The 0–1 test for chaos of the analysed observable once a mesh period over the record
+    /// and the Lyapunov stretch (docs/model.md (L2)), when they have enough mesh periods and
+    /// the run did not diverge.
+    pub zero_one: Option<ZeroOne>,
+    /// The trace of the model's Jacobian per unit τ, the sum the spectrum must have
+    /// (Liouville; docs/model.md (L1)).
+    pub jacobian_trace: f64,
     /// Statistics of every observable (the columns of `history`) over the record window,
     /// dimensionless: the amplitudes.
     pub amplitudes: Vec<RunningStats>,
@@ -200,6 +213,14 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         );
     }
     let session = staged.session();
+    let mut warnings = warnings;
+    let lyapunov_spectrum =
+        if settings.lyapunov_spectrum && !cancelled && settings.lyapunov_periods > 0 {
+            spectrum_after(session, staged.outcome(), monitor, &mut warnings)
+        } else {
+            None
+        };
+    let cancelled = cancelled || monitor.cancelled();
     let observables = session.model().observables();
     let observable = session.observable();
     let outcome = staged.outcome().cloned().unwrap_or_else(|| Outcome {
@@ -228,6 +249,11 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         period,
         settings.window,
     );
+    let zero_one = outcome
+        .diverged
+        .is_none()
+        .then(|| zero_one_test(session.zero_one_series()))
+        .flatten();
     Ok(RunReport {
         scenario: scenario.clone(),
         coefficients: session.coefficients().clone(),
@@ -237,11 +263,50 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         spectrum,
         history,
         outcome,
+        lyapunov_spectrum,
+        zero_one,
+        jacobian_trace: session.jacobian_trace(),
         amplitudes: session.amplitudes().to_vec(),
         cancelled,
         elapsed: started.elapsed(),
         warnings,
     })
+}
+
+/// How far (relative) the spectrum's sum may miss the trace before a run warns: RK4's
+/// determinant error, which shrinks with the step as h⁴ or faster (docs/model.md (L1)).
+pub const SPECTRUM_SUM_TOLERANCE: f64 = 1e-3;
+
+/// The spectrum from where `session` ended its stages (the attractor λ was measured on),
+/// unless the run diverged; a divergence of its own becomes a warning.
+fn spectrum_after(
+    session: &Session,
+    outcome: Option<&Outcome>,
+    monitor: &dyn Monitor,
+    warnings: &mut Vec<String>,
+) -> Option<LyapunovSpectrum> {
+    outcome.filter(|o| o.diverged.is_none())?;
+    monitor.progress(Stage::Lyapunov, 0.0);
+    match session.lyapunov_spectrum(&|| monitor.cancelled()) {
+        Ok(spectrum) => {
+            let (sum, trace) = (
+                spectrum.exponents.iter().sum::<f64>(),
+                session.jacobian_trace(),
+            );
+            let miss = (sum / trace - 1.0).abs();
+            if miss > SPECTRUM_SUM_TOLERANCE {
+                warnings.push(format!(
+                    "the Lyapunov spectrum's sum misses the Jacobian's trace by {:.1e} of it (RK4's error): raise steps_per_period",
+                    miss
+                ));
+            }
+            Some(spectrum)
+        }
+        Err(e) => {
+            warnings.push(format!("the Lyapunov spectrum was not computed: {e}"));
+            None
+        }
+    }
 }
 
 /// Warnings about settings that make results unreliable.

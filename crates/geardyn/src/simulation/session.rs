@@ -5,7 +5,7 @@
 //! of the live window; it keeps its record window ([`Tally`], strobes, amplitudes) itself.
 
 use crate::analysis::lyapunov::Renormaliser;
-use crate::analysis::{Classification, LyapunovEstimate, RunningStats, Strobe};
+use crate::analysis::{Classification, LyapunovEstimate, LyapunovSpectrum, RunningStats, Strobe};
 use crate::model::{Coefficients, GearTrain, Model, Observable, ObservableName, build};
 use crate::scenario::{RunSettings, Scenario};
 use crate::solver::SolverError;
@@ -25,6 +25,9 @@ struct Window<const N: usize, const NM: usize> {
     strobes: Vec<Vec<f64>>,
     /// The observable at each strobe.
     poincare: Vec<f64>,
+    /// The observable at the start of each mesh period of pair 1 over the record window and
+    /// the Lyapunov stretch: the 0–1 test's series (docs/model.md (L2)).
+    series: Vec<f64>,
 }
 
 impl<const N: usize, const NM: usize> Default for Window<N, NM> {
@@ -34,6 +37,7 @@ impl<const N: usize, const NM: usize> Default for Window<N, NM> {
             amplitudes: Vec::new(),
             strobes: Vec::new(),
             poincare: Vec::new(),
+            series: Vec::new(),
         }
     }
 }
@@ -43,6 +47,8 @@ struct Stepping<const N: usize, const NM: usize> {
     integration: Integration<N, NM>,
     window: Window<N, NM>,
     observable: usize,
+    /// Grid steps a mesh period of pair 1.
+    steps_per_period: u64,
 }
 
 /// The object-safe face of a [`Stepping`] of any model shape.
@@ -60,10 +66,39 @@ trait Stepper: Send {
     fn begin_tangent(&mut self, every: u64);
     fn tangent_estimate(&self) -> Option<LyapunovEstimate>;
     fn end_tangent(&mut self) -> Option<LyapunovEstimate>;
+    fn lyapunov_spectrum(
+        &self,
+        renormalisations: usize,
+        every: u64,
+        cancelled: &dyn Fn() -> bool,
+    ) -> Result<LyapunovSpectrum, SolverError>;
+    fn jacobian_trace(&self) -> f64;
     fn record(&self) -> Record;
     fn strobes(&self) -> &[Vec<f64>];
     fn poincare(&self) -> &[f64];
+    fn series(&self) -> &[f64];
     fn amplitudes(&self) -> &[RunningStats];
+}
+
+impl<const N: usize, const NM: usize> Stepping<N, NM> {
+    /// Advances `steps` keeping nothing but, with `series`, the observable at the start of
+    /// each mesh period (the 0–1 test's series).
+    fn advance_series(&mut self, steps: u64, series: bool) -> Result<(), SolverError> {
+        if !series {
+            return self.integration.advance(steps, |_, _| {});
+        }
+        let system = self.integration.system().clone();
+        let static_force = system.static_mesh_force();
+        let (observable, per_period) = (self.observable, self.steps_per_period);
+        let mut row = vec![0.0; N + 3 * NM + 1];
+        let kept = &mut self.window.series;
+        self.integration.advance_forced(steps, |n, y, forcing| {
+            if n % per_period == 0 {
+                system.observe_forced(y, forcing, static_force, &mut row);
+                kept.push(row[observable]);
+            }
+        })
+    }
 }
 
 impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
@@ -74,9 +109,11 @@ impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
         strobe_steps: u64,
         tallying: Tallying,
     ) -> Chunk {
-        if stride.is_none() && tallying == Tallying::Off {
+        if stride.is_none() && !tallying.in_window() {
             return Chunk {
-                diverged: self.integration.advance(steps, |_, _| {}).err(),
+                diverged: self
+                    .advance_series(steps, tallying == Tallying::Series)
+                    .err(),
                 ..Chunk::default()
             };
         }
@@ -99,16 +136,21 @@ impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
         let static_force = system.static_mesh_force();
         let observable = self.observable;
         let strobe_steps = strobe_steps.max(1);
+        let per_period = self.steps_per_period;
         let mut row = vec![0.0; observables];
         let result = self.integration.advance_forced(steps, |n, y, forcing| {
             let sampled = stride.is_some_and(|s| n % s == 0);
             let strobed = n % strobe_steps == 0;
             let amplitudes = tallying == Tallying::WithAmplitudes;
-            let observed = sampled || strobed || amplitudes;
+            let meshed = tallying != Tallying::Off && n % per_period == 0;
+            let observed = sampled || strobed || amplitudes || meshed;
             if observed {
                 system.observe_forced(y, forcing, static_force, &mut row);
             }
-            if tallying != Tallying::Off {
+            if meshed {
+                window.series.push(row[observable]);
+            }
+            if tallying.in_window() {
                 // δ_i is a column of the row when it was observed.
                 let deflections: [f64; NM] = std::array::from_fn(|i| {
                     if observed {
@@ -166,6 +208,20 @@ impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
         self.integration.end_tangent().map(|r| r.estimate())
     }
 
+    fn lyapunov_spectrum(
+        &self,
+        renormalisations: usize,
+        every: u64,
+        cancelled: &dyn Fn() -> bool,
+    ) -> Result<LyapunovSpectrum, SolverError> {
+        self.integration
+            .lyapunov_spectrum(renormalisations, every, cancelled)
+    }
+
+    fn jacobian_trace(&self) -> f64 {
+        self.integration.system().trace()
+    }
+
     fn record(&self) -> Record {
         self.window.tally.member(0)
     }
@@ -176,6 +232,10 @@ impl<const N: usize, const NM: usize> Stepper for Stepping<N, NM> {
 
     fn poincare(&self) -> &[f64] {
         &self.window.poincare
+    }
+
+    fn series(&self) -> &[f64] {
+        &self.window.series
     }
 
     fn amplitudes(&self) -> &[RunningStats] {
@@ -291,6 +351,7 @@ fn stepper<const N: usize, const NM: usize>(
         integration: Integration::new(system.clone(), settings, state, index),
         window: Window::default(),
         observable,
+        steps_per_period: u64::from(settings.steps_per_period),
     }))
 }
 
@@ -429,6 +490,37 @@ impl Session {
     /// Stops the tangent and returns the estimate.
     pub fn end_lyapunov(&mut self) -> Option<LyapunovEstimate> {
         self.stepper.end_tangent()
+    }
+
+    /// The whole Lyapunov spectrum per unit τ from where the session is, over
+    /// `lyapunov_periods` mesh periods renormalised every mesh period as λ is (docs/model.md
+    /// (L1)); the session does not move.
+    ///
+    /// # Errors
+    /// Divergence.
+    pub fn lyapunov_spectrum(
+        &self,
+        cancelled: &dyn Fn() -> bool,
+    ) -> Result<LyapunovSpectrum, SolverError> {
+        self.stepper.lyapunov_spectrum(
+            self.settings.lyapunov_periods as usize,
+            u64::from(self.settings.steps_per_period),
+            cancelled,
+        )
+    }
+
+    /// The analysed observable at the start of each mesh period of pair 1 over the record
+    /// window and the Lyapunov stretch so far: the 0–1 test's series (docs/model.md (L2)).
+    #[must_use]
+    pub fn zero_one_series(&self) -> &[f64] {
+        self.stepper.series()
+    }
+
+    /// The trace of the model's Jacobian, per unit τ: the phase-space contraction rate the
+    /// spectrum sums to (Liouville).
+    #[must_use]
+    pub fn jacobian_trace(&self) -> f64 {
+        self.stepper.jacobian_trace()
     }
 }
 

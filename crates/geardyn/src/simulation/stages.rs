@@ -76,6 +76,17 @@ pub enum Tallying {
     /// That, and the statistics of every observable (a run's amplitudes; a lane batch keeps
     /// δ1's only and takes this as [`Self::Window`]).
     WithAmplitudes,
+    /// Not in the record window, but the 0–1 test's series goes on (the Lyapunov stretch of a
+    /// session; a lane batch takes this as [`Self::Off`]).
+    Series,
+}
+
+impl Tallying {
+    /// Whether the steps belong to the record window.
+    #[must_use]
+    pub fn in_window(self) -> bool {
+        matches!(self, Self::Window | Self::WithAmplitudes)
+    }
 }
 
 /// The stages of a run in grid steps, and how its record window is read.
@@ -304,6 +315,7 @@ impl<M: Members> Staged<M> {
         let tallying = match stage {
             Stage::Record if self.plan.amplitudes => Tallying::WithAmplitudes,
             Stage::Record => Tallying::Window,
+            Stage::Lyapunov => Tallying::Series,
             _ => Tallying::Off,
         };
         let out = self.members.advance(steps, samples.stride(stage), tallying);

@@ -4,7 +4,8 @@
 //! the fast path for periodically forced systems ([`Rk4Grid`], whose step is an integer
 //! fraction of the forcing period, so the excitation at every stage time repeats each period
 //! and is tabulated once; Poincaré samples then fall exactly on steps), and the variational
-//! paths that carry a tangent vector beside the state ([`WithTangent`]).
+//! paths that carry a tangent vector beside the state ([`WithTangent`]) or a whole frame of them
+//! ([`WithTangents`]).
 
 use super::lanes::Real;
 use super::turn::Turn;
@@ -99,6 +100,44 @@ impl<const N: usize> Rk4State for WithTangent<N> {
     fn combine(&mut self, sixth: f64, k: [&Self; 4]) {
         self.y.combine(sixth, [&k[0].y, &k[1].y, &k[2].y, &k[3].y]);
         self.v.combine(sixth, [&k[0].v, &k[1].v, &k[2].v, &k[3].v]);
+    }
+}
+
+/// A state `y` with N tangent vectors `v[j]` beside it (the whole Lyapunov spectrum,
+/// docs/model.md (L1)), advanced together by `y' = f(t, y)`, `v_j' = J(t, y)·v_j`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WithTangents<const N: usize> {
+    /// The state.
+    pub y: [f64; N],
+    /// The tangent vectors, one a row.
+    pub v: [[f64; N]; N],
+}
+
+impl<const N: usize> Rk4State for WithTangents<N> {
+    type Step = f64;
+
+    #[inline(always)]
+    fn zero() -> Self {
+        Self {
+            y: [0.0; N],
+            v: [[0.0; N]; N],
+        }
+    }
+
+    #[inline(always)]
+    fn offset(&self, c: f64, k: &Self, out: &mut Self) {
+        self.y.offset(c, &k.y, &mut out.y);
+        for j in 0..N {
+            self.v[j].offset(c, &k.v[j], &mut out.v[j]);
+        }
+    }
+
+    #[inline(always)]
+    fn combine(&mut self, sixth: f64, k: [&Self; 4]) {
+        self.y.combine(sixth, k.map(|s| &s.y));
+        for j in 0..N {
+            self.v[j].combine(sixth, k.map(|s| &s.v[j]));
+        }
     }
 }
 
@@ -303,6 +342,21 @@ impl<const N: usize, S: LinearizedForcing<N>> Rk4Grid<N, S> {
             let forcing = forcing(node);
             sys.rhs_forced(&s.y, forcing, &mut ds.y);
             sys.tangent_forced(&s.y, &s.v, forcing, &mut ds.v);
+        });
+    }
+
+    /// One step of the state and N tangents from grid point `n`, in place (the excitation
+    /// read once a stage for all of them).
+    #[inline]
+    pub fn step_with_tangents(&self, n: u64, x: &mut WithTangents<N>) {
+        let forcing = self.nodes(n);
+        let sys = &self.system;
+        step(x, StepSize::new(self.step), |node, s, ds| {
+            let forcing = forcing(node);
+            sys.rhs_forced(&s.y, forcing, &mut ds.y);
+            for j in 0..N {
+                sys.tangent_forced(&s.y, &s.v[j], forcing, &mut ds.v[j]);
+            }
         });
     }
 }
