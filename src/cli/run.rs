@@ -40,7 +40,7 @@ pub fn run(scenario: &Scenario, dir: &Path) -> Result<(), Failure> {
         out::line(format_args!("{words}"))?;
     }
     if let Some(words) = export::zero_one_disagreement(&report) {
-        eprintln!("note: {words}");
+        eprintln!("note: {words} (the classification keeps λ)");
     }
     match report.diverged() {
         Some(e) => Err(Failure::Diverged(format!("the run diverged: {e}"))),

@@ -15,11 +15,13 @@ use crate::widgets::buttons;
 pub struct StatusStrip;
 
 /// One run's status as phrases: "period-1", "λ = -0.0120 ± 0.0031 per strobe period (1 mesh
-/// period)", "mesh 1: no impact", the whole spectrum when the scenario asks for it
+/// period)", "mesh 1: no impact", the 0–1 test ([`zero_one_line`]), the whole spectrum when
+/// the scenario asks for it
 /// ([`spectrum_line`]), "y1g p-p 3.2 µm" (λ worded as everywhere: [`lyapunov_words`]). The
 /// strip wraps between phrases, never inside one.
 ///
 /// [`spectrum_line`]: geardyn::export::spectrum_line
+/// [`zero_one_line`]: geardyn::export::zero_one_line
 ///
 /// [`lyapunov_words`]: geardyn::export::lyapunov_words
 #[must_use]
@@ -50,6 +52,9 @@ pub fn status_phrases(
     }
     for (i, regime) in status.contact.iter().enumerate() {
         parts.push(format!("mesh {}: {}", i + 1, regime.label()));
+    }
+    if let Some(test) = &status.zero_one {
+        parts.push(geardyn::export::zero_one_line(test, status.classification));
     }
     if run.info.scenario.run.lyapunov_spectrum {
         parts.push(match &run.spectrum {

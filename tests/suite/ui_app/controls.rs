@@ -74,6 +74,32 @@ fn the_status_strip_shows_the_streamed_runs_analysis() {
     );
 }
 
+/// Asked for, the whole spectrum follows the status into the strip, and the 0–1 test is
+/// there beside λ: both the engine's words and numbers.
+#[test]
+fn the_status_strip_shows_the_spectrum_and_the_zero_one_test() {
+    let scenario = quick(
+        "paper-fig4",
+        &[
+            "record_periods=50",
+            "lyapunov_periods=60",
+            "lyapunov_spectrum=true",
+        ],
+    );
+    let mut w = Window::of(&scenario, None, FixedDialog::default());
+    w.pump("the spectrum", |app| {
+        app.runs().first().is_some_and(|r| r.spectrum.is_some())
+    });
+    let report = run(&w.app().runs()[0].info.scenario, &Quiet).expect("engine run");
+    let line = geardyn::export::spectrum_words(&report).expect("asked for");
+    let zero_one = geardyn::export::ZeroOneSummary::of(&report).expect("110 mesh periods");
+    let zero_one = geardyn::export::zero_one_line(&zero_one, report.classification());
+    w.h.step();
+    for words in [line, zero_one] {
+        assert!(w.h.query_by_label_contains(&words).is_some(), "{words}");
+    }
+}
+
 /// The keys with a slider, and their labels.
 fn sliders() -> impl Iterator<Item = (Key, &'static str)> {
     Key::all().filter_map(|k| {

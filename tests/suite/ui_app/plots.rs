@@ -53,6 +53,7 @@ fn inject_engine_run(h: &mut Harness<'_, Hosted>, scenario: &Scenario) {
             contact: vec![ContactRegime::NoImpact, ContactRegime::NoContact],
             amplitude: 1.25,
             observable: scenario.run.observable,
+            zero_one: None,
             elapsed: Duration::from_millis(120),
             warnings: Vec::new(),
         },

@@ -17,7 +17,9 @@
 use std::collections::VecDeque;
 use std::time::Duration;
 
-use geardyn::analysis::{Classification, ContactRegime, RunningStats, Spectrum, record_spectrum};
+use geardyn::analysis::{
+    Classification, ContactRegime, RunningStats, Spectrum, ZeroOne, record_spectrum,
+};
 use geardyn::export::StrobeSample;
 use geardyn::model::Scales;
 use geardyn::model::{Coefficients, Observable, ObservableName};
@@ -296,6 +298,9 @@ pub struct Status {
     pub amplitude: f64,
     /// Key of the analysed observable.
     pub observable: ObservableName,
+    /// The 0–1 test beside λ's classification (docs/model.md (L2)), when the record and the
+    /// Lyapunov stretch had enough mesh periods.
+    pub zero_one: Option<geardyn::export::ZeroOneSummary>,
     /// Wall time from the start of the run to its status.
     pub elapsed: Duration,
     /// Warnings of the run (coarse steps, …).
@@ -304,11 +309,12 @@ pub struct Status {
 
 impl Status {
     /// The status of a finished analysis of a run of `info`, with the statistics of every
-    /// observable over its record window (`amplitudes`).
+    /// observable over its record window (`amplitudes`) and its 0–1 test.
     #[must_use]
     pub fn of(
         outcome: &Outcome,
         amplitudes: &[RunningStats],
+        zero_one: Option<ZeroOne>,
         info: &RunInfo,
         elapsed: Duration,
     ) -> Self {
@@ -324,6 +330,13 @@ impl Status {
             contact: outcome.contact.iter().map(|c| c.regime).collect(),
             amplitude,
             observable,
+            zero_one: zero_one.map(|test| {
+                geardyn::export::ZeroOneSummary::new(
+                    test,
+                    outcome.classification,
+                    outcome.lyapunov.is_some(),
+                )
+            }),
             elapsed,
             warnings: info.warnings.clone(),
         }

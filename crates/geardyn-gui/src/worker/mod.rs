@@ -288,7 +288,7 @@ mod tests {
     #[test]
     fn the_status_is_what_a_whole_run_finds() {
         let scenario = quick(false)
-            .with_assignments(&["lyapunov_periods=40"])
+            .with_assignments(&["lyapunov_periods=120"])
             .expect("scenario");
         let (report, _worker, status) = run_and_status(&scenario);
         assert_eq!(status.classification, report.classification());
@@ -298,6 +298,14 @@ mod tests {
         );
         let regimes: Vec<_> = report.contact().iter().map(|c| c.regime).collect();
         assert_eq!(status.contact, regimes);
+        assert!(
+            status.zero_one.is_some(),
+            "124 mesh periods make a 0–1 test"
+        );
+        assert_eq!(
+            status.zero_one,
+            geardyn::export::ZeroOneSummary::of(&report)
+        );
     }
 
     /// Asked for, the spectrum comes after the status, number for number what `geardyn run`

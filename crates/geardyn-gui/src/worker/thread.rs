@@ -328,6 +328,7 @@ impl WorkerThread {
                     status: Status::of(
                         outcome,
                         stream.staged.session().amplitudes(),
+                        stream.staged.session().zero_one(),
                         &stream.info,
                         stream.started.elapsed(),
                     ),

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use crate::analysis::{Classification, LyapunovSpectrum, Spectrum};
+use crate::analysis::{Classification, LyapunovSpectrum, Spectrum, ZeroOne};
 use crate::model::derived::speed_from_paper;
 use crate::model::observables::Scales;
 use crate::model::observables::{Dimension, ObservableName};
@@ -25,7 +25,7 @@ pub use summaries::{
 pub use table::{Column, Table, Values, number};
 pub use words::{
     floating_mesh, lyapunov_estimate, lyapunov_unit, lyapunov_words, run_headline, spectrum_line,
-    spectrum_words, zero_one_disagreement,
+    spectrum_words, zero_one_disagreement, zero_one_line,
 };
 
 /// One strobe sample: grid index, τ and every observable (dimensionless).
@@ -280,19 +280,25 @@ pub struct ZeroOneSummary {
 }
 
 impl ZeroOneSummary {
-    /// The 0–1 test of `report`, if it has one.
+    /// `test` beside a run's `classification`, by λ when `lambda` (it was computed).
     #[must_use]
-    pub fn of(report: &RunReport) -> Option<Self> {
-        let test = report.zero_one?;
-        Some(Self {
+    pub fn new(test: ZeroOne, classification: Classification, lambda: bool) -> Self {
+        Self {
             k: test.k,
             samples: test.samples,
             series: ZERO_ONE_SERIES,
             verdict: if test.chaotic() { "chaotic" } else { "regular" },
-            agrees_with_lambda: report
-                .lyapunov()
-                .map(|_| test.chaotic() == (report.classification() == Classification::Chaotic)),
-        })
+            agrees_with_lambda: lambda
+                .then(|| test.chaotic() == (classification == Classification::Chaotic)),
+        }
+    }
+
+    /// The 0–1 test of `report`, if it has one.
+    #[must_use]
+    pub fn of(report: &RunReport) -> Option<Self> {
+        report
+            .zero_one
+            .map(|test| Self::new(test, report.classification(), report.lyapunov().is_some()))
     }
 }
 

@@ -1,7 +1,7 @@
 //! How every output words a Lyapunov exponent: the window's status strip and map tooltips,
 //! `geardyn run`'s line and the docs say the same.
 
-use crate::analysis::ContactRegime;
+use crate::analysis::{Classification, ContactRegime};
 use crate::simulation::RunReport;
 
 /// The unit of λ as every output words it: "per strobe period (8 mesh periods)".
@@ -138,20 +138,27 @@ pub fn spectrum_line(s: &super::SpectrumSummary, strobe_meshes: u32) -> String {
     )
 }
 
-/// Where the 0–1 test and λ disagree, one line saying so (the classification keeps λ):
-/// "the 0–1 test says regular (K = 0.12 over 200 mesh periods) where λ says chaotic".
+/// The 0–1 test in a phrase, as the window's status strip shows it and `geardyn run` notes a
+/// disagreement: "0–1 test: K = 0.99 over 1200 mesh periods, chaotic", and where λ's
+/// `classification` says otherwise ", where λ says period-1".
+#[must_use]
+pub fn zero_one_line(test: &super::ZeroOneSummary, classification: Classification) -> String {
+    let mut line = format!(
+        "0–1 test: K = {:.2} over {} mesh periods, {}",
+        test.k, test.samples, test.verdict
+    );
+    if test.agrees_with_lambda == Some(false) {
+        line.push_str(&format!(", where λ says {}", classification.label()));
+    }
+    line
+}
+
+/// Where the 0–1 test and λ disagree, its [`zero_one_line`] (the classification keeps λ).
 #[must_use]
 pub fn zero_one_disagreement(report: &RunReport) -> Option<String> {
-    let test = super::ZeroOneSummary::of(report)?;
-    (test.agrees_with_lambda == Some(false)).then(|| {
-        format!(
-            "the 0–1 test says {} (K = {:.2} over {} mesh periods) where λ says {}",
-            test.verdict,
-            test.k,
-            test.samples,
-            report.classification().label()
-        )
-    })
+    super::ZeroOneSummary::of(report)
+        .filter(|test| test.agrees_with_lambda == Some(false))
+        .map(|test| zero_one_line(&test, report.classification()))
 }
 
 #[cfg(test)]
@@ -178,6 +185,29 @@ mod tests {
             lyapunov_estimate(-2.690375810617, 6.7e-11),
             "-2.690 ± 6.7e-11"
         );
+    }
+
+    /// The 0–1 test's phrase, and where λ says otherwise.
+    #[test]
+    fn the_zero_one_line_says_where_lambda_disagrees() {
+        let test = crate::analysis::ZeroOne {
+            k: 0.123,
+            samples: 200,
+        };
+        let periodic = Classification::Periodic { period: 1 };
+        let agreeing = super::super::ZeroOneSummary::new(test, periodic, true);
+        assert_eq!(
+            zero_one_line(&agreeing, periodic),
+            "0–1 test: K = 0.12 over 200 mesh periods, regular"
+        );
+        let chaotic = Classification::Chaotic;
+        let disagreeing = super::super::ZeroOneSummary::new(test, chaotic, true);
+        assert_eq!(
+            zero_one_line(&disagreeing, chaotic),
+            "0–1 test: K = 0.12 over 200 mesh periods, regular, where λ says chaotic"
+        );
+        let unknown = super::super::ZeroOneSummary::new(test, Classification::Aperiodic, false);
+        assert_eq!(unknown.agrees_with_lambda, None);
     }
 
     #[test]

@@ -18,7 +18,6 @@ use std::time::{Duration, Instant};
 use crate::analysis::{Classification, ContactSummary};
 use crate::analysis::{
     LyapunovEstimate, LyapunovSpectrum, Peak, RunningStats, Spectrum, ZeroOne, record_spectrum,
-    zero_one_test,
 };
 use crate::model::{Coefficients, Observable};
 use crate::scenario::{Integrator, Scenario, ScenarioError};
@@ -249,11 +248,7 @@ pub fn run(scenario: &Scenario, monitor: &dyn Monitor) -> Result<RunReport, RunE
         period,
         settings.window,
     );
-    let zero_one = outcome
-        .diverged
-        .is_none()
-        .then(|| zero_one_test(session.zero_one_series()))
-        .flatten();
+    let zero_one = session.zero_one();
     Ok(RunReport {
         scenario: scenario.clone(),
         coefficients: session.coefficients().clone(),

@@ -5,7 +5,10 @@
 //! of the live window; it keeps its record window ([`Tally`], strobes, amplitudes) itself.
 
 use crate::analysis::lyapunov::Renormaliser;
-use crate::analysis::{Classification, LyapunovEstimate, LyapunovSpectrum, RunningStats, Strobe};
+use crate::analysis::{
+    Classification, LyapunovEstimate, LyapunovSpectrum, RunningStats, Strobe, ZeroOne,
+    zero_one_test,
+};
 use crate::model::{Coefficients, GearTrain, Model, Observable, ObservableName, build};
 use crate::scenario::{RunSettings, Scenario};
 use crate::solver::SolverError;
@@ -514,6 +517,16 @@ impl Session {
     #[must_use]
     pub fn zero_one_series(&self) -> &[f64] {
         self.stepper.series()
+    }
+
+    /// The 0–1 test of [`Self::zero_one_series`] (docs/model.md (L2)), unless the run
+    /// diverged or the series is shorter than 100.
+    #[must_use]
+    pub fn zero_one(&self) -> Option<ZeroOne> {
+        self.diverged
+            .is_none()
+            .then(|| zero_one_test(self.zero_one_series()))
+            .flatten()
     }
 
     /// The trace of the model's Jacobian, per unit τ: the phase-space contraction rate the
