@@ -16,8 +16,7 @@ pub struct StatusStrip;
 
 /// One run's status as phrases: "period-1", "λ = -0.0120 ± 0.0031 per strobe period (1 mesh
 /// period)", "mesh 1: no impact", the 0–1 test ([`zero_one_line`]), the whole spectrum when
-/// the scenario asks for it
-/// ([`spectrum_line`]), "y1g p-p 3.2 µm" (λ worded as everywhere: [`lyapunov_words`]). The
+/// the scenario asks for it ([`spectrum_line`], a phrase a clause), "y1g p-p 3.2 µm" (λ worded as everywhere: [`lyapunov_words`]). The
 /// strip wraps between phrases, never inside one.
 ///
 /// [`spectrum_line`]: geardyn::export::spectrum_line
@@ -57,11 +56,16 @@ pub fn status_phrases(
         parts.push(geardyn::export::zero_one_line(test, status.classification));
     }
     if run.info.scenario.run.lyapunov_spectrum {
-        parts.push(match &run.spectrum {
-            None => "Lyapunov spectrum: computing".to_string(),
-            Some(Ok(spectrum)) => geardyn::export::spectrum_line(spectrum, status.strobe_meshes),
-            Some(Err(message)) => format!("Lyapunov spectrum: {message}"),
-        });
+        match &run.spectrum {
+            None => parts.push("Lyapunov spectrum: computing".to_string()),
+            // The line's clauses are phrases of their own, so the strip wraps between them.
+            Some(Ok(spectrum)) => parts.extend(
+                geardyn::export::spectrum_line(spectrum, status.strobe_meshes)
+                    .split("; ")
+                    .map(str::to_string),
+            ),
+            Some(Err(message)) => parts.push(format!("Lyapunov spectrum: {message}")),
+        }
     }
     let scales = run.info.scales();
     if let Some(i) = run.info.observable_index(status.observable) {

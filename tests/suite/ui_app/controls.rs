@@ -95,8 +95,8 @@ fn the_status_strip_shows_the_spectrum_and_the_zero_one_test() {
     let zero_one = geardyn::export::ZeroOneSummary::of(&report).expect("110 mesh periods");
     let zero_one = geardyn::export::zero_one_line(&zero_one, report.classification());
     w.h.step();
-    for words in [line, zero_one] {
-        assert!(w.h.query_by_label_contains(&words).is_some(), "{words}");
+    for words in line.split("; ").chain([zero_one.as_str()]) {
+        assert!(w.h.query_by_label_contains(words).is_some(), "{words}");
     }
 }
 

@@ -338,7 +338,13 @@ mod tests {
             line.starts_with("Lyapunov spectrum per strobe period (8 mesh periods): "),
             "{line}"
         );
-        assert!(crate::status::status_phrases(&run, units).contains(&line));
+        let phrases = crate::status::status_phrases(&run, units);
+        for clause in line.split("; ") {
+            assert!(
+                phrases.contains(&clause.to_string()),
+                "{clause} in {phrases:?}"
+            );
+        }
     }
 
     #[test]
