@@ -2,6 +2,7 @@
 //! with the speeds of its rigid rotation worked by hand (docs/model.md (G11)–(G12)), and every
 //! fault one line naming its table and key.
 
+use crate::command::geardyn;
 use geardyn::gearbox::{Gearbox, GearboxError, Rotors};
 
 /// A five-speed layshaft gearbox: a constant-mesh pair from the input shaft to the
@@ -247,13 +248,6 @@ fn every_fault_of_a_gearbox_file_names_its_key() {
         assert!(line.contains(says), "{line}\n  wanted: {says}");
         assert_eq!(line.lines().count(), 1, "{line}");
     }
-}
-
-fn geardyn(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_geardyn"))
-        .args(args)
-        .output()
-        .expect("runs")
 }
 
 /// `geardyn info --gearbox FILE` says each mesh's geometry and stiffness and each rotor's

@@ -12,6 +12,7 @@ use geardyn::simulation::{Quiet, Session};
 use geardyn::sweep::{Direction, Start, SweepPoint, SweepSpec, sweep};
 
 use super::linear::{Steady, linear};
+use crate::command::geardyn;
 
 fn scenario(name: &str, assignments: &[&str]) -> Scenario {
     preset(name)
@@ -360,13 +361,6 @@ fn period_doubling_is_where_the_sweep_doubles_and_the_switched_branch_has_period
         apart > 1e-3,
         "one period maps the point onto itself: {apart}"
     );
-}
-
-fn geardyn(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_geardyn"))
-        .args(args)
-        .output()
-        .expect("runs")
 }
 
 #[test]

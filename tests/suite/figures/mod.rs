@@ -4,15 +4,8 @@
 
 mod studies;
 
+use crate::command::geardyn;
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn geardyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_geardyn"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
 
 fn text(path: &Path) -> &str {
     path.to_str().expect("utf-8")
