@@ -309,7 +309,10 @@ fn the_basins_view_says_its_basin_entropy() {
     w.h.get_by_role_and_label(Role::Button, "Compute map")
         .click();
     w.h.step();
-    w.pump("the basins", |app| !app.map().state.running);
+    // Until the picture is there: before the click's study starts, nothing runs either.
+    w.pump("the basins", |app| {
+        !app.map().state.running && app.map().basins().is_some()
+    });
     w.h.run_steps(2);
     let (plan, basins) = w.app().map().basins().expect("basins");
     assert!(basins.labels.iter().all(Option::is_some));
